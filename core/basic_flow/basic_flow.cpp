@@ -619,44 +619,61 @@ Eigen::MatrixX3d BasicFlow::normalDerivativeOfVelocity(const Motion& motion) con
     t1 = (t1 - t1.dot(normal) * normal).normalized();
     const Eigen::Vector3d t2 = normal.cross(t1);
     // Quadratic fit g(d) = g_i + A d + (quadratic terms), d = tangential offset; weights 1/|d|^2.
-    Eigen::Matrix<double, 5, 5> normalMatrix = Eigen::Matrix<double, 5, 5>::Zero();
-    Eigen::Matrix<double, 3, 5> moment = Eigen::Matrix<double, 3, 5>::Zero();
-    Eigen::Matrix2d linearMatrix = Eigen::Matrix2d::Zero();
-    Eigen::Matrix<double, 3, 2> linearMoment = Eigen::Matrix<double, 3, 2>::Zero();
-    int samples = 0;
-    auto add = [&](const Eigen::Vector3d& x, const Eigen::Vector3d& g) {
-      const Eigen::Vector3d offset = x - xi;
-      const Eigen::Vector2d d(offset.dot(t1), offset.dot(t2));
-      const double weight = 1.0 / std::max(d.squaredNorm(), 1e-300);
-      Eigen::Matrix<double, 5, 1> basis;
-      basis << d.x(), d.y(), 0.5 * d.x() * d.x(), d.x() * d.y(), 0.5 * d.y() * d.y();
-      normalMatrix += weight * basis * basis.transpose();
-      moment += weight * (g - gi) * basis.transpose();
-      linearMatrix += weight * d * d.transpose();
-      linearMoment += weight * (g - gi) * d.transpose();
-      ++samples;
-    };
-    for (int j : neighbours_[pi]) {
-      add(centroids_.row(j).transpose(), gradient.row(j).transpose());
-    }
-    if (!options_.unbounded && onWaterline_[pi]) {
-      // Images of the panel and of its waterline neighbours (the flow is even in z).
-      add(xi.cwiseProduct(mirror), gi.cwiseProduct(mirror));
+    // Neighbours across a sharp edge (stem, stern, keel, chine: normals more than 60 degrees apart) see the
+    // flow on the other side of the edge; fitting through them gave m-terms 100-1000 times too large on the
+    // end and keel panels of the Wigley hull. The fit is one-sided there, and uses every neighbour only when
+    // the one-sided samples do not span the tangent plane.
+    constexpr double kSmoothEdgeCosine = 0.5;
+    const auto fit = [&](bool acrossEdges, Eigen::Matrix<double, 3, 2>& derivative) {
+      Eigen::Matrix<double, 5, 5> normalMatrix = Eigen::Matrix<double, 5, 5>::Zero();
+      Eigen::Matrix<double, 3, 5> moment = Eigen::Matrix<double, 3, 5>::Zero();
+      Eigen::Matrix2d linearMatrix = Eigen::Matrix2d::Zero();
+      Eigen::Matrix<double, 3, 2> linearMoment = Eigen::Matrix<double, 3, 2>::Zero();
+      int samples = 0;
+      const auto add = [&](const Eigen::Vector3d& x, const Eigen::Vector3d& g) {
+        const Eigen::Vector3d offset = x - xi;
+        const Eigen::Vector2d d(offset.dot(t1), offset.dot(t2));
+        const double weight = 1.0 / std::max(d.squaredNorm(), 1e-300);
+        Eigen::Matrix<double, 5, 1> basis;
+        basis << d.x(), d.y(), 0.5 * d.x() * d.x(), d.x() * d.y(), 0.5 * d.y() * d.y();
+        normalMatrix += weight * basis * basis.transpose();
+        moment += weight * (g - gi) * basis.transpose();
+        linearMatrix += weight * d * d.transpose();
+        linearMoment += weight * (g - gi) * d.transpose();
+        ++samples;
+      };
+      const auto smooth = [&](int j) {
+        return acrossEdges || normals_.row(j).dot(normal.transpose()) >= kSmoothEdgeCosine;
+      };
       for (int j : neighbours_[pi]) {
-        if (onWaterline_[static_cast<std::size_t>(j)]) {
-          add(Eigen::Vector3d(centroids_.row(j).transpose()).cwiseProduct(mirror),
-              Eigen::Vector3d(gradient.row(j).transpose()).cwiseProduct(mirror));
+        if (smooth(j))
+          add(centroids_.row(j).transpose(), gradient.row(j).transpose());
+      }
+      if (!options_.unbounded && onWaterline_[pi]) {
+        // Images of the panel and of its waterline neighbours (the flow is even in z).
+        add(xi.cwiseProduct(mirror), gi.cwiseProduct(mirror));
+        for (int j : neighbours_[pi]) {
+          if (onWaterline_[static_cast<std::size_t>(j)] && smooth(j)) {
+            add(Eigen::Vector3d(centroids_.row(j).transpose()).cwiseProduct(mirror),
+                Eigen::Vector3d(gradient.row(j).transpose()).cwiseProduct(mirror));
+          }
         }
       }
-    }
-    // Columns: d(grad phi)/dt1, d(grad phi)/dt2 (quadratic fit when well posed, else linear).
-    Eigen::Matrix<double, 3, 2> derivative;
-    const Eigen::FullPivLU<Eigen::Matrix<double, 5, 5>> quadratic(normalMatrix);
-    if (samples >= 6 && quadratic.rank() == 5) {
-      derivative = (moment * quadratic.inverse()).leftCols<2>();
-    } else {
+      // Columns: d(grad phi)/dt1, d(grad phi)/dt2 (quadratic fit when well posed, else linear).
+      const Eigen::FullPivLU<Eigen::Matrix<double, 5, 5>> quadratic(normalMatrix);
+      if (samples >= 6 && quadratic.rank() == 5) {
+        derivative = (moment * quadratic.inverse()).leftCols<2>();
+        return true;
+      }
+      // The weights make linearMatrix dimensionless: a determinant near zero means collinear samples.
+      if (samples < 2 || std::abs(linearMatrix.determinant()) < 1e-6 * linearMatrix.squaredNorm())
+        return false;
       derivative = linearMoment * linearMatrix.inverse();
-    }
+      return true;
+    };
+    Eigen::Matrix<double, 3, 2> derivative = Eigen::Matrix<double, 3, 2>::Zero();
+    if (!fit(false, derivative))
+      fit(true, derivative);
     const Eigen::Vector3d h1 = derivative.col(0);
     const Eigen::Vector3d h2 = derivative.col(1);
     const Eigen::Vector3d hn = normal.dot(h1) * t1 + normal.dot(h2) * t2 - (t1.dot(h1) + t2.dot(h2)) * normal;
