@@ -8,6 +8,7 @@
 #include "core/common/errors.hpp"
 #include "core/mesh/builtin_hulls.hpp"
 #include "core/mesh/mesh_building.hpp"
+#include "tests/mesh/waterline_area.hpp"
 
 using helmwave::InputError;
 using helmwave::ParameterSpec;
@@ -15,6 +16,7 @@ using helmwave::mesh::BuiltinHull;
 using helmwave::mesh::HullMeshOptions;
 using helmwave::mesh::makeBuiltinHull;
 using helmwave::mesh::PanelMesh;
+using helmwave::mesh::test_support::signedArea;
 
 namespace {
 
@@ -44,15 +46,6 @@ void expectClosedAndConsistent(const PanelMesh& mesh, const std::string& name) {
     }
   }
   EXPECT_EQ(problems, 0) << name << ": edges not shared by exactly two opposite panels";
-}
-
-double signedArea(const helmwave::mesh::VertexMatrix& loop) {
-  double area = 0.0;
-  for (Eigen::Index k = 0; k < loop.rows(); ++k) {
-    const Eigen::Index next = (k + 1) % loop.rows();
-    area += 0.5 * (loop(k, 0) * loop(next, 1) - loop(next, 0) * loop(k, 1));
-  }
-  return area;
 }
 
 }  // namespace

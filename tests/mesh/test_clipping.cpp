@@ -10,12 +10,14 @@
 #include "core/mesh/builtin_hulls.hpp"
 #include "core/mesh/clipping.hpp"
 #include "core/mesh/mesh_building.hpp"
+#include "tests/mesh/waterline_area.hpp"
 
 using helmwave::ParameterSpec;
 using helmwave::mesh::clipAtWaterline;
 using helmwave::mesh::HullMeshOptions;
 using helmwave::mesh::PanelMesh;
 using helmwave::mesh::WettedSurface;
+using helmwave::mesh::test_support::signedArea;
 
 namespace {
 
@@ -33,15 +35,6 @@ double enclosedVolume(const PanelMesh& mesh) {
     volume += mesh.normals()(p, 0) * mesh.centroids()(p, 0) * mesh.areas()(p);
   }
   return volume;
-}
-
-double signedArea(const helmwave::mesh::VertexMatrix& loop) {
-  double area = 0.0;
-  for (Eigen::Index k = 0; k < loop.rows(); ++k) {
-    const Eigen::Index next = (k + 1) % loop.rows();
-    area += 0.5 * (loop(k, 0) * loop(next, 1) - loop(next, 0) * loop(k, 1));
-  }
-  return area;
 }
 
 }  // namespace
