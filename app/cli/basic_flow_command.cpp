@@ -11,20 +11,18 @@
 
 #include "app/cli/cli_support.hpp"
 #include "app/cli/command_registry.hpp"
+#include "app/cli/hull_options.hpp"
 #include "core/basic_flow/basic_flow.hpp"
 #include "core/common/conventions.hpp"
 #include "core/common/errors.hpp"
 #include "core/io/hull_loader.hpp"
 #include "core/io/mesh_writers.hpp"
-#include "core/mesh/builtin_hulls.hpp"
 
 namespace helmwave::cli {
 namespace {
 
 struct BasicFlowCommandOptions {
-  std::string hull;
-  std::optional<int> panels;
-  std::optional<double> draft;
+  HullOptions hull;
   bool unbounded = false;
   bool noWake = false;
   double speed = 1.0;
@@ -39,22 +37,17 @@ void runBasicFlow(const BasicFlowCommandOptions& options) {
   if (!(options.speed > 0.0) || !std::isfinite(options.speed)) {
     throw InputError("--speed must be a positive speed in m/s (got " + std::to_string(options.speed) + ")");
   }
-  if (!(options.rho > 0.0)) {
-    throw InputError("--rho must be a positive density in kg/m^3 (got " + std::to_string(options.rho) + ")");
-  }
+  requirePositiveDensity(options.rho);
   if (options.driftDegrees && !(std::abs(*options.driftDegrees) < 90.0)) {
     throw InputError("--drift must be between -90 and 90 degrees (got " +
                      std::to_string(*options.driftDegrees) + ")");
   }
-  io::HullLoadOptions load;
-  load.targetPanels = options.panels;
-  load.draft = options.draft;
-  const io::LoadedHull hull = io::loadHull(options.hull, load);
+  const io::LoadedHull hull = options.hull.load();
   mesh::PanelMesh surface;
   if (options.unbounded) {
     if (hull.closedHull.empty()) {
       throw MeshError(
-          "'" + options.hull +
+          "'" + options.hull.spec +
           "' holds only a wetted surface; --unbounded needs a closed body (a closed mesh file or a "
           "built-in hull)");
     }
@@ -116,10 +109,7 @@ void runBasicFlow(const BasicFlowCommandOptions& options) {
     printJson(out);
     return;
   }
-  std::cout << hull.description << "\n";
-  for (const std::string& note : hull.notes) {
-    std::cout << "  note: " << note << "\n";
-  }
+  printHullHeading(hull);
   std::cout << "  "
             << (options.unbounded ? "closed body in unbounded fluid" : "double body (hull + image in z = 0)")
             << ", " << flow.panelCount() << " panels, solved in " << std::setprecision(3) << solveSeconds
@@ -157,11 +147,7 @@ void registerBasicFlowCommand(CLI::App& application) {
       "basic-flow",
       "Steady double-body basic flow (hull + image in z = 0, trailing vortex sheet with Kutta condition):\n"
       "added mass, surface speed, pressure, lateral force and yaw moment, m-terms (docs/basic-flow.md)");
-  command
-      ->add_option("--hull", options->hull, "hull SPEC: built-in name[:key=value,...] or mesh file (below)")
-      ->required();
-  command->add_option("--panels", options->panels, "target wetted panel count (built-in hulls)");
-  command->add_option("--draft", options->draft, "draught [m], keel to waterline");
+  addHullOptions(command, options->hull);
   command->add_flag("--unbounded", options->unbounded,
                     "closed body in unbounded fluid (no image, no wake): sphere / spheroid checks");
   command->add_flag("--no-wake", options->noWake, "double body without the trailing vortex sheet");
@@ -169,14 +155,13 @@ void registerBasicFlowCommand(CLI::App& application) {
   command->add_option("--drift", options->driftDegrees,
                       "drift angle beta [deg]: u = U cos(beta), v = U sin(beta) (v to port)");
   command->add_option("--yaw-rate", options->yawRate, "yaw rate r [rad/s], positive turning to port");
-  command->add_option("--rho", options->rho, "water density [kg/m^3]")->capture_default_str();
+  addWaterDensityOption(command, options->rho);
   command->add_option(
       "--out", options->out,
       "write the panels with relative velocity, Cp, pressure and m-terms (.vtp for ParaView)");
   command->add_flag("--json", options->json,
                     "print one JSON object: added_mass (6x6), max_surface_speed_over_U, lateral_force_N and "
                     "yaw_moment_Nm (with --drift or --yaw-rate), panels, solve_seconds");
-  command->footer(mesh::builtinHullSpecHelp());
   command->callback([options]() { runBasicFlow(*options); });
 }
 

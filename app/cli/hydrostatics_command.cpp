@@ -8,23 +8,18 @@
 
 #include "app/cli/cli_support.hpp"
 #include "app/cli/command_registry.hpp"
+#include "app/cli/hull_options.hpp"
 #include "core/common/conventions.hpp"
 #include "core/common/errors.hpp"
 #include "core/hydrostatics/hydrostatics.hpp"
 #include "core/io/hull_loader.hpp"
-#include "core/mesh/builtin_hulls.hpp"
 
 namespace helmwave::cli {
 namespace {
 
 struct HydrostaticsOptions {
-  std::string hull;
-  std::optional<double> draft;
-  std::optional<double> kg;
+  HullOptions hull;
   double rho = kSeaWaterDensity;
-  std::optional<int> panels;
-  double trim = 0.0;
-  double scale = 1.0;
   bool json = false;
 };
 
@@ -33,10 +28,7 @@ void printTable(const io::LoadedHull& hull, const hydrostatics::Hydrostatics& h,
     std::cout << "  " << std::left << std::setw(34) << name << std::right << std::setw(14)
               << std::setprecision(7) << value << ' ' << unit << '\n';
   };
-  std::cout << hull.description << "\n";
-  for (const std::string& note : hull.notes) {
-    std::cout << "  note: " << note << "\n";
-  }
+  printHullHeading(hull);
   std::cout << "  wetted panels " << hull.wetted.mesh.panelCount() << ", water density " << rho
             << " kg/m^3\n";
   std::cout << "  (body frame: origin midship on the waterline, x forward, y to port, z up)\n";
@@ -72,18 +64,11 @@ void printTable(const io::LoadedHull& hull, const hydrostatics::Hydrostatics& h,
 }
 
 void runHydrostatics(const HydrostaticsOptions& options) {
-  if (!(options.rho > 0.0)) {
-    throw InputError("--rho must be a positive density in kg/m^3 (got " + std::to_string(options.rho) + ")");
-  }
-  io::HullLoadOptions load;
-  load.targetPanels = options.panels;
-  load.draft = options.draft;
-  load.trimDegrees = options.trim;
-  load.scale = options.scale;
-  const io::LoadedHull hull = io::loadHull(options.hull, load);
+  requirePositiveDensity(options.rho);
+  const io::LoadedHull hull = options.hull.load();
   hydrostatics::HydrostaticOptions settings;
   settings.density = options.rho;
-  settings.kg = options.kg;
+  settings.kg = options.hull.kg;
   if (hull.draft > 0.0) {
     settings.draft = hull.draft;
   }
@@ -105,7 +90,7 @@ void runHydrostatics(const HydrostaticsOptions& options) {
   out["bmt_m"] = h.bmt;
   out["bml_m"] = h.bml;
   if (h.gmt) {
-    out["kg_m"] = *options.kg;
+    out["kg_m"] = *options.hull.kg;
     out["gmt_m"] = *h.gmt;
     out["gml_m"] = *h.gml;
   }
@@ -121,26 +106,15 @@ void registerHydrostaticsCommand(CLI::App& application) {
       "hydrostatics",
       "Hydrostatics of a hull's mean wetted surface: volume, displacement, centre of buoyancy, waterplane,\n"
       "BMt/BMl, GMt/GMl (with --kg) and the 6x6 restoring matrix about midship on the waterline (SI)");
-  command
-      ->add_option("--hull", options->hull, "hull SPEC: built-in name[:key=value,...] or mesh file (below)")
-      ->required();
-  command->add_option("--draft", options->draft,
-                      "draught [m], keel to waterline (built-ins: default design draught; mesh files: lowest "
-                      "point moved to -draft; without it the file's z = 0 is the waterline)");
-  command->add_option("--kg", options->kg,
-                      "centre of gravity above the keel [m]: adds GMt, GMl and the weight terms");
-  command->add_option("--rho", options->rho, "water density [kg/m^3]")->capture_default_str();
-  command->add_option("--panels", options->panels, "target wetted panel count (built-in hulls)");
-  command
-      ->add_option("--trim", options->trim, "trim [deg], positive bow down, about midship on the waterline")
-      ->capture_default_str();
-  command->add_option("--scale", options->scale, "mesh files: factor on the coordinates (0.001 for mm)")
-      ->capture_default_str();
+  HullOptionChoice hullChoice;
+  hullChoice.trimAndScale = true;
+  hullChoice.kgUse = ": adds GMt, GMl and the weight terms";
+  addHullOptions(command, options->hull, hullChoice);
+  addWaterDensityOption(command, options->rho);
   command->add_flag(
       "--json", options->json,
       "print one JSON object: volume_m3, displacement_kg, center_of_buoyancy_m, waterplane_area_m2, "
       "center_of_flotation_x_m, bmt_m, bml_m, gmt_m and gml_m (with --kg), restoring_matrix");
-  command->footer(mesh::builtinHullSpecHelp());
   command->callback([options]() { runHydrostatics(*options); });
 }
 

@@ -8,40 +8,31 @@
 
 #include "app/cli/cli_support.hpp"
 #include "app/cli/command_registry.hpp"
+#include "app/cli/hull_options.hpp"
 #include "core/common/errors.hpp"
 #include "core/hydrostatics/hydrostatics.hpp"
 #include "core/io/hull_loader.hpp"
 #include "core/io/mesh_writers.hpp"
-#include "core/mesh/builtin_hulls.hpp"
 #include "core/mesh/quality.hpp"
 
 namespace helmwave::cli {
 namespace {
 
 struct MeshOptions {
-  std::string hull;
-  std::optional<int> panels;
-  std::optional<double> draft;
-  double trim = 0.0;
-  double scale = 1.0;
+  HullOptions hull;
   std::optional<std::string> out;
   bool closed = false;
   bool json = false;
 };
 
 void runMesh(const MeshOptions& options) {
-  io::HullLoadOptions load;
-  load.targetPanels = options.panels;
-  load.draft = options.draft;
-  load.trimDegrees = options.trim;
-  load.scale = options.scale;
-  const io::LoadedHull hull = io::loadHull(options.hull, load);
+  const io::LoadedHull hull = options.hull.load();
   const mesh::PanelMesh& wetted = hull.wetted.mesh;
   const mesh::MeshQuality quality = mesh::meshQuality(wetted);
   const double waterline = hydrostatics::waterlineLength(hull.wetted.waterlines);
   if (options.out) {
     if (options.closed && hull.closedHull.empty()) {
-      throw InputError("--closed: '" + options.hull +
+      throw InputError("--closed: '" + options.hull.spec +
                        "' has no closed hull (the file holds a wetted surface only)");
     }
     io::writeMesh(*options.out, options.closed ? hull.closedHull : wetted);
@@ -66,10 +57,7 @@ void runMesh(const MeshOptions& options) {
     printJson(out);
     return;
   }
-  std::cout << hull.description << "\n";
-  for (const std::string& note : hull.notes) {
-    std::cout << "  note: " << note << "\n";
-  }
+  printHullHeading(hull);
   auto row = [](const std::string& name, double value, const std::string& unit) {
     std::cout << "  " << std::left << std::setw(26) << name << std::right << std::setw(14)
               << std::setprecision(7) << value << ' ' << unit << '\n';
@@ -95,18 +83,9 @@ void registerMeshCommand(CLI::App& application) {
   CLI::App* command = application.add_subcommand(
       "mesh",
       "Build or import a hull, float and clip it at the waterline; report (and write) the wetted mesh");
-  command
-      ->add_option("--hull", options->hull, "hull SPEC: built-in name[:key=value,...] or mesh file (below)")
-      ->required();
-  command->add_option("--panels", options->panels, "target wetted panel count (built-in hulls)");
-  command->add_option("--draft", options->draft,
-                      "draught [m], keel to waterline (built-ins: default design draught; mesh files: lowest "
-                      "point moved to -draft)");
-  command
-      ->add_option("--trim", options->trim, "trim [deg], positive bow down, about midship on the waterline")
-      ->capture_default_str();
-  command->add_option("--scale", options->scale, "mesh files: factor on the coordinates (0.001 for mm)")
-      ->capture_default_str();
+  HullOptionChoice hullChoice;
+  hullChoice.trimAndScale = true;
+  addHullOptions(command, options->hull, hullChoice);
   command->add_option("--out", options->out,
                       "write the wetted mesh to FILE.vtp (ParaView), .stl or .gdf (WAMIT)");
   command->add_flag("--closed", options->closed,
@@ -114,7 +93,6 @@ void registerMeshCommand(CLI::App& application) {
   command->add_flag("--json", options->json,
                     "print one JSON object: panels, vertices, wetted_area_m2, waterline_length_m, "
                     "max_aspect_ratio, min_panel_area_m2 (and more)");
-  command->footer(mesh::builtinHullSpecHelp());
   command->callback([options]() { runMesh(*options); });
 }
 

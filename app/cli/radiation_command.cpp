@@ -9,11 +9,11 @@
 
 #include "app/cli/cli_support.hpp"
 #include "app/cli/command_registry.hpp"
+#include "app/cli/hull_options.hpp"
 #include "app/cli/time_domain_cli.hpp"
 #include "core/common/conventions.hpp"
 #include "core/common/errors.hpp"
 #include "core/io/hull_loader.hpp"
-#include "core/mesh/builtin_hulls.hpp"
 #include "core/seakeeping/rigid_body.hpp"
 #include "core/seakeeping/time_domain_solver.hpp"
 
@@ -21,36 +21,29 @@ namespace helmwave::cli {
 namespace {
 
 struct RadiationOptions {
-  std::string hull;
+  HullOptions hull;
   std::string dof = "heave";
   double omega = 0.0;
   double speed = 0.0;
   double amplitude = 0.0;
   double rho = kSeaWaterDensity;
-  std::optional<double> kg;
-  std::optional<double> draft;
-  std::optional<int> panels;
   seakeeping::TimeDomainOptions numerics = timeDomainCliDefaults();
   bool json = false;
 };
 
 void runRadiationCommand(const RadiationOptions& options) {
-  if (!(options.rho > 0.0))
-    throw InputError("--rho must be a positive density in kg/m^3");
+  requirePositiveDensity(options.rho);
   if (!(options.omega > 0.0))
     throw InputError("--omega must be a positive frequency in rad/s");
   const int mode = seakeeping::modeIndex(options.dof);
-  io::HullLoadOptions load;
-  load.targetPanels = options.panels;
-  load.draft = options.draft;
-  const io::LoadedHull hull = io::loadHull(options.hull, load);
+  const io::LoadedHull hull = options.hull.load();
   seakeeping::SeakeepingBody body;
   body.wetted = hull.wetted;
   body.length = hull.length > 0.0 ? hull.length : 1.0;
   // Rotations about the centre of gravity when --kg is given, else about the origin (midship, waterline).
-  if (options.kg) {
-    const double draft = hull.draft > 0.0 ? hull.draft : -hull.wetted.mesh.bounds().first.z();
-    body.reference = seakeeping::floatingCentreOfGravity(hull.wetted.mesh, *options.kg, draft);
+  if (options.hull.kg) {
+    body.reference =
+        seakeeping::floatingCentreOfGravity(hull.wetted.mesh, *options.hull.kg, floatingDraft(hull));
   }
   seakeeping::TimeDomainOptions settings = options.numerics;
   settings.rho = options.rho;
@@ -110,8 +103,9 @@ void registerRadiationCommand(CLI::App& application) {
       "Added mass and damping of one mode by forced oscillation (time-domain Rankine panel method). "
       "Rotations\n"
       "are about the centre of gravity with --kg, else about midship on the waterline. SI units.");
-  command->add_option("--hull", options->hull, "hull SPEC: built-in name[:key=value,...] or mesh file")
-      ->required();
+  HullOptionChoice hullChoice;
+  hullChoice.kgUse = " (rotation centre)";
+  addHullOptions(command, options->hull, hullChoice);
   command->add_option("--dof", options->dof, "mode: surge|sway|heave|roll|pitch|yaw")
       ->check(CLI::IsMember({"surge", "sway", "heave", "roll", "pitch", "yaw"}))
       ->capture_default_str();
@@ -121,14 +115,10 @@ void registerRadiationCommand(CLI::App& application) {
       ->required();
   command->add_option("--speed", options->speed, "forward speed U [m/s]")->capture_default_str();
   command->add_option("--amplitude", options->amplitude, "oscillation amplitude [m or rad] (default 0.01 L)");
-  command->add_option("--rho", options->rho, "water density [kg/m^3]")->capture_default_str();
-  command->add_option("--kg", options->kg, "centre of gravity above the keel [m] (rotation centre)");
-  command->add_option("--draft", options->draft, "draught [m]");
-  command->add_option("--panels", options->panels, "target wetted hull panel count (built-in hulls)");
+  addWaterDensityOption(command, options->rho);
   addTimeDomainNumericsOptions(command, options->numerics, "simulated periods");
   command->add_flag("--json", options->json,
                     "print one JSON object: added_mass, damping (SI), rho_kg_m3, omega_e, periods_used, ...");
-  command->footer(mesh::builtinHullSpecHelp());
   command->callback([options]() { runRadiationCommand(*options); });
 }
 

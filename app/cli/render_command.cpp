@@ -8,11 +8,11 @@
 #include <string>
 
 #include "app/cli/command_registry.hpp"
+#include "app/cli/hull_options.hpp"
 #include "core/common/errors.hpp"
 #ifdef HELMWAVE_HAVE_RENDER
 #include <unistd.h>
 
-#include "core/io/hull_loader.hpp"
 #include "ui/render/hull_scene.hpp"
 #include "ui/render/offscreen_window.hpp"
 #include "ui/render/panel_fields.hpp"
@@ -22,12 +22,10 @@ namespace helmwave::cli {
 namespace {
 
 struct RenderOptions {
-  std::string hull;
+  HullOptions hull;
   std::string field = "none";
   std::string view = "iso";
   std::string size = "1600x1200";
-  std::optional<int> panels;
-  std::optional<double> draft;
   std::string surface = "wetted";
   std::optional<std::string> title;
   std::string out;
@@ -73,16 +71,13 @@ void runRender(const RenderOptions& options) {
       throw InputError("--field: unknown panel field '" + options.field + "': known fields are " + names);
     }
   }
-  if (options.panels && *options.panels < 1) {
-    throw InputError("--panels " + std::to_string(*options.panels) + ": must be a positive panel count");
+  if (options.hull.panels && *options.hull.panels < 1) {
+    throw InputError("--panels " + std::to_string(*options.hull.panels) + ": must be a positive panel count");
   }
   const std::filesystem::path out(options.out);
   checkOutputPath(out);
 
-  io::HullLoadOptions load;
-  load.targetPanels = options.panels;
-  load.draft = options.draft;
-  const io::LoadedHull hull = io::loadHull(options.hull, load);
+  const io::LoadedHull hull = options.hull.load();
   const bool closed = options.surface == "closed";
   const mesh::PanelMesh& panels = closed ? hull.closedHull : hull.wetted.mesh;
   if (panels.empty()) {
@@ -119,15 +114,12 @@ void registerRenderCommand(CLI::App& application) {
   auto options = std::make_shared<RenderOptions>();
   CLI::App* command = application.add_subcommand(
       "render", "Render a hull panel mesh to a PNG file, headless (no X server or DISPLAY needed)");
-  command->add_option("--hull", options->hull, "built-in hull spec (s175, wigley:L=3,...) or mesh file")
-      ->required();
+  addHullOptions(command, options->hull);
   command->add_option("--field", options->field,
                       "colour panels by: none, area, aspect_ratio (quality), depth, hydrostatic_pressure, "
                       "normal_x, normal_y, normal_z (default none)");
   command->add_option("--view", options->view, "iso | side | top | bow (default iso)");
   command->add_option("--size", options->size, "image size WIDTHxHEIGHT in pixels (default 1600x1200)");
-  command->add_option("--panels", options->panels, "built-in hulls: target number of wetted panels");
-  command->add_option("--draft", options->draft, "draught [m] (built-in hulls: keel to waterline)");
   command->add_option("--surface", options->surface, "wetted | closed (default wetted)")
       ->check(CLI::IsMember({"wetted", "closed"}));
   command->add_option("--title", options->title, "title text (default: hull description and panel count)");

@@ -11,12 +11,12 @@
 
 #include "app/cli/cli_support.hpp"
 #include "app/cli/command_registry.hpp"
+#include "app/cli/hull_options.hpp"
 #include "app/cli/time_domain_cli.hpp"
 #include "core/common/atomic_file.hpp"
 #include "core/common/conventions.hpp"
 #include "core/common/errors.hpp"
 #include "core/io/hull_loader.hpp"
-#include "core/mesh/builtin_hulls.hpp"
 #include "core/seakeeping/rigid_body.hpp"
 #include "core/seakeeping/time_domain_solver.hpp"
 #include "core/waves/dispersion.hpp"
@@ -25,7 +25,7 @@ namespace helmwave::cli {
 namespace {
 
 struct SeakeepingOptions {
-  std::string hull;
+  HullOptions hull;
   std::optional<double> speed;
   std::optional<double> froude;
   double headingDegrees = 180.0;
@@ -33,12 +33,9 @@ struct SeakeepingOptions {
   std::optional<double> omega;
   double amplitude = 0.0;
   std::string dofs = "heave,pitch";
-  std::optional<double> kg;
   std::string radii;
   double rho = kSeaWaterDensity;
   double rollDamping = 0.0;
-  std::optional<double> draft;
-  std::optional<int> panels;
   seakeeping::TimeDomainOptions numerics = timeDomainCliDefaults();
   std::string out;
   bool json = false;
@@ -144,8 +141,7 @@ void writeOutputs(const std::filesystem::path& directory, const seakeeping::Wave
 }
 
 void runSeakeepingCommand(const SeakeepingOptions& options) {
-  if (!(options.rho > 0.0))
-    throw InputError("--rho must be a positive density in kg/m^3");
+  requirePositiveDensity(options.rho);
   if (options.speed && options.froude)
     throw InputError("give either --speed or --froude, not both");
   if (options.waveLength.has_value() == options.omega.has_value()) {
@@ -156,19 +152,16 @@ void runSeakeepingCommand(const SeakeepingOptions& options) {
   if (options.rollDamping < 0.0 || options.rollDamping >= 1.0) {
     throw InputError("--roll-damping must be a fraction of critical in [0, 1)");
   }
-  io::HullLoadOptions load;
-  load.targetPanels = options.panels;
-  load.draft = options.draft;
-  const io::LoadedHull hull = io::loadHull(options.hull, load);
+  const io::LoadedHull hull = options.hull.load();
   const double length = hull.length > 0.0 ? hull.length : 1.0;
-  const double draft = hull.draft > 0.0 ? hull.draft : -hull.wetted.mesh.bounds().first.z();
+  const double draft = floatingDraft(hull);
   const double speed =
       options.froude ? *options.froude * std::sqrt(kGravity * length) : options.speed.value_or(0.0);
 
   seakeeping::SeakeepingBody body;
   body.wetted = hull.wetted;
   body.length = length;
-  const double kg = options.kg.value_or(draft);
+  const double kg = options.hull.kg.value_or(draft);
   body.reference = seakeeping::floatingCentreOfGravity(hull.wetted.mesh, kg, draft);
   const double mass = options.rho * seakeeping::computeHydrostatics(hull.wetted.mesh).volume;
   body.mass =
@@ -244,8 +237,9 @@ void registerSeakeepingCommand(CLI::App& application) {
       "Motions of a hull in a regular wave (time-domain Rankine panel method, Neumann-Kelvin at forward "
       "speed).\n"
       "RAO phases are relative to the incident wave elevation at the origin (positive = lead).");
-  command->add_option("--hull", options->hull, "hull SPEC: built-in name[:key=value,...] or mesh file")
-      ->required();
+  HullOptionChoice hullChoice;
+  hullChoice.kgUse = " (default: on the waterline)";
+  addHullOptions(command, options->hull, hullChoice);
   auto* speed = command->add_option("--speed", options->speed, "forward speed U [m/s]");
   auto* froude = command->add_option("--froude", options->froude, "Froude number U / sqrt(g L)");
   speed->excludes(froude);
@@ -261,15 +255,11 @@ void registerSeakeepingCommand(CLI::App& application) {
       ->add_option("--dofs", options->dofs,
                    "free modes: comma list of surge,sway,heave,roll,pitch,yaw | all | none")
       ->capture_default_str();
-  command->add_option("--kg", options->kg,
-                      "centre of gravity above the keel [m] (default: on the waterline)");
   command->add_option("--radii-of-gyration", options->radii,
                       "RXX,RYY,RZZ [m] about the centre of gravity (default 0.35 B, 0.25 L, 0.25 L)");
   command->add_option("--roll-damping", options->rollDamping, "linear roll damping, fraction of critical")
       ->capture_default_str();
-  command->add_option("--rho", options->rho, "water density [kg/m^3]")->capture_default_str();
-  command->add_option("--draft", options->draft, "draught [m]");
-  command->add_option("--panels", options->panels, "target wetted hull panel count (built-in hulls)");
+  addWaterDensityOption(command, options->rho);
   addTimeDomainNumericsOptions(command, options->numerics, "simulated encounter periods");
   command->add_option(
       "--out", options->out,
@@ -277,7 +267,6 @@ void registerSeakeepingCommand(CLI::App& application) {
       "elevation)");
   command->add_flag("--json", options->json,
                     "print one JSON object: omega_e, rao {mode: {amplitude, phase_deg}}, ...");
-  command->footer(mesh::builtinHullSpecHelp());
   command->callback([options]() { runSeakeepingCommand(*options); });
 }
 

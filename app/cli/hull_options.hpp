@@ -1,0 +1,55 @@
+#pragma once
+/// @file hull_options.hpp
+/// @brief The hull options of every command that takes `--hull SPEC` (mesh, hydrostatics, basic-flow,
+/// radiation, seakeeping, render), declared once so that every command names, documents and loads them the
+/// same way; and the water density option of the commands that compute loads.
+
+#include <CLI/CLI.hpp>
+#include <optional>
+#include <string>
+
+#include "core/io/hull_loader.hpp"
+
+namespace helmwave::cli {
+
+/// The values of the hull options, as given on the command line.
+struct HullOptions {
+  std::string spec;             ///< --hull SPEC: built-in name[:key=value,...] or mesh file
+  std::optional<int> panels;    ///< --panels: target wetted panel count (built-in hulls)
+  std::optional<double> draft;  ///< --draft [m], keel to waterline
+  double trimDegrees = 0.0;     ///< --trim [deg], positive bow down (0 where the command has no --trim)
+  double scale = 1.0;           ///< --scale: factor on a mesh file's coordinates (1 where not offered)
+  std::optional<double> kg;     ///< --kg [m]: centre of gravity above the keel (where offered)
+
+  /// The loader's options: panels, draft, trim and scale.
+  io::HullLoadOptions loadOptions() const;
+  /// io::loadHull(spec, loadOptions()): the hull built or read, floated and clipped at the waterline.
+  io::LoadedHull load() const;
+};
+
+/// Which of the optional hull options a command offers; the differences between commands are explicit here.
+struct HullOptionChoice {
+  /// Offers --trim and --scale (mesh, hydrostatics: the commands that report the floating hull itself).
+  bool trimAndScale = false;
+  /// Offers --kg when not empty: its help is "centre of gravity above the keel [m]" followed by this text,
+  /// which says what KG does in the command or what holds without it (e.g. " (rotation centre)").
+  std::string kgUse;
+};
+
+/// Adds --hull (required), --panels, --draft and, as chosen, --trim, --scale and --kg, bound to hull; and
+/// the built-in hulls' catalogue (mesh::builtinHullSpecHelp) as the command's footer.
+void addHullOptions(CLI::App* command, HullOptions& hull, const HullOptionChoice& choice = {});
+
+/// Adds --rho, the water density [kg/m^3], bound to rho (its value is the default shown).
+void addWaterDensityOption(CLI::App* command, double& rho);
+
+/// Throws InputError naming --rho and the value unless rho [kg/m^3] is positive.
+void requirePositiveDensity(double rho);
+
+/// The hull's draught [m]: its nominal draught when known, else the depth of its lowest wetted point.
+double floatingDraft(const io::LoadedHull& hull);
+
+/// Prints the hull's description and its notes (one "  note: ..." line each) on stdout.
+void printHullHeading(const io::LoadedHull& hull);
+
+}  // namespace helmwave::cli
