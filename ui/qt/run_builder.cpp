@@ -1,6 +1,7 @@
 #include "ui/qt/run_builder.hpp"
 
 #include <QString>
+#include <vector>
 
 #include "core/common/conventions.hpp"
 #include "core/common/errors.hpp"
@@ -40,6 +41,25 @@ double waveLength(const GuiScenario& scenario, double lpp) {
 
 namespace {
 
+/// A field of the slow state and the time-series column that records it. Both are in Helmwave's frames
+/// already (the integrator converts in core/maneuvering/mmg_frame.hpp), so the preview copies, never
+/// converts.
+struct PreviewColumn {
+  double maneuvering::BodyFrameState::*state;
+  std::vector<double> maneuvering::ManeuverTimeSeries::*series;
+};
+
+/// Every column of the live preview except time (the propeller and the wave loads are not previewed).
+constexpr PreviewColumn kPreviewColumns[] = {
+    {&maneuvering::BodyFrameState::x, &maneuvering::ManeuverTimeSeries::x},
+    {&maneuvering::BodyFrameState::y, &maneuvering::ManeuverTimeSeries::y},
+    {&maneuvering::BodyFrameState::psi, &maneuvering::ManeuverTimeSeries::psi},
+    {&maneuvering::BodyFrameState::u, &maneuvering::ManeuverTimeSeries::u},
+    {&maneuvering::BodyFrameState::v, &maneuvering::ManeuverTimeSeries::v},
+    {&maneuvering::BodyFrameState::r, &maneuvering::ManeuverTimeSeries::r},
+    {&maneuvering::BodyFrameState::rudderAngle, &maneuvering::ManeuverTimeSeries::rudderAngle},
+};
+
 /// Collects the integrator's states for the live preview: one per distinct time (the last call at a time
 /// wins, which at step ends is the accepted state of the next step's first stage).
 class PreviewRecorder {
@@ -58,27 +78,16 @@ class PreviewRecorder {
     if (!s.time.empty() && state.time < s.time.back() + spacing_)
       return;
     s.time.push_back(state.time);
-    s.x.push_back(state.x);
-    s.y.push_back(state.y);
-    s.psi.push_back(state.psi);
-    s.u.push_back(state.u);
-    s.v.push_back(state.v);
-    s.r.push_back(state.r);
-    s.rudderAngle.push_back(state.rudderAngle);
+    for (const PreviewColumn& column : kPreviewColumns)
+      (s.*column.series).push_back(state.*column.state);
     if (partial_)
       partial_(preview_);  // the worker throttles what it forwards
   }
 
  private:
   void overwriteLast(const maneuvering::BodyFrameState& state) {
-    auto& s = preview_.series;
-    s.x.back() = state.x;
-    s.y.back() = state.y;
-    s.psi.back() = state.psi;
-    s.u.back() = state.u;
-    s.v.back() = state.v;
-    s.r.back() = state.r;
-    s.rudderAngle.back() = state.rudderAngle;
+    for (const PreviewColumn& column : kPreviewColumns)
+      (preview_.series.*column.series).back() = state.*column.state;
   }
 
   maneuvering::ManeuverResult preview_;
