@@ -89,6 +89,7 @@ void runRadiationCommand(const RadiationOptions& options) {
   out["periods_used"] = result.periodsUsed;
   out["settled"] = result.settled;
   out["linearisation"] = d.linearisation;
+  out["convective_force"] = d.convectiveForce;
   out["hull_panels"] = d.hullPanels;
   out["free_surface_panels"] = d.freeSurfacePanels;
   out["time_step_s"] = d.timeStep;

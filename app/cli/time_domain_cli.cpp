@@ -29,11 +29,30 @@ void addTimeDomainNumericsOptions(CLI::App* command, seakeeping::TimeDomainOptio
                                          ? seakeeping::FreeSurfaceLinearisation::DoubleBody
                                          : seakeeping::FreeSurfaceLinearisation::NeumannKelvin;
           },
-          "linearisation of the free-surface and body conditions at forward speed: neumann-kelvin (uniform "
-          "stream) or double-body (double-body basic flow: its velocity in the convective terms, "
-          "d2Phi/dz2 in the kinematic condition, its m-terms on the hull); recorded in the output")
+          "linearisation of the free-surface and body conditions at forward speed: double-body (double-body "
+          "basic flow: its velocity in the convective terms, d2Phi/dz2 in the kinematic condition, its "
+          "m-terms "
+          "on the hull; the validated default, docs/seakeeping-wigley.md) or neumann-kelvin (uniform "
+          "stream); "
+          "recorded in the output")
       ->check(CLI::IsMember({"neumann-kelvin", "double-body"}))
-      ->default_str("neumann-kelvin");
+      ->default_str(seakeeping::linearisationName(numerics.linearisation));
+  command
+      ->add_option_function<std::string>(
+          "--convective-force",
+          [&numerics](const std::string& name) {
+            numerics.convectiveForce = name == "pressure-integral"
+                                           ? seakeeping::ConvectiveForceForm::PressureIntegral
+                                       : name == "tuck-m-terms" ? seakeeping::ConvectiveForceForm::TuckMTerms
+                                                                : seakeeping::ConvectiveForceForm::Automatic;
+          },
+          "evaluation of the convective force rho int (W.grad phi) n dS at forward speed: tuck-m-terms "
+          "(-rho int m phi dS by Tuck's theorem; the form the Timman-Newman relations hold for), "
+          "pressure-integral (W.grad phi on the hull panels) or automatic (tuck-m-terms with the double "
+          "body, "
+          "pressure-integral with neumann-kelvin); the form used is recorded in the output")
+      ->check(CLI::IsMember({"automatic", "tuck-m-terms", "pressure-integral"}))
+      ->default_str(seakeeping::convectiveForceFormName(numerics.convectiveForce));
 }
 
 }  // namespace helmwave::cli

@@ -19,6 +19,26 @@ std::string linearisationName(FreeSurfaceLinearisation linearisation) {
   return linearisation == FreeSurfaceLinearisation::NeumannKelvin ? "neumann-kelvin" : "double-body";
 }
 
+std::string convectiveForceFormName(ConvectiveForceForm form) {
+  switch (form) {
+    case ConvectiveForceForm::Automatic:
+      return "automatic";
+    case ConvectiveForceForm::TuckMTerms:
+      return "tuck-m-terms";
+    case ConvectiveForceForm::PressureIntegral:
+      break;
+  }
+  return "pressure-integral";
+}
+
+ConvectiveForceForm resolvedConvectiveForceForm(ConvectiveForceForm form,
+                                                FreeSurfaceLinearisation linearisation) {
+  if (form != ConvectiveForceForm::Automatic)
+    return form;
+  return linearisation == FreeSurfaceLinearisation::DoubleBody ? ConvectiveForceForm::TuckMTerms
+                                                               : ConvectiveForceForm::PressureIntegral;
+}
+
 double stableTimeStep(double lambdaMax, double maximumConvectiveRate) {
   // Emplicit Euler with explicit upwind convection, per Fourier mode: the amplification matrix has
   // det = A^2 and trace 2A - b, with A = 1 - dt U c (upwind symbol c) and b = dt^2 g lambda; both roots stay
@@ -104,6 +124,7 @@ class Engine {
         progress);
     convective_ = grid_->convectiveOperator(surfaceRelativeVelocity_);
     weightedNormals_ = normals_.array().colwise() * hull_->areas().array();
+    weightedMTerms_ = mTerms_.array().colwise() * hull_->areas().array();
     nu_ = grid_->beachProfile() * omegaE;
 
     // Stability: largest eigenvalue of the discrete Dirichlet-to-Neumann map phi -> d phi/dz (power
@@ -160,6 +181,8 @@ class Engine {
     report_.beachStart = grid_->beachStart();
     report_.matrixBytes = problem_->memoryBytes();
     report_.linearisation = linearisationName(options.linearisation);
+    convectiveForce_ = resolvedConvectiveForceForm(options.convectiveForce, options.linearisation);
+    report_.convectiveForce = convectiveForceFormName(convectiveForce_);
     report_.setupSeconds = secondsSince(start);
   }
 
@@ -232,6 +255,15 @@ class Engine {
     checkFinite(time + dt_);
   }
 
+  /// Convective force term int (W.grad phi) n_i dS [m^4/s^2 per unit rho] for the hull potential and its
+  /// directional derivative W.grad phi from one solve (ConvectiveForceForm).
+  Vector6d convectiveIntegral(const Eigen::VectorXd& hullPotential,
+                              const Eigen::VectorXd& hullPotentialConvected) const {
+    if (convectiveForce_ == ConvectiveForceForm::TuckMTerms)
+      return -(weightedMTerms_.transpose() * hullPotential);
+    return weightedNormals_.transpose() * hullPotentialConvected;
+  }
+
   void checkFinite(double time) const {
     Eigen::Index worst = 0;
     const double largest = elevation_.cwiseAbs().maxCoeff(&worst);
@@ -266,8 +298,11 @@ class Engine {
   /// m-terms on the hull (#hull x 6) about the reference point.
   Eigen::MatrixXd mTerms_;
   bool doubleBody_ = false;
+  ConvectiveForceForm convectiveForce_ = ConvectiveForceForm::PressureIntegral;
   Eigen::MatrixXd normals_;
   Eigen::MatrixXd weightedNormals_;
+  /// Panel areas times m-terms (#hull x 6) [m^2/s, m^3/s].
+  Eigen::MatrixXd weightedMTerms_;
   Eigen::VectorXd nu_;
   Eigen::VectorXd elevation_;
   Eigen::VectorXd potential_;
@@ -315,12 +350,14 @@ RadiationResult runRadiation(const SeakeepingBody& body, int mode, double omega,
     engine.problem_->solve(bc, engine.potential_, solution);
     result.times.push_back(t);
     result.motion.push_back(displacement);
+    const Vector6d convective =
+        options.speed != 0.0
+            ? Vector6d(engine.convectiveIntegral(solution.hullPotential, solution.hullPotentialX))
+            : Vector6d::Zero();
     for (int i = 0; i < 6; ++i) {
       rhoQ[static_cast<std::size_t>(i)].push_back(options.rho *
                                                   engine.weightedNormals_.col(i).dot(solution.hullPotential));
-      rhoX[static_cast<std::size_t>(i)].push_back(
-          options.speed != 0.0 ? options.rho * engine.weightedNormals_.col(i).dot(solution.hullPotentialX)
-                               : 0.0);
+      rhoX[static_cast<std::size_t>(i)].push_back(options.rho * convective(i));
     }
     // Force time series: F = d(rho Q)/dt + rho X, X = int (W.grad phi) n dS (backward differences; the fit
     // below is exact in time).
@@ -411,13 +448,13 @@ WaveResult runWave(const SeakeepingBody& body, const waves::RegularWaveParameter
       engine.problem_->solve(engine.normals_.col(j), zeroSurface, solution);
       psiVertical.col(j) = solution.freeSurfaceVerticalVelocity;
       psiHull.col(j) = solution.hullPotential;
-      if (speed != 0.0)
+      if (speed != 0.0) {
         psiHullConvective.col(j) = solution.hullPotentialX;
-      for (int i = 0; i < 6; ++i) {
-        infiniteAddedMass(i, j) = -rho * engine.weightedNormals_.col(i).dot(solution.hullPotential);
-        if (speed != 0.0)
-          convectiveDamping(i, j) = rho * engine.weightedNormals_.col(i).dot(solution.hullPotentialX);
+        convectiveDamping.col(j) =
+            rho * engine.convectiveIntegral(solution.hullPotential, solution.hullPotentialX);
       }
+      for (int i = 0; i < 6; ++i)
+        infiniteAddedMass(i, j) = -rho * engine.weightedNormals_.col(i).dot(solution.hullPotential);
     }
   }
   std::vector<int> free;
@@ -508,7 +545,7 @@ WaveResult runWave(const SeakeepingBody& body, const waves::RegularWaveParameter
     Vector6d froudeKrylov = -(engine.weightedNormals_.transpose() * incidentPressure);
     Vector6d convective = Vector6d::Zero();
     if (speed != 0.0)
-      convective = rho * (engine.weightedNormals_.transpose() * solution.hullPotentialX);
+      convective = rho * engine.convectiveIntegral(solution.hullPotential, solution.hullPotentialX);
     // Hydrodynamic force without the impulsive A_inf xi'' part.
     const Vector6d wetForce = froudeKrylov + impulseRate + convective + convectiveDamping * velocity;
     Vector6d acceleration = Vector6d::Zero();

@@ -36,12 +36,36 @@ namespace helmwave::seakeeping {
 enum class FreeSurfaceLinearisation {
   /// Uniform stream W = (-U, 0, 0).
   NeumannKelvin,
-  /// Double-body basic flow with its leading-order terms (needs the basic-flow module; not available yet).
+  /// Double-body basic flow (core/basic_flow, straight course) with its leading-order terms: W = grad Phi_B -
+  /// U,
+  /// Phi_zz in the kinematic condition, the basic-flow m-terms on the hull. The default.
   DoubleBody
 };
 
 /// Name used in outputs ("neumann-kelvin", "double-body").
 std::string linearisationName(FreeSurfaceLinearisation linearisation);
+
+/// How the convective part rho int (W.grad phi) n_i dS of the hydrodynamic force is evaluated at forward
+/// speed.
+enum class ConvectiveForceForm {
+  /// TuckMTerms with the double body, PressureIntegral with Neumann-Kelvin (the validated pairs,
+  /// docs/seakeeping.md).
+  Automatic,
+  /// Tuck's theorem: int (W.grad phi) n_i dS = -int m_i phi dS (Ogilvie & Tuck 1969), with the m-terms of the
+  /// body condition. Exact for the double body (W.n = 0 on the hull, W along the waterline), and the form for
+  /// which the force is the reciprocity integral rho int phi_j d phi_i(-U)/dn dS, so that the Timman-Newman
+  /// relations hold (double body). No tangential hull derivative of phi.
+  TuckMTerms,
+  /// The pressure integral itself, W.grad phi at the hull collocation points from the panel solution.
+  PressureIntegral
+};
+
+/// The form actually used for a linearisation (resolves Automatic).
+ConvectiveForceForm resolvedConvectiveForceForm(ConvectiveForceForm form,
+                                                FreeSurfaceLinearisation linearisation);
+
+/// Name used in outputs ("automatic", "tuck-m-terms", "pressure-integral").
+std::string convectiveForceFormName(ConvectiveForceForm form);
 
 /// Numerical settings shared by all time-domain runs.
 struct TimeDomainOptions {
@@ -49,7 +73,9 @@ struct TimeDomainOptions {
   double rho = 1025.0;
   /// Forward speed U [m/s] along +x.
   double speed = 0.0;
-  FreeSurfaceLinearisation linearisation = FreeSurfaceLinearisation::NeumannKelvin;
+  FreeSurfaceLinearisation linearisation = FreeSurfaceLinearisation::DoubleBody;
+  /// Evaluation of the convective force term at forward speed.
+  ConvectiveForceForm convectiveForce = ConvectiveForceForm::Automatic;
   /// Free-surface grid settings (resolution, extent, beach).
   FreeSurfaceGridOptions grid;
   /// Time steps per (encounter) period [-].
@@ -101,6 +127,7 @@ struct DiscretisationReport {
   int steps = 0;
   std::size_t matrixBytes = 0;
   std::string linearisation;
+  std::string convectiveForce;
 };
 
 /// Result of a forced-oscillation radiation run of one mode j.

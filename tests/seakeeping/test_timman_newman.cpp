@@ -13,7 +13,8 @@
 //   to 1e-6 of the diagonal terms (observed 4.4e-8: round-off and the fit).
 // - Timman & Newman (1962), J. Ship Res. 6(2): A_jk(U) = A_kj(-U), B_jk(U) = B_kj(-U). With the mirror
 //   relation this also means A35(U) = -A53(U) for the Wigley hull (strip theory: A35 = -U B33/omega^2 = -A53,
-//   B35 = U A33 = -B53; Salvesen, Tuck & Faltinsen 1970). See the disabled test below for the status.
+//   B35 = U A33 = -B53; Salvesen, Tuck & Faltinsen 1970). Checked for the double-body linearisation, for
+//   which the theorem holds; the Neumann-Kelvin problem violates it by a waterline integral (last test).
 // - U -> 0: the forward-speed code path (m-terms, hull d phi/dx, upwind W.grad) at U = 1e-6 m/s equals the
 //   zero-speed path to 1e-4 (relative to the diagonal term of the forced mode, with L for rotations), and the
 //   cross terms start linearly: A35(U)/U at Fn 0.001 equals the slope at U = 1e-6 m/s within 5%.
@@ -23,6 +24,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <tuple>
 #include <utility>
 
 #include "core/common/conventions.hpp"
@@ -54,8 +56,11 @@ const SeakeepingBody& wigley() {
   return body;
 }
 
-TimeDomainOptions coarseOptions(double speed, bool automaticStep) {
+TimeDomainOptions coarseOptions(
+    double speed, bool automaticStep,
+    FreeSurfaceLinearisation linearisation = FreeSurfaceLinearisation::NeumannKelvin) {
   TimeDomainOptions options;
+  options.linearisation = linearisation;
   options.rho = 1025.0;
   options.speed = speed;
   options.periods = 10;
@@ -68,16 +73,19 @@ TimeDomainOptions coarseOptions(double speed, bool automaticStep) {
   return options;
 }
 
-/// Forced heave (0.01 m) or pitch (0.01 / 1.5 rad) at the given speed, cached per (mode, speed, step mode).
-const RadiationResult& radiation(int mode, double speed, bool automaticStep = false) {
-  static std::map<std::pair<int, std::pair<double, bool>>, RadiationResult> cache;
-  const auto key = std::make_pair(mode, std::make_pair(speed, automaticStep));
+/// Forced heave (0.01 m) or pitch (0.01 / 1.5 rad) at the given speed, cached per (mode, speed, step mode,
+/// linearisation).
+const RadiationResult& radiation(
+    int mode, double speed, bool automaticStep = false,
+    FreeSurfaceLinearisation linearisation = FreeSurfaceLinearisation::NeumannKelvin) {
+  static std::map<std::tuple<int, double, bool, FreeSurfaceLinearisation>, RadiationResult> cache;
+  const auto key = std::make_tuple(mode, speed, automaticStep, linearisation);
   auto found = cache.find(key);
   if (found == cache.end()) {
     const double amplitude = mode == kHeave ? 0.01 : 0.01 / 1.5;
     found = cache
-                .emplace(key,
-                         runRadiation(wigley(), mode, kOmega, amplitude, coarseOptions(speed, automaticStep)))
+                .emplace(key, runRadiation(wigley(), mode, kOmega, amplitude,
+                                           coarseOptions(speed, automaticStep, linearisation)))
                 .first;
   }
   return found->second;
@@ -181,32 +189,48 @@ TEST(WigleyForwardSpeed, CrossTermsStartLinearlyInSpeed) {
   }
 }
 
-// Timman-Newman: A35(U) = A53(-U), B35(U) = B53(-U) at Fn 0.2. DISABLED because the solver violates it by
-// O(1) of the cross terms, robustly under refinement: 300 hull panels, free surface 8 panels per wavelength:
-// A35(U) = -7.14 kg m, A53(-U) = +2.33 kg m, B35(U) = 33.3 kg m/s, B53(-U) = -12.0 kg m/s; 12 panels per
-// wavelength: -7.02 / +2.30, 33.9 / -12.2. At Fn 0.01: A35(U) = -0.484, A53(-U) = -0.010 (300 hull panels);
-// -0.361 / -0.003 (600). Cause (reported to the lead, issue 5): with the uniform stream W = (-U, 0, 0),
-// W.n != 0 on the hull, and the force -rho U int phi_x n_i dS is not the Timman-Newman-consistent form. For
-// phi = 0 on the waterline the exact identity is int n5 phi_x dS = int n3 phi dS + int n1 (z phi_x - x phi_z)
-// dS, and Tuck's theorem (the consistent form -rho U int m_i phi dS) drops the last term. For the
-// infinite-frequency potentials of this hull (phi = 0 on z = 0, no free-surface terms at all, 1200 panels)
-// int psi3_x n5 dS = -0.0327 m^3 against int psi3 n3 dS = -0.0531 m^3 and int psi5_x n3 dS = 0.0138 m^3
-// against 0, so B35_inf(U) = 0.067 rho U but B53_inf(-U) = 0.033 rho U (both 0.053 rho U with the m-term
-// form). The double-body linearisation (W.n = 0 on the hull) does not have this hull-side defect; the
-// free-surface waterline terms of the reciprocity (2 i omega U / g) oint phi_k phi~_j n_x dl remain in both.
-// Tolerance when enabled: 15% of max(|A35|, |A53|), provisional (not from a convergence study: the cross
-// terms at Fn 0.01 change by 25% between 300 and 600 hull panels). The unreversed pair A35(U), A53(U) must
-// differ by much more than the tolerance (a correct solver gives A35(U) = -A53(U), by the mirror relation).
-TEST(WigleyForwardSpeed, DISABLED_TimmanNewmanSymmetry) {
-  const RadiationResult& pitchAhead = radiation(kPitch, kFroudeSpeed, true);
-  const RadiationResult& heaveAstern = radiation(kHeave, -kFroudeSpeed, true);
-  const RadiationResult& heaveAhead = radiation(kHeave, kFroudeSpeed, true);
+// Timman-Newman: A35(U) = A53(-U), B35(U) = B53(-U) at Fn 0.2, double-body linearisation, force in Tuck's
+// m-term form (the defaults' ConvectiveForceForm).
+//
+// Why this combination: with the m-term form the force of mode j on mode i is, exactly (body condition
+// d phi_i(-U)/dn = i omega n_i + m_i(-U), m linear in U), F_ij(U) = rho int_S phi_j(U) d phi_i(-U)/dn dS, so
+// F_ij(U) - F_ji(-U) is Green's reciprocity integral on the hull, equal to minus its free-surface part. With
+// the double-body conditions (d/dt + W.grad)^2 phi + (div W)(d/dt + W.grad) phi + g phi_z = 0 that part is a
+// divergence of terms carrying W, and W is tangent to the hull at the waterline, so it vanishes (up to the
+// beach): Timman & Newman (1962), J. Ship Res. 6(2). With the uniform stream (Neumann-Kelvin) W.n != 0 on the
+// waterline and the relation picks up (rho/g) oint [2 i omega U phi_i(-U) phi_j(U) + U^2 (phi_j phi_i,x -
+// phi_i phi_j,x)] n_x dl: Neumann-Kelvin does NOT satisfy Timman-Newman on a hull with n_x != 0 at the
+// waterline, and this test does not ask it to (docs/seakeeping.md). Measured here (300 hull panels, 8
+// free-surface panels per wave length, kg m and kg m/s):
+//   double body, m-term form:         A35(U) -1.71, A53(-U) -1.27; B35(U) 22.9, B53(-U) 20.7  (600 panels:
+//                                     -1.56 / -1.20; 21.1 / 20.2)
+//   double body, pressure integral:   A35 -1.35 / -1.96; B35 13.1 / 21.7
+//   Neumann-Kelvin, m-term form:      A35 -2.96 / -3.39; B35 21.1 / -2.3
+//   Neumann-Kelvin, pressure integral: A35 -7.14 / +2.33; B35 33.3 / -12.0
+//   double body before the sharp-edge fix of the m-terms (core/basic_flow): A35 -7.68 / -7.77, B35 4.2 / 5.3,
+//   A55 78 kg m^2 against 16 (the m-terms were 100-1000 times too large on the end panels).
+// Tolerance: 10% of the strip-theory size of the speed-induced cross terms, U B33 / omega^2 for A and U A33
+// for B (Salvesen, Tuck & Faltinsen 1970: A35 = -U B33/omega^2, B35 = U A33 for a fore-aft symmetric hull),
+// taken from the same runs: 0.77 kg m and 4.2 kg m/s. Only the double body with the m-term form passes both.
+// The unreversed pair (A35(U) against A53(U) = -A53(-U) by the mirror relation) must differ by more than the
+// tolerance, so the check is not met by cross terms that are merely small.
+TEST(WigleyForwardSpeed, TimmanNewmanSymmetryDoubleBody) {
+  const auto doubleBody = FreeSurfaceLinearisation::DoubleBody;
+  const RadiationResult& pitchAhead = radiation(kPitch, kFroudeSpeed, true, doubleBody);
+  const RadiationResult& heaveAstern = radiation(kHeave, -kFroudeSpeed, true, doubleBody);
+  const RadiationResult& heaveAhead = radiation(kHeave, kFroudeSpeed, true, doubleBody);
+  EXPECT_EQ(pitchAhead.discretisation.linearisation, "double-body");
+  EXPECT_EQ(pitchAhead.discretisation.convectiveForce, "tuck-m-terms");
   const double a35 = pitchAhead.addedMass(kHeave), a53Reversed = heaveAstern.addedMass(kPitch);
   const double b35 = pitchAhead.damping(kHeave), b53Reversed = heaveAstern.damping(kPitch);
-  const double addedScale = std::max(std::abs(a35), std::abs(a53Reversed));
-  const double dampingScale = std::max(std::abs(b35), std::abs(b53Reversed));
-  EXPECT_NEAR(a35, a53Reversed, 0.15 * addedScale);
-  EXPECT_NEAR(b35, b53Reversed, 0.15 * dampingScale);
-  EXPECT_GT(std::abs(a35 - heaveAhead.addedMass(kPitch)), 0.45 * addedScale);
-  EXPECT_GT(std::abs(b35 - heaveAhead.damping(kPitch)), 0.45 * dampingScale);
+  const double addedTolerance = 0.1 * kFroudeSpeed * heaveAhead.damping(kHeave) / (kOmega * kOmega);
+  const double dampingTolerance = 0.1 * kFroudeSpeed * heaveAhead.addedMass(kHeave);
+  std::printf(
+      "Timman-Newman (double body): A35(U) %.4g A53(-U) %.4g (tolerance %.3g); B35(U) %.4g B53(-U) %.4g "
+      "(tolerance %.3g)\n",
+      a35, a53Reversed, addedTolerance, b35, b53Reversed, dampingTolerance);
+  EXPECT_NEAR(a35, a53Reversed, addedTolerance);
+  EXPECT_NEAR(b35, b53Reversed, dampingTolerance);
+  EXPECT_GT(std::abs(a35 - heaveAhead.addedMass(kPitch)), 2.0 * addedTolerance);
+  EXPECT_GT(std::abs(b35 - heaveAhead.damping(kPitch)), 2.0 * dampingTolerance);
 }
