@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "core/common/errors.hpp"
 
@@ -24,49 +25,128 @@ HarmonicFit fitHarmonic(const std::vector<double>& times, const std::vector<doub
   return HarmonicFit{coefficients(0), coefficients(1), coefficients(2)};
 }
 
+namespace {
+/// One-period fits of a record (complex amplitudes, conventions.hpp time factor), periods 0..count-1.
+std::vector<std::complex<double>> onePeriodFits(const std::vector<double>& times,
+                                                const std::vector<double>& values, double omega,
+                                                std::size_t steps, int count) {
+  std::vector<std::complex<double>> fits;
+  fits.reserve(static_cast<std::size_t>(count));
+  for (int p = 0; p < count; ++p) {
+    const std::size_t begin = static_cast<std::size_t>(p) * steps;
+    fits.push_back(fitHarmonic(times, values, omega, begin, begin + steps).complexAmplitude());
+  }
+  return fits;
+}
+
+/// Least-squares fit of f_j ~ F + C r^j (j = 0..n-1) with r on a grid in [0, kLargestDecayRatio]; returns the
+/// limit F of the best-fitting r.
+constexpr double kLargestDecayRatio = 0.95;
+constexpr int kDecayRatioSteps = 95;
+
+std::complex<double> decayingTransientLimit(const std::complex<double>* fits, int count) {
+  double bestResidual = std::numeric_limits<double>::infinity();
+  std::complex<double> bestLimit = fits[0];
+  for (int g = 0; g <= kDecayRatioSteps; ++g) {
+    const double ratio = kLargestDecayRatio * g / kDecayRatioSteps;
+    // Normal equations of the two real basis functions 1 and r^j (applied to real and imaginary parts alike).
+    double sumBasis = 0.0, sumBasisSquared = 0.0;
+    std::complex<double> sumFits = 0.0, sumBasisFits = 0.0;
+    double power = 1.0;
+    for (int j = 0; j < count; ++j) {
+      sumBasis += power;
+      sumBasisSquared += power * power;
+      sumFits += fits[j];
+      sumBasisFits += power * fits[j];
+      power *= ratio;
+    }
+    const double samples = static_cast<double>(count);
+    const double determinant = samples * sumBasisSquared - sumBasis * sumBasis;
+    if (!(determinant > 1e-12 * samples * sumBasisSquared))
+      continue;
+    const std::complex<double> limit = (sumBasisSquared * sumFits - sumBasis * sumBasisFits) / determinant;
+    const std::complex<double> transient = (samples * sumBasisFits - sumBasis * sumFits) / determinant;
+    double residual = 0.0;
+    power = 1.0;
+    for (int j = 0; j < count; ++j) {
+      residual += std::norm(fits[j] - limit - transient * power);
+      power *= ratio;
+    }
+    if (residual < bestResidual) {
+      bestResidual = residual;
+      bestLimit = limit;
+    }
+  }
+  return bestLimit;
+}
+
+}  // namespace
+
 SteadyWindow detectSteadyWindow(const std::vector<double>& times,
                                 const std::vector<std::vector<double>>& signals, double omega,
                                 int stepsPerPeriod, int skipPeriods, double tolerance, int minimumPeriods) {
+  if (stepsPerPeriod < 4 || minimumPeriods < 1 || !(tolerance > 0.0)) {
+    throw InputError(
+        "harmonic analysis: needs at least 4 steps per period, a positive minimum number of "
+        "periods and a positive tolerance");
+  }
   const std::size_t steps = static_cast<std::size_t>(stepsPerPeriod);
   const int totalPeriods = static_cast<int>(times.size() / steps);
   if (totalPeriods < minimumPeriods) {
     throw InputError("harmonic analysis: the record is shorter than the minimum number of periods to fit");
   }
-  // One-period fits of each signal.
-  std::vector<std::vector<std::complex<double>>> fits(signals.size());
-  std::vector<double> scale(signals.size(), 0.0);
-  for (std::size_t s = 0; s < signals.size(); ++s) {
-    for (int p = 0; p < totalPeriods; ++p) {
-      const std::size_t begin = static_cast<std::size_t>(p) * steps;
-      fits[s].push_back(fitHarmonic(times, signals[s], omega, begin, begin + steps).complexAmplitude());
-    }
-    // Scale: the amplitude of the last period (the most settled estimate).
-    scale[s] = std::abs(fits[s].back());
+  // One-period fits of each signal; over whole periods of equally spaced samples the fit over several
+  // periods is exactly the mean of their one-period fits, so every block and window fit below is a mean.
+  std::vector<std::vector<std::complex<double>>> fits;
+  std::vector<double> floorScale;
+  for (const auto& signal : signals) {
+    fits.push_back(onePeriodFits(times, signal, omega, steps, totalPeriods));
+    double largest = 0.0;
+    for (int p = totalPeriods / 2; p < totalPeriods; ++p)
+      largest = std::max(largest, std::abs(fits.back()[static_cast<std::size_t>(p)]));
+    floorScale.push_back(1e-3 * largest);
   }
-  const auto change = [&](int p) {
-    double worst = 0.0;
-    for (std::size_t s = 0; s < signals.size(); ++s) {
-      if (scale[s] <= 0.0)
-        continue;
-      const std::complex<double> current = fits[s][static_cast<std::size_t>(p)];
-      const std::complex<double> previous = fits[s][static_cast<std::size_t>(p - 1)];
-      // Relative to the current period's amplitude (floored at 1e-3 of the final one).
-      const double reference = std::max(std::abs(current), 1e-3 * scale[s]);
-      worst = std::max(worst, std::abs(current - previous) / reference);
+  // Does the window [p, totalPeriods) pass for every signal?
+  const auto passes = [&](int p) {
+    const int length = totalPeriods - p;
+    for (std::size_t s = 0; s < fits.size(); ++s) {
+      const std::complex<double>* window = fits[s].data() + p;
+      std::complex<double> windowFit = 0.0;
+      for (int j = 0; j < length; ++j)
+        windowFit += window[j];
+      windowFit /= static_cast<double>(length);
+      const double scale = std::max(std::abs(windowFit), floorScale[s]);
+      if (!(scale > 0.0))
+        continue;  // an identically zero signal is steady
+      // (1) Every block of kSteadyBlockPeriods periods agrees with the window fit.
+      for (int k = 0; k + kSteadyBlockPeriods <= length; ++k) {
+        std::complex<double> block = 0.0;
+        for (int j = k; j < k + kSteadyBlockPeriods; ++j)
+          block += window[j];
+        block /= static_cast<double>(kSteadyBlockPeriods);
+        if (!(std::abs(block - windowFit) < 0.5 * tolerance * scale))
+          return false;
+      }
+      // (2) The part of a decaying transient F + C r^j still inside the window fit is small.
+      const std::complex<double> limit = decayingTransientLimit(window, length);
+      if (!(std::abs(windowFit - limit) < 0.25 * tolerance * scale))
+        return false;
     }
-    return worst;
+    return true;
   };
   SteadyWindow window;
-  const int latestStart = totalPeriods - minimumPeriods;
+  const int shortestWindow = std::max(minimumPeriods, 2 * kSteadyBlockPeriods);
+  const int latestStart = totalPeriods - shortestWindow;
   for (int p = std::max(1, skipPeriods); p <= latestStart; ++p) {
-    if (change(p) < tolerance && (p + 1 >= totalPeriods || change(p + 1) < tolerance)) {
+    // Two consecutive starts must pass, so that a chance agreement does not end the transient.
+    if (passes(p) && (p + 1 > latestStart || passes(p + 1))) {
       window.settled = true;
       window.begin = static_cast<std::size_t>(p) * steps;
       break;
     }
   }
   if (!window.settled)
-    window.begin = static_cast<std::size_t>(latestStart) * steps;
+    window.begin = static_cast<std::size_t>(totalPeriods - minimumPeriods) * steps;
   window.end = static_cast<std::size_t>(totalPeriods) * steps;
   window.periods = static_cast<int>((window.end - window.begin) / steps);
   window.startTime = times[window.begin];
