@@ -121,6 +121,69 @@ std::vector<double> adaptedArcPositions(const SectionCurve& curve, double sEnd,
   return positions;
 }
 
+/// The flat end face (transom or bow face) between the starboard and port end columns (keel to deck, the
+/// same points as the hull patches' end columns). Every row is divided across into topDivisions segments (the
+/// deck lid's count, with which the top row shares an edge) except the waterline row below the deck, which is
+/// divided into about its width / target segments (at least 1); the rows next to it are joined to it by
+/// triangles. With a fixed count the narrow waterline of the bow face (0.21 m wide at the FP at the design
+/// draught) was cut into 0.05 m segments, the smallest spacing of the free-surface grid that starts on the
+/// waterline and thereby the limit of its time step (docs/seakeeping-s175.md). The rows below the waterline
+/// keep their divisions: the double-body basic flow at the flat bow face is sensitive to them (coarsening
+/// them changed the 20 kn heave by 3 %, the waterline row alone by 0.01 % at the same time step).
+PanelMesh graduatedEndFace(const std::vector<Eigen::Vector3d>& starboardColumn,
+                           const std::vector<Eigen::Vector3d>& portColumn, int topDivisions, double target,
+                           std::size_t waterlineRow) {
+  const std::size_t rows = starboardColumn.size();
+  std::vector<int> divisions(rows);
+  std::vector<int> firstVertex(rows);
+  int vertexCount = 0;
+  for (std::size_t i = 0; i < rows; ++i) {
+    const double width = (portColumn[i] - starboardColumn[i]).norm();
+    divisions[i] = i != waterlineRow || i + 1 == rows
+                       ? topDivisions
+                       : std::clamp(static_cast<int>(std::lround(width / target)), 1, topDivisions);
+    firstVertex[i] = vertexCount;
+    vertexCount += divisions[i] + 1;
+  }
+  VertexMatrix vertices(vertexCount, 3);
+  for (std::size_t i = 0; i < rows; ++i) {
+    for (int j = 0; j <= divisions[i]; ++j) {
+      const double t = static_cast<double>(j) / divisions[i];
+      const Eigen::Vector3d point = j == 0 ? starboardColumn[i]
+                                    : j == divisions[i]
+                                        ? portColumn[i]
+                                        : ((1.0 - t) * starboardColumn[i] + t * portColumn[i]).eval();
+      vertices.row(firstVertex[i] + j) = point.transpose();
+    }
+  }
+  std::vector<Panel> panels;
+  for (std::size_t i = 0; i + 1 < rows; ++i) {
+    const int below = firstVertex[i];
+    const int above = firstVertex[i + 1];
+    const int m = divisions[i];
+    const int n = divisions[i + 1];
+    if (m == n) {
+      for (int j = 0; j < m; ++j)
+        panels.push_back(Panel::quad(below + j, above + j, above + j + 1, below + j + 1));
+      continue;
+    }
+    // Zip the two rows together by their fractions across, one triangle per step of either row.
+    int a = 0;
+    int b = 0;
+    while (a < m || b < n) {
+      const bool stepAbove = a == m || (b < n && (b + 1) * m <= (a + 1) * n);
+      if (stepAbove) {
+        panels.push_back(Panel::triangle(below + a, above + b, above + b + 1));
+        ++b;
+      } else {
+        panels.push_back(Panel::triangle(below + a, above + b, below + a + 1));
+        ++a;
+      }
+    }
+  }
+  return PanelMesh(std::move(vertices), std::move(panels));
+}
+
 }  // namespace
 
 ClosedShape makeS175(const ParameterSpec& spec, const HullMeshOptions& options) {
@@ -244,11 +307,19 @@ ClosedShape makeS175(const ParameterSpec& spec, const HullMeshOptions& options) 
   const int across = 4;  // divisions across the deck, transom and bow face (shared edges must match)
   const Eigen::Vector3d inside(0.0, 0.0, 0.5 * kS175DeckHeight - draft);
   const int last = starboard.rows - 1;
+  // The end faces are divided across like the hull's waterline segment next to them (at least 0.5 m).
+  auto sideSegment = [&](int end, int next) {
+    return std::max(0.5, (starboard.at(end, wetRows) - starboard.at(next, wetRows)).norm());
+  };
   shape.closedHull = assemblePatches(
       {orientedAwayFrom(starboard.toMesh(), inside), orientedAwayFrom(port.toMesh(), inside),
        orientedAwayFrom(ladderLid(deckStarboard, deckPort, across).toMesh(), inside),
-       orientedAwayFrom(ladderLid(column(starboard, 0), column(port, 0), across).toMesh(), inside),
-       orientedAwayFrom(ladderLid(column(starboard, last), column(port, last), across).toMesh(), inside)},
+       orientedAwayFrom(graduatedEndFace(column(starboard, 0), column(port, 0), across, sideSegment(0, 1),
+                                         static_cast<std::size_t>(wetRows)),
+                        inside),
+       orientedAwayFrom(graduatedEndFace(column(starboard, last), column(port, last), across,
+                                         sideSegment(last, last - 1), static_cast<std::size_t>(wetRows)),
+                        inside)},
       1e-6);
   return shape;
 }

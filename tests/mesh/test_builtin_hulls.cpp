@@ -2,6 +2,7 @@
 // waterlines, panel counts near the target, and clear errors for bad specs.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <map>
 
 #include "core/common/conventions.hpp"
@@ -144,6 +145,36 @@ TEST(BuiltinHulls, S175ClosedAndClippable) {
   const BuiltinHull trimmed = build("s175", 2000, 9.5, 1.0);
   ASSERT_EQ(trimmed.wetted.waterlines.size(), 1u);
   EXPECT_GT(signedArea(trimmed.wetted.waterlines.front()), 0.0);
+}
+
+// The S-175's waterline has no near-coincident vertices at the FP face or the transom: the free-surface grid
+// starts on this waterline (core/seakeeping/free_surface_grid.cpp), so its shortest segment is the grid's
+// smallest spacing and sets the seakeeping time step. The FP face is 2 x 0.105 m wide on the waterline at the
+// design draught (ShipX offsets, station 24); cut into the deck's 4 divisions it gave 0.0525 m segments.
+// Required: the shortest segment is at least the whole FP face width (0.21 m) at 9.5 m, at least 0.2 m at the
+// other draughts, and the end faces are no longer divided when they are narrower than the side segments next
+// to them (at 2000 panels the 1.70 m transom waterline is cut in 2 instead of 4). The watertightness test
+// above still applies.
+TEST(BuiltinHulls, S175WaterlineHasNoTinySegmentsAtTheEnds) {
+  for (const int panels : {500, 2000}) {
+    for (const double draft : {3.0, 8.5, 9.5}) {
+      const BuiltinHull hull = build("s175", panels, draft);
+      ASSERT_EQ(hull.wetted.waterlines.size(), 1u);
+      const auto& waterline = hull.wetted.waterlines.front();
+      double shortest = std::numeric_limits<double>::infinity();
+      for (Eigen::Index i = 0; i < waterline.rows(); ++i)
+        shortest = std::min(shortest, (waterline.row((i + 1) % waterline.rows()) - waterline.row(i)).norm());
+      const std::string name = "s175 " + std::to_string(panels) + " panels, draft " + std::to_string(draft);
+      EXPECT_GE(shortest, draft == 9.5 ? 0.21 - 1e-6 : 0.2) << name;
+      if (draft == 9.5) {
+        // The FP face (x = 87.5 m) contributes exactly its two corner points to the waterline.
+        int onFace = 0;
+        for (Eigen::Index i = 0; i < waterline.rows(); ++i)
+          onFace += std::abs(waterline(i, 0) - 87.5) < 1e-6 ? 1 : 0;
+        EXPECT_EQ(onFace, 2) << name;
+      }
+    }
+  }
 }
 
 TEST(BuiltinHulls, S175RejectsBadDraftAndParameters) {
