@@ -3,12 +3,14 @@
 /// @brief Time-domain Rankine panel seakeeping: forced-oscillation radiation (added mass and damping),
 /// diffraction (exciting forces) and free 6-DOF motions in a regular incident wave, at zero or forward speed.
 ///
-/// Formulation (docs/seakeeping.md; shared method section 4), body frame moving at U along +x, relative flow
-/// W = (-U, 0, 0) (Neumann-Kelvin linearisation):
-///   free surface  d zeta/dt = -W.grad zeta + d phi/dz - 2 nu zeta + (nu^2/g) phi     (explicit)
+/// Formulation (docs/seakeeping.md; shared method section 4), body frame moving at U along +x, steady
+/// relative flow W: the double-body flow grad Phi_B - (U, 0, 0) (default) or the uniform stream (-U, 0, 0)
+/// (Neumann-Kelvin, Phi_zz = 0, m = (0,0,0,0,U n3,-U n2)):
+///   free surface  d zeta/dt = -W.grad zeta + Phi_zz zeta + d phi/dz - 2 nu zeta + (nu^2/g) phi  (explicit)
 ///                 d phi/dt  = -W.grad phi - g zeta                                     (implicit in zeta)
-///   hull          d phi/dn  = sum_j (dxi_j/dt n_j + xi_j m_j) - d phi_I/dn,  m = (0,0,0,0,U n3,-U n2)
-///   pressure      p = -rho (d phi/dt + W.grad phi)
+///   hull          d phi/dn  = sum_j (dxi_j/dt n_j + xi_j m_j) - d phi_I/dn
+///   pressure      p = -rho (d phi/dt + W.grad phi); its convective force term rho int (W.grad phi) n dS is
+///                 evaluated as -rho int m phi dS (Tuck) or directly (ConvectiveForceForm)
 /// phi is the disturbance (scattered + radiated) potential; the incident wave satisfies the free-surface
 /// conditions itself and enters through the hull condition and the Froude-Krylov force. W.grad is an upwind
 /// difference on the structured free-surface grid. nu is the beach (free_surface_grid.hpp).
@@ -84,7 +86,9 @@ struct TimeDomainOptions {
   int periods = 14;
   /// Start-up ramp length in periods [-] (smooth 0.5 (1 - cos) ramp of the forcing).
   double rampPeriods = 2.0;
-  /// Relative change between consecutive one-period fits below which the transient is over [-].
+  /// Tolerance of the transient detector [-] (detectSteadyWindow, harmonic_analysis.hpp): two-period block
+  /// fits within half of it of the window fit, and a fitted decaying transient leaving less than a quarter of
+  /// it.
   double steadyTolerance = 0.01;
   /// Least number of whole periods in the final fit [-].
   int minimumFitPeriods = 3;

@@ -53,6 +53,10 @@ WaveCase hemisphereInWaves(double ka) {
 TEST(HemisphereWaves, HeaveExcitingForceMatchesHaskind) {
   const double ka = 1.0;
   WaveCase setup = hemisphereInWaves(ka);
+  // 20 periods: the transient detector needs two-period block fits and a fitted decay to agree, which this
+  // diffraction record reaches after 9 periods (12 periods: not settled, the force 0.76 % off the later
+  // value).
+  setup.options.periods = 20;
   const WaveResult result = runWave(setup.body, setup.wave, MotionModes{}, setup.options);
   const double omega = setup.wave.omega;
   const double k = ka;
