@@ -119,23 +119,45 @@ ClosedShape makeSphere(const ParameterSpec& spec, const HullMeshOptions& options
 }
 
 ClosedShape makeHemisphere(const ParameterSpec& spec, const HullMeshOptions& options) {
-  spec.allowOnly({"r"});
+  spec.allowOnly({"r", "grading"});
   const double r = spec.positiveNumber("r", 1.0);
+  // Waterline grading of the wet rows: 0 = uniform in the polar angle, 1 = half-sine (see below).
+  const double grading = spec.number("grading", 0.0);
+  if (!(grading >= 0.0 && grading <= 1.0)) {
+    throw InputError("invalid spec '" + spec.text() +
+                     "': grading must be in [0, 1] (0 uniform rows, 1 rows " +
+                     "clustered toward the waterline), got " + number(grading));
+  }
   ClosedShape shape;
   shape.length = 2.0 * r;
   shape.beam = 2.0 * r;
   shape.draft = resolveDraft(options, r, r, spec.text(), true);
   const int panels = targetPanelCount(options, 600, spec.text());
   const double zc = r - shape.draft;  // height of the flat deck (the centre plane) above the waterline
-  shape.description = "hemisphere r=" + number(r) + " m, draft " + number(shape.draft) + " m";
+  shape.description = "hemisphere r=" + number(r) + " m, draft " + number(shape.draft) + " m" +
+                      (grading > 0.0 ? ", waterline grading " + number(grading) : "");
   const double thetaWater = std::acos(std::clamp(zc / r, -1.0, 1.0));
   const int wetRows = atLeast(2, std::sqrt(panels * thetaWater / (2.0 * kPi)));
   const int longitudes = multipleOf(4, 2.0 * kPi * wetRows / thetaWater);
   const int dryRows = zc > 1e-12 * r ? atLeast(1, wetRows * (0.5 * kPi - thetaWater) / thetaWater) : 0;
   GridPatch patch(wetRows + dryRows + 1, longitudes + 1);
+  // grading = 1 clusters the wet rows toward the waterline: theta_i = thetaWater sin(pi i / (2 wetRows)), so
+  // the keel row is pi/2 times and the waterline row about pi^2 / (8 wetRows) times the uniform row height
+  // (grading g blends: theta = thetaWater ((1 - g) u + g sin(pi u / 2)), u = i / wetRows). Constant-strength
+  // panels meeting the free-surface panels at the waterline carry an error of first order in the size of the
+  // panels on both sides of that junction; on the uniform mesh it made the heave damping 14 % high at K a = 3
+  // and the surge damping 6 % low at K a = 1 against Hulme (1982) (docs/seakeeping-hemisphere.md). Seakeeping
+  // runs should start the free-surface grid with the same size (seakeeping::waterlinePanelHeight). The
+  // default stays uniform: the flat waterline rows (aspect ratio about 10) degrade the surface-differentiated
+  // m-terms of core/basic_flow (m1-3 RMS error 6.3 % on the 1000-panel hemisphere, against the 2 % its test
+  // accepts on the uniform mesh).
+  const auto wetAngle = [&](int i) {
+    const double u = static_cast<double>(i) / wetRows;
+    return thetaWater * ((1.0 - grading) * u + grading * std::sin(0.5 * kPi * u));
+  };
   for (int i = 0; i <= wetRows + dryRows; ++i) {
-    const double theta = i <= wetRows ? thetaWater * i / wetRows
-                                      : thetaWater + (0.5 * kPi - thetaWater) * (i - wetRows) / dryRows;
+    const double theta =
+        i <= wetRows ? wetAngle(i) : thetaWater + (0.5 * kPi - thetaWater) * (i - wetRows) / dryRows;
     for (int j = 0; j <= longitudes; ++j) {
       const double phi = 2.0 * kPi * j / longitudes;
       double z = zc - r * std::cos(theta);

@@ -89,6 +89,34 @@ mesh::VertexMatrix meshWaterline(const mesh::PanelMesh& wetted) {
   return loopPoints;
 }
 
+double waterlinePanelHeight(const mesh::PanelMesh& wetted) {
+  if (wetted.empty())
+    throw MeshError("waterline panel height: the wetted mesh has no panels");
+  const auto [low, high] = wetted.bounds();
+  const double tolerance = 1e-9 * (high - low).norm();
+  double heightSum = 0.0;
+  int count = 0;
+  for (Eigen::Index p = 0; p < wetted.panelCount(); ++p) {
+    const int corners = wetted.panels()[static_cast<std::size_t>(p)].cornerCount();
+    double top = -std::numeric_limits<double>::infinity();
+    double bottom = std::numeric_limits<double>::infinity();
+    int onWaterline = 0;
+    for (int c = 0; c < corners; ++c) {
+      const double z = wetted.corner(p, c).z();
+      top = std::max(top, z);
+      bottom = std::min(bottom, z);
+      onWaterline += std::abs(z) <= tolerance ? 1 : 0;
+    }
+    if (onWaterline >= 2 && top - bottom > tolerance) {
+      heightSum += top - bottom;
+      ++count;
+    }
+  }
+  if (count == 0)
+    throw MeshError("waterline panel height: no wetted panel has an edge on z = 0 (is the hull floating?)");
+  return heightSum / count;
+}
+
 FreeSurfaceGrid::FreeSurfaceGrid(const mesh::VertexMatrix& waterline, double radiatedWaveLength,
                                  double resolvedWaveLength, const FreeSurfaceGridOptions& options) {
   requirePositive(radiatedWaveLength, "radiated wave length [m]");

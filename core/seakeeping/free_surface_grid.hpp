@@ -37,7 +37,11 @@ struct FreeSurfaceGridOptions {
   /// Target number of panels around the waterline (0: one per waterline segment, at least 32) [-]. Each
   /// waterline segment is split into the same integer number of parts.
   int panelsAround = 0;
-  /// First radial spacing [m] (0: the mean waterline segment length after subdivision).
+  /// First radial spacing [m] (0: the mean waterline segment length after subdivision). The constant-strength
+  /// panels on either side of the hull/free-surface junction carry an error of first order in their size
+  /// there; waterlinePanelHeight(hull) on a hull mesh graded toward the waterline keeps it small (the
+  /// hemisphere's heave damping at K a = 3 goes from +14 % to +3 % against Hulme;
+  /// docs/seakeeping-hemisphere.md).
   double firstSpacing = 0.0;
 };
 
@@ -46,6 +50,11 @@ struct FreeSurfaceGridOptions {
 /// matches the hull panels exactly, which a separately sampled waterline may not (e.g. one that omits a sharp
 /// stem vertex). Returns an empty matrix when no closed loop is found.
 mesh::VertexMatrix meshWaterline(const mesh::PanelMesh& wetted);
+
+/// Mean vertical extent [m] of the wetted-mesh panels that have an edge on the waterline z = 0 (the hull row
+/// the free-surface grid meets), for FreeSurfaceGridOptions::firstSpacing. Throws MeshError when no panel
+/// reaches z = 0 (a submerged body).
+double waterlinePanelHeight(const mesh::PanelMesh& wetted);
 
 /// The free-surface grid and its difference operators.
 class FreeSurfaceGrid {

@@ -163,3 +163,22 @@ TEST(FreeSurfaceGrid, MeshWaterlineIsTheHullBoundaryLoop) {
     EXPECT_EQ(loop(i, 2), 0.0);
   }
 }
+
+// waterlinePanelHeight is the height of the hull row meeting z = 0: on the 324-panel hemisphere (9 wet rows)
+// the top row spans z = -cos(theta_8) .. 0 exactly, theta_8 = 80 degrees on the uniform mesh and
+// 90 sin(80 degrees) on the waterline-graded one (hemisphere:grading=1); a submerged body (no panel edge on
+// z = 0) is refused, and so is a grading outside [0, 1].
+TEST(FreeSurfaceGrid, WaterlinePanelHeightIsTheTopHullRow) {
+  mesh::HullMeshOptions options;
+  options.targetPanels = 324;
+  const auto uniform = mesh::makeBuiltinHull(ParameterSpec::parse("hemisphere:r=1"), options);
+  EXPECT_NEAR(waterlinePanelHeight(uniform.wetted.mesh), std::cos(8.0 * kPi / 18.0), 1e-12);
+  const auto graded = mesh::makeBuiltinHull(ParameterSpec::parse("hemisphere:r=1,grading=1"), options);
+  const double theta8 = 0.5 * kPi * std::sin(8.0 * kPi / 18.0);
+  EXPECT_NEAR(waterlinePanelHeight(graded.wetted.mesh), std::cos(theta8), 1e-12);
+  EXPECT_THROW(mesh::makeBuiltinHull(ParameterSpec::parse("hemisphere:r=1,grading=2"), options), InputError);
+  mesh::VertexMatrix corners(4, 3);
+  corners << 0, 0, -1, 1, 0, -1, 1, 1, -1, 0, 1, -1;
+  const mesh::PanelMesh submerged(corners, {mesh::Panel::quad(0, 1, 2, 3)});
+  EXPECT_THROW(waterlinePanelHeight(submerged), MeshError);
+}
