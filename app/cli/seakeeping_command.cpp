@@ -235,8 +235,8 @@ void registerSeakeepingCommand(CLI::App& application) {
   auto options = std::make_shared<SeakeepingOptions>();
   CLI::App* command = application.add_subcommand(
       "seakeeping",
-      "Motions of a hull in a regular wave (time-domain Rankine panel method, Neumann-Kelvin at forward "
-      "speed).\n"
+      "Motions of a hull in a regular wave (time-domain Rankine panel method; at forward speed linearised "
+      "about the double-body flow by default, --free-surface).\n"
       "RAO phases are relative to the incident wave elevation at the origin (positive = lead).");
   HullOptionChoice hullChoice;
   hullChoice.kgUse = " (default: on the waterline)";
