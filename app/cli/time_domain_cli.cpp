@@ -1,5 +1,9 @@
 #include "app/cli/time_domain_cli.hpp"
 
+#include <cmath>
+#include <exception>
+#include <string>
+
 namespace helmwave::cli {
 
 seakeeping::TimeDomainOptions timeDomainCliDefaults() {
@@ -18,6 +22,38 @@ void addTimeDomainNumericsOptions(CLI::App* command, seakeeping::TimeDomainOptio
       ->capture_default_str();
   command->add_option("--fs-beach", numerics.grid.beachWavelengths, "damping-beach width [wave lengths]")
       ->capture_default_str();
+  command
+      ->add_option_function<std::string>(
+          "--fs-first-spacing",
+          [&numerics](const std::string& value) {
+            if (value == "hull-row") {
+              numerics.firstSpacingFromHullRow = true;
+              numerics.grid.firstSpacing = 0.0;
+              return;
+            }
+            numerics.firstSpacingFromHullRow = false;
+            numerics.grid.firstSpacing = std::stod(value);
+          },
+          "first radial spacing of the free-surface grid [m]: 0 = the waterline segment length, or hull-row "
+          "= "
+          "the height of the top hull panel row (with a hull graded toward the waterline, e.g. "
+          "hemisphere:r=1,grading=1, this reaches Hulme's damping at short waves, "
+          "docs/seakeeping-hemisphere.md)")
+      ->check(CLI::Validator(
+          [](std::string& value) -> std::string {
+            if (value == "hull-row")
+              return {};
+            try {
+              std::size_t used = 0;
+              const double spacing = std::stod(value, &used);
+              if (used == value.size() && spacing >= 0.0 && std::isfinite(spacing))
+                return {};
+            } catch (const std::exception&) {
+            }
+            return "must be hull-row or a spacing >= 0 in metres, got " + value;
+          },
+          "METRES|hull-row"))
+      ->default_str("0");
   command->add_option("--steps-per-period", numerics.stepsPerPeriod, "time steps per period (0 = automatic)")
       ->capture_default_str();
   command->add_option("--periods", numerics.periods, periodsHelp)->capture_default_str();

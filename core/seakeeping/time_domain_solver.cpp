@@ -111,7 +111,10 @@ class Engine {
     mesh::VertexMatrix waterline = meshWaterline(body.wetted.mesh);
     if (waterline.rows() < 3)
       waterline = body.wetted.waterlines.front();
-    grid_ = std::make_unique<FreeSurfaceGrid>(waterline, radiatedWaveLength, resolved, options.grid);
+    FreeSurfaceGridOptions gridOptions = options.grid;
+    if (options.firstSpacingFromHullRow && gridOptions.firstSpacing == 0.0)
+      gridOptions.firstSpacing = waterlinePanelHeight(body.wetted.mesh);
+    grid_ = std::make_unique<FreeSurfaceGrid>(waterline, radiatedWaveLength, resolved, gridOptions);
     hull_ = &body.wetted.mesh;
     nH_ = hull_->panelCount();
     nF_ = grid_->panelCount();

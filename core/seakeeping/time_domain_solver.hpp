@@ -80,6 +80,12 @@ struct TimeDomainOptions {
   ConvectiveForceForm convectiveForce = ConvectiveForceForm::Automatic;
   /// Free-surface grid settings (resolution, extent, beach).
   FreeSurfaceGridOptions grid;
+  /// When grid.firstSpacing is 0: start the free-surface grid at the height of the hull's top panel row
+  /// (waterlinePanelHeight) instead of the waterline segment length. With a hull mesh graded toward the
+  /// waterline this shrinks the panels on both sides of the hull/free-surface junction, whose error is first
+  /// order in their size (hemisphere:grading=1: heave damping at K a = 3 +3 % against Hulme instead of +14 %;
+  /// docs/seakeeping-hemisphere.md).
+  bool firstSpacingFromHullRow = false;
   /// Time steps per (encounter) period [-].
   int stepsPerPeriod = 50;
   /// Simulated periods [-].

@@ -75,3 +75,24 @@ TEST(CliSeakeeping, BadInputsAreOneLineErrors) {
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.output.find("stability limit"), std::string::npos) << r.output;
 }
+
+// Short waves through the CLI: heave of the unit hemisphere at K a = 3 (omega = sqrt(3 g)) with the mesh
+// graded toward the waterline and the free surface starting at the top hull row
+// (docs/seakeeping-hemisphere.md): Hulme a33 = 0.4111, b33 = 0.0452; measured 0.4253 (+3.5%), 0.0466 (+3.1%)
+// on 576 panels, 20 periods. Tolerance 5% (the issue's); the default first spacing on the same hull gives b33
+// about +10% and fails. A bad value of the option is a one-line error naming it.
+TEST(CliSeakeeping, RadiationShortWavesWithGradedHullMeetHulme) {
+  const double omega = std::sqrt(3.0 * 9.80665);
+  const CliRun r =
+      runCli("radiation --hull hemisphere:r=1,grading=1 --panels 576 --dof heave --omega " +
+             std::to_string(omega) + " --rho 1000 --periods 20 --fs-first-spacing hull-row --json");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const auto json = nlohmann::json::parse(r.output);
+  const double displaced = 1000.0 * 2.0 / 3.0 * M_PI;
+  EXPECT_NEAR(json["added_mass"].get<double>() / displaced / 0.4111, 1.0, 0.05);
+  EXPECT_NEAR(json["damping"].get<double>() / (displaced * omega) / 0.0452, 1.0, 0.05);
+  const CliRun bad =
+      runCli("radiation --hull hemisphere:r=1 --dof heave --omega 2 --fs-first-spacing wide", true);
+  EXPECT_NE(bad.exitCode, 0);
+  EXPECT_NE(bad.output.find("--fs-first-spacing"), std::string::npos) << bad.output;
+}
