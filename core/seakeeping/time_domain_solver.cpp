@@ -151,6 +151,9 @@ class Engine {
       convectiveRate = std::max(convectiveRate, convective_.coeff(p, p));
     stableDt_ = stableTimeStep(lambda, convectiveRate);
     const double period = 2.0 * kPi / omegaE;
+    const double beachRate = nu_.size() > 0 ? nu_.maxCoeff() : 0.0;  // nu_max [1/s]
+    constexpr double kBeachAutomaticLimit = 0.5;
+    constexpr double kBeachLimit = 0.9;
     int steps = options.stepsPerPeriod;
     if (steps == 0) {
       // The weak short-wave instability grows with the convective Courant number at the gravity-wave limit,
@@ -162,6 +165,9 @@ class Engine {
                               blend * (std::min(options.stabilityFactor, options.forwardSpeedStepFraction) -
                                        options.stabilityFactor);
       steps = std::max(40, static_cast<int>(std::ceil(period / (fraction * stableDt_))));
+      // The beach term -2 nu zeta is stepped explicitly: keep nu_max dt <= 0.5 (the defaults give 0.35).
+      if (beachRate > 0.0)
+        steps = std::max(steps, static_cast<int>(std::ceil(period * beachRate / kBeachAutomaticLimit)));
     }
     dt_ = period / steps;
     if (dt_ > options.stabilityFactor * stableDt_) {
@@ -173,6 +179,18 @@ class Engine {
               << "); use at least "
               << static_cast<int>(std::ceil(period / (options.stabilityFactor * stableDt_)))
               << " steps per period or coarser free-surface panels next to the hull";
+      throw InputError(message.str());
+    }
+    if (beachRate * dt_ > kBeachLimit) {
+      // Explicit Euler on d zeta/dt = -2 nu zeta alone needs nu dt < 1; with the coupling to the gravity
+      // waves a 2.5-wave-length beach at nu_max dt = 0.98 diverged (hemisphere, K a 3,
+      // docs/seakeeping-hemisphere.md).
+      std::ostringstream message;
+      message << "seakeeping: the damping beach is too strong for the time step: nu_max dt = "
+              << beachRate * dt_ << " > " << kBeachLimit << " (beach strength " << options.grid.beachStrength
+              << ", width " << options.grid.beachWavelengths << " wave lengths, nu_max = " << beachRate
+              << " 1/s, dt = " << dt_ << " s); use a shorter or weaker beach (--fs-beach) or at least "
+              << static_cast<int>(std::ceil(period * beachRate / kBeachLimit)) << " steps per period";
       throw InputError(message.str());
     }
     stepsPerPeriod_ = steps;

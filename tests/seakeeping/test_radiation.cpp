@@ -169,6 +169,27 @@ TEST(HemisphereRadiation, UnstableTimeStepIsRefused) {
   }
 }
 
+// The explicit beach term -2 nu zeta: a 2.5-wave-length beach (nu_max about 6 omega) at 40 steps per period
+// (nu_max dt 0.93) diverged without naming the beach; it is now refused with a message naming it, and the
+// automatic step keeps nu_max dt <= 0.5 and runs (positive damping, finite).
+TEST(HemisphereRadiation, TooStrongBeachIsRefusedAndTheAutomaticStepCopes) {
+  TimeDomainOptions options = coarseOptions();
+  options.grid.domainWavelengths = 5.0;
+  options.grid.beachWavelengths = 2.5;
+  options.stepsPerPeriod = 40;
+  try {
+    radiate(2, 3.0, options, 100, Junction::Uniform);
+    FAIL() << "expected InputError";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("damping beach is too strong"), std::string::npos)
+        << error.what();
+  }
+  options.stepsPerPeriod = 0;
+  const auto automatic = radiate(2, 3.0, options, 100, Junction::Uniform);
+  EXPECT_GT(automatic.damping, 0.0);
+  EXPECT_TRUE(std::isfinite(automatic.addedMass));
+}
+
 // The forward-speed code path (m-terms, hull d phi/dx, upwind convective operator) at U -> 0 equals the
 // zero-speed result (relative 1e-4 at U = 1e-6 m/s).
 TEST(HemisphereRadiation, ZeroSpeedLimitOfForwardSpeedPath) {
