@@ -135,13 +135,13 @@ void BM_RunWaveFixedBody(benchmark::State& state) {
   state.counters["run_s"] = wallSeconds;
   std::fprintf(
       stderr,
-      "runWave S-175 Fn %.3f head seas lambda/L %.1f fixed body (omega_e %.4f rad/s): %ld hull + %ld "
+      "runWave S-175 Fn %.3f head seas lambda/L %.1f fixed body (omega_e %.4f rad/s, %s): %ld hull + %ld "
       "free-surface panels, %.0f MB of matrices, set-up %.2f s, %d steps of dt %.4f s at %.2f ms "
       "per step (%.1f steps/s), whole run %.2f s, peak RSS %.0f MB\n",
-      kFroude, kWaveLengthOverLength, result.omegaE, static_cast<long>(report.hullPanels),
-      static_cast<long>(report.freeSurfacePanels), static_cast<double>(report.matrixBytes) / kMegabyte,
-      report.setupSeconds, report.steps, report.timeStep, 1e3 * report.stepSeconds,
-      report.stepSeconds > 0.0 ? 1.0 / report.stepSeconds : 0.0, wallSeconds,
+      kFroude, kWaveLengthOverLength, result.omegaE, report.linearisation.c_str(),
+      static_cast<long>(report.hullPanels), static_cast<long>(report.freeSurfacePanels),
+      static_cast<double>(report.matrixBytes) / kMegabyte, report.setupSeconds, report.steps, report.timeStep,
+      1e3 * report.stepSeconds, report.stepSeconds > 0.0 ? 1.0 / report.stepSeconds : 0.0, wallSeconds,
       peakResidentBytes() / kMegabyte);
 }
 BENCHMARK(BM_RunWaveFixedBody)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
