@@ -111,30 +111,34 @@ TEST(WigleyJournee, ZeroSpeedHeaveAndPitchMatchTable10III) {
   }
 }
 
+namespace {
+
+/// Fn 0.3 heave (free heave and pitch, head seas) against Journee's Table 8-III value within the relative
+/// tolerance; prints the pitch, for which the transcription has no data at speed.
+void expectFroude03Heave(double lambdaOverL, double journeeHeave, double tolerance) {
+  const SeakeepingBody body = wigleyThree();
+  const HeavePitch rao = headSeasRao(body, 0.3, lambdaOverL);
+  EXPECT_NEAR(std::abs(rao.heave), journeeHeave, tolerance * journeeHeave) << "lambda/L " << lambdaOverL;
+  std::cout << "Fn 0.3 lambda/L " << lambdaOverL << ": heave " << std::abs(rao.heave) << " (Journee "
+            << journeeHeave << "), pitch " << journeePitch(rao.pitch) << " (no data)\n";
+}
+
+}  // namespace
+
 // Fn 0.3, lambda/L 2.0: Journee Table 8-III heave 0.99 (no pitch data at speed in the transcription).
 // Measured (400 hull, 3630 free-surface panels, double body, the default): 1.030 (Neumann-Kelvin 1.033).
-// Tolerance 15% as above; the zero-speed value is 0.76,
-// so a run that lost the forward-speed terms (encounter frequency, m-terms, convection) fails the band
-// 0.84-1.14. Fn 0.3 rather than Fn 0.2: the Fn 0.2 free surface must resolve the 0.75 m Kelvin wave and that
-// run takes several minutes.
+// Tolerance 15% as above; the zero-speed value is 0.76, so a run that lost the forward-speed terms (encounter
+// frequency, m-terms, convection) fails the band 0.84-1.14. Fn 0.3 rather than Fn 0.2: the Fn 0.2 free
+// surface must resolve the 0.75 m Kelvin wave and that run takes several minutes.
 TEST(WigleyJournee, ForwardSpeedHeaveMatchesTable8III) {
-  const SeakeepingBody body = wigleyThree();
-  const HeavePitch rao = headSeasRao(body, 0.3, 2.0);
-  EXPECT_NEAR(std::abs(rao.heave), 0.99, 0.15 * 0.99);
-  std::cout << "Fn 0.3 lambda/L 2: heave " << std::abs(rao.heave) << " (Journee 0.99), pitch "
-            << journeePitch(rao.pitch) << " (no data)\n";
+  expectFroude03Heave(2.0, 0.99, 0.15);
 }
 
 // Fn 0.3, lambda/L 1.25, the heave resonance: Journee Table 8-III heave 1.28. Measured (400 hull panels, the
 // default double-body linearisation with the m-term force): 1.274 (-0.5%). Tolerance 10%: near resonance the
 // heave is set by the forward-speed damping and cross-coupling, which is what this checks. A wrong
 // forward-speed force fails it: Neumann-Kelvin with the pressure-integral force gives 1.994 (+56%), with the
-// m-term form 1.483 (+16%), and the double body before the sharp-edge fix of its m-terms was far off as well
-// (docs/seakeeping-wigley.md).
+// m-term form 1.483 (+16%) (docs/seakeeping-wigley.md).
 TEST(WigleyJournee, ForwardSpeedHeaveResonanceMatchesTable8III) {
-  const SeakeepingBody body = wigleyThree();
-  const HeavePitch rao = headSeasRao(body, 0.3, 1.25);
-  EXPECT_NEAR(std::abs(rao.heave), 1.28, 0.10 * 1.28);
-  std::cout << "Fn 0.3 lambda/L 1.25: heave " << std::abs(rao.heave) << " (Journee 1.28), pitch "
-            << journeePitch(rao.pitch) << " (no data)\n";
+  expectFroude03Heave(1.25, 1.28, 0.10);
 }
