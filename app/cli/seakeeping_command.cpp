@@ -16,6 +16,7 @@
 #include "core/common/atomic_file.hpp"
 #include "core/common/conventions.hpp"
 #include "core/common/errors.hpp"
+#include "core/drift/mean_drift.hpp"
 #include "core/io/hull_loader.hpp"
 #include "core/seakeeping/rigid_body.hpp"
 #include "core/seakeeping/time_domain_solver.hpp"
@@ -140,6 +141,46 @@ void writeOutputs(const std::filesystem::path& directory, const seakeeping::Wave
   });
 }
 
+/// The mean drift loads of the run into the JSON summary (docs/drift.md; keys of the drift issue). At
+/// forward speed they are not available yet: `mean_drift` says so instead of printing zero-speed terms.
+void addMeanDrift(nlohmann::json& summary, const seakeeping::SeakeepingBody& body,
+                  const seakeeping::WaveResult& result, const waves::RegularWaveParameters& wave,
+                  double speed, double rho, double beam, double length, double headingDegrees) {
+  if (speed != 0.0) {
+    summary["mean_drift"] = "not available at forward speed yet (docs/drift.md)";
+    return;
+  }
+  drift::MeanDriftOptions driftOptions;
+  driftOptions.rho = rho;
+  const drift::MeanDriftLoads loads = drift::computeMeanDrift(body, result, wave, driftOptions);
+  const seakeeping::Vector6d total = loads.nearField.total();
+  summary["mean_drift"] = "near field (Pinkster), zero speed";
+  summary["mean_drift_force_N"] = {total(0), total(1), total(2)};
+  summary["mean_drift_moment_Nm"] = {total(3), total(4), total(5)};
+  nlohmann::json terms = nlohmann::json::object();
+  const std::array<const seakeeping::Vector6d*, 4> values{
+      {&loads.nearField.waterline, &loads.nearField.velocitySquared, &loads.nearField.motion,
+       &loads.nearField.rotation}};
+  for (std::size_t t = 0; t < values.size(); ++t) {
+    const seakeeping::Vector6d& term = *values[t];
+    terms[drift::nearFieldTermNames()[t]] = {term(0), term(1), term(2), term(3), term(4), term(5)};
+  }
+  summary["drift_terms"] = terms;
+  const drift::DriftCoefficients coefficients =
+      drift::driftCoefficients(total(0), total(1), total(5), rho, wave.amplitude, beam, length);
+  summary["drift_coefficients"] = {
+      {"C_XW", coefficients.surge}, {"C_YW", coefficients.sway}, {"C_NW", coefficients.yaw}};
+  summary["drift_period_spread"] = loads.periodSpread;
+  if (std::abs(headingDegrees - 180.0) < 1e-9)
+    summary["added_resistance_coefficient"] = -coefficients.surge;
+  if (loads.farField) {
+    summary["far_field_drift"] = {{"Fx", loads.farField->forceX},
+                                  {"Fy", loads.farField->forceY},
+                                  {"Mz", loads.farField->momentZ},
+                                  {"control_radius_m", loads.farField->radius}};
+  }
+}
+
 void runSeakeepingCommand(const SeakeepingOptions& options) {
   requirePositiveDensity(options.rho);
   if (options.speed && options.froude)
@@ -210,6 +251,8 @@ void runSeakeepingCommand(const SeakeepingOptions& options) {
   }
   summary["rao"] = rao;
   summary["force_per_amplitude"] = force;
+  addMeanDrift(summary, body, result, wave, speed, options.rho, hull.beam > 0.0 ? hull.beam : length, length,
+               options.headingDegrees);
   summary["hull_panels"] = result.discretisation.hullPanels;
   summary["free_surface_panels"] = result.discretisation.freeSurfacePanels;
   summary["time_step_s"] = result.discretisation.timeStep;

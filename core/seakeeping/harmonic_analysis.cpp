@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/common/conventions.hpp"
 #include "core/common/errors.hpp"
 
 namespace helmwave::seakeeping {
@@ -23,6 +24,24 @@ HarmonicFit fitHarmonic(const std::vector<double>& times, const std::vector<doub
   }
   const Eigen::Vector3d coefficients = normal.ldlt().solve(rightHandSide);
   return HarmonicFit{coefficients(0), coefficients(1), coefficients(2)};
+}
+
+HarmonicFit fitHarmonicWithTrend(const std::vector<double>& times, const std::vector<double>& values,
+                                 double omega, std::size_t begin, std::size_t end) {
+  if (end <= begin + 4 || end > times.size() || times.size() != values.size()) {
+    throw InputError("harmonic fit: needs at least 5 samples inside the record");
+  }
+  const double origin = times[begin];
+  Eigen::Matrix4d normal = Eigen::Matrix4d::Zero();
+  Eigen::Vector4d rightHandSide = Eigen::Vector4d::Zero();
+  for (std::size_t s = begin; s < end; ++s) {
+    const Eigen::Vector4d basis(1.0, times[s] - origin, std::sin(omega * times[s]),
+                                std::cos(omega * times[s]));
+    normal += basis * basis.transpose();
+    rightHandSide += basis * values[s];
+  }
+  const Eigen::Vector4d coefficients = normal.ldlt().solve(rightHandSide);
+  return HarmonicFit{coefficients(0), coefficients(2), coefficients(3)};
 }
 
 namespace {
@@ -151,6 +170,42 @@ SteadyWindow detectSteadyWindow(const std::vector<double>& times,
   window.periods = static_cast<int>((window.end - window.begin) / steps);
   window.startTime = times[window.begin];
   return window;
+}
+
+PeriodHarmonics::PeriodHarmonics(Eigen::Index size, double omega, int stepsPerPeriod, int periods)
+    : blocks_(Eigen::MatrixXcd::Zero(size, std::max(0, periods))),
+      omega_(omega),
+      dt_(2.0 * kPi / (omega * stepsPerPeriod)),
+      stepsPerPeriod_(stepsPerPeriod) {
+  if (stepsPerPeriod < 4 || !(omega > 0.0) || periods < 1)
+    throw InputError("harmonic analysis: period harmonics need omega > 0, 4 steps per period and 1 period");
+}
+
+void PeriodHarmonics::add(int n, const Eigen::Ref<const Eigen::VectorXd>& values) {
+  const int block = n / stepsPerPeriod_;
+  if (block >= blocks_.cols() || n < 0)
+    return;
+  const std::complex<double> weight =
+      std::polar(2.0 / stepsPerPeriod_, -omega_ * dt_ * static_cast<double>(n));
+  blocks_.col(block) += weight * values.cast<std::complex<double>>();
+  if ((n + 1) % stepsPerPeriod_ == 0)
+    completed_ = std::max(completed_, block + 1);
+}
+
+void PeriodHarmonics::add(int n, const Eigen::Ref<const Eigen::VectorXd>& base,
+                          const Eigen::Ref<const Eigen::MatrixXd>& columns,
+                          const Eigen::Ref<const Eigen::VectorXd>& weights) {
+  const int block = n / stepsPerPeriod_;
+  if (block >= blocks_.cols() || n < 0)
+    return;
+  const Eigen::VectorXd values = base + columns * weights;
+  add(n, values);
+}
+
+Eigen::VectorXcd PeriodHarmonics::amplitude(int first, int last) const {
+  if (first < 0 || last > completed_ || last <= first)
+    throw InputError("harmonic analysis: the window lies outside the completed periods");
+  return blocks_.middleCols(first, last - first).rowwise().mean();
 }
 
 }  // namespace helmwave::seakeeping

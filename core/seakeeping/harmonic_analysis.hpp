@@ -21,6 +21,13 @@ struct HarmonicFit {
 HarmonicFit fitHarmonic(const std::vector<double>& times, const std::vector<double>& values, double omega,
                         std::size_t begin, std::size_t end);
 
+/// Least-squares fit of y(t) ~ mean + slope t + sine sin(omega t) + cosine cos(omega t) over samples [begin,
+/// end): the harmonic of a free mode without restoring (surge, sway, yaw), whose start-up leaves a steady
+/// drift velocity that a plain fit would fold into the sine part. Returns the harmonic part (mean at the
+/// window start, the slope dropped).
+HarmonicFit fitHarmonicWithTrend(const std::vector<double>& times, const std::vector<double>& values,
+                                 double omega, std::size_t begin, std::size_t end);
+
 /// Length of the block fits that detectSteadyWindow compares with the fit over the whole window [periods].
 inline constexpr int kSteadyBlockPeriods = 2;
 
@@ -57,5 +64,44 @@ struct SteadyWindow {
 SteadyWindow detectSteadyWindow(const std::vector<double>& times,
                                 const std::vector<std::vector<double>>& signals, double omega,
                                 int stepsPerPeriod, int skipPeriods, double tolerance, int minimumPeriods);
+
+/// First-harmonic amplitudes of a field (many values per time step, e.g. a potential at every panel),
+/// accumulated one period at a time so that the steady window, known only after the run
+/// (detectSteadyWindow), can be chosen afterwards without storing the time series.
+///
+/// Samples are those of the solver: y_n at t_n = n dt, dt = 2 pi / (omega stepsPerPeriod). Period block p
+/// holds samples [p stepsPerPeriod, (p + 1) stepsPerPeriod); its amplitude is
+///   Y_p = (2 / stepsPerPeriod) sum_n y_n exp(-i omega t_n),
+/// the exact one-period least-squares fit of y ~ mean + Re{Y exp(i omega t)} (fitHarmonic) for equally
+/// spaced samples over a whole period. A sample of an unfinished last period is ignored.
+class PeriodHarmonics {
+ public:
+  PeriodHarmonics() = default;
+  /// size values per sample; omega [rad/s] the fitted (encounter) frequency; at least 4 steps per period.
+  PeriodHarmonics(Eigen::Index size, double omega, int stepsPerPeriod, int periods);
+
+  /// Adds sample n (t_n = n dt) of the field (size values).
+  void add(int n, const Eigen::Ref<const Eigen::VectorXd>& values);
+  /// Adds sample n of a field given as base + columns * weights (e.g. a potential plus the
+  /// infinite-frequency potentials times the body velocities) without forming it.
+  void add(int n, const Eigen::Ref<const Eigen::VectorXd>& base,
+           const Eigen::Ref<const Eigen::MatrixXd>& columns,
+           const Eigen::Ref<const Eigen::VectorXd>& weights);
+
+  Eigen::Index size() const { return blocks_.rows(); }
+  /// Completed period blocks.
+  int periods() const { return completed_; }
+  /// One-period amplitudes, one column per period block (size x periods).
+  const Eigen::MatrixXcd& blocks() const { return blocks_; }
+  /// Mean of the one-period amplitudes over periods [first, last) = the fit over that window.
+  Eigen::VectorXcd amplitude(int first, int last) const;
+
+ private:
+  Eigen::MatrixXcd blocks_;
+  double omega_ = 0.0;
+  double dt_ = 0.0;
+  int stepsPerPeriod_ = 0;
+  int completed_ = 0;
+};
 
 }  // namespace helmwave::seakeeping

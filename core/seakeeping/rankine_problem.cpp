@@ -10,23 +10,9 @@
 #include "core/bem/source_panel.hpp"
 #include "core/common/errors.hpp"
 #include "core/common/parallel_for.hpp"
+#include "core/seakeeping/source_field.hpp"
 
 namespace helmwave::seakeeping {
-namespace {
-
-std::vector<bem::SourcePanel> sourcePanels(const mesh::PanelMesh& mesh) {
-  std::vector<bem::SourcePanel> panels(static_cast<std::size_t>(mesh.panelCount()));
-  for (Eigen::Index p = 0; p < mesh.panelCount(); ++p) {
-    const int corners = mesh.panels()[static_cast<std::size_t>(p)].cornerCount();
-    Eigen::Vector3d points[4];
-    for (int c = 0; c < corners; ++c)
-      points[c] = mesh.corner(p, c);
-    panels[static_cast<std::size_t>(p)] = bem::makeSourcePanel(points, corners);
-  }
-  return panels;
-}
-
-}  // namespace
 
 namespace {
 
@@ -125,6 +111,7 @@ void RankineProblem::solve(const Eigen::VectorXd& hullNormalVelocity,
               1);
   solution.freeSurfaceVerticalVelocity = outputWork_.head(freeSurfaceCount_);
   solution.hullPotential = outputWork_.segment(freeSurfaceCount_, hullCount_);
+  solution.sourceStrengths = work_;
   if (withX_) {
     solution.hullPotentialX = outputWork_.tail(hullCount_);
   } else {

@@ -27,6 +27,8 @@ struct RankineSolution {
   Eigen::VectorXd hullPotentialX;
   /// d phi / d z at the free-surface centroids [m/s] (#free surface).
   Eigen::VectorXd freeSurfaceVerticalVelocity;
+  /// The source strengths sigma [m/s] (#hull + #free surface; phi = sum_j sigma_j int 1/r dS, SourceField).
+  Eigen::VectorXd sourceStrengths;
 };
 
 /// The factored mixed problem on one hull mesh and one free-surface mesh (both body frame [m]).

@@ -460,6 +460,7 @@ WaveResult runWave(const SeakeepingBody& body, const waves::RegularWaveParameter
   Eigen::MatrixXd psiVertical(nF, 6);
   Eigen::MatrixXd psiHull(nH, 6);
   Eigen::MatrixXd psiHullConvective = Eigen::MatrixXd::Zero(nH, 6);
+  Eigen::MatrixXd psiStrengths(nH + nF, 6);
   Matrix6d infiniteAddedMass = Matrix6d::Zero();
   Matrix6d convectiveDamping = Matrix6d::Zero();
   {
@@ -469,6 +470,7 @@ WaveResult runWave(const SeakeepingBody& body, const waves::RegularWaveParameter
       engine.problem_->solve(engine.normals_.col(j), zeroSurface, solution);
       psiVertical.col(j) = solution.freeSurfaceVerticalVelocity;
       psiHull.col(j) = solution.hullPotential;
+      psiStrengths.col(j) = solution.sourceStrengths;
       if (speed != 0.0) {
         psiHullConvective.col(j) = solution.hullPotentialX;
         convectiveDamping.col(j) =
@@ -530,6 +532,10 @@ WaveResult runWave(const SeakeepingBody& body, const waves::RegularWaveParameter
   Eigen::VectorXd dynamicForcing = Eigen::VectorXd::Zero(engine.doubleBody_ ? nF : 0);
   RankineSolution solution;
   const int snapshotEvery = std::max(1, engine.stepsPerPeriod_ / 16);
+  // First harmonics of the source strengths and the free-surface elevation, period by period
+  // (FirstOrderFields).
+  PeriodHarmonics strengthHarmonics(nH + nF, omegaE, engine.stepsPerPeriod_, options.periods);
+  PeriodHarmonics elevationHarmonics(nF, omegaE, engine.stepsPerPeriod_, options.periods);
   const Clock::time_point loopStart = Clock::now();
   for (int n = 0; n <= steps; ++n) {
     const double t = n * dt;
@@ -554,6 +560,8 @@ WaveResult runWave(const SeakeepingBody& body, const waves::RegularWaveParameter
     for (int i = 0; i < 6; ++i)
       p0(i) = rho * engine.weightedNormals_.col(i).dot(solution.hullPotential);
     impulse.push_back(p0);
+    strengthHarmonics.add(n, solution.sourceStrengths, psiStrengths, velocity);
+    elevationHarmonics.add(n, engine.elevation_);
     Vector6d impulseRate = Vector6d::Zero();
     if (n >= 2) {
       impulseRate =
@@ -682,6 +690,46 @@ WaveResult runWave(const SeakeepingBody& body, const waves::RegularWaveParameter
     result.force[static_cast<std::size_t>(j)] =
         fitHarmonic(result.times, force, omegaE, window.begin, window.end).complexAmplitude() /
         parameters.amplitude;
+  }
+  const int firstPeriod = static_cast<int>(window.begin) / engine.stepsPerPeriod_;
+  const int lastPeriod = static_cast<int>(window.end) / engine.stepsPerPeriod_;
+  FirstOrderFields& fields = result.firstOrder;
+  fields.omegaE = omegaE;
+  fields.freeSurfaceAround = engine.grid_->around();
+  fields.hullRelativeVelocity = engine.hullRelativeVelocity_;
+  fields.doubleBody = engine.doubleBody_;
+  const Eigen::Index ringPanels =
+      std::min<Eigen::Index>(nF, 2 * static_cast<Eigen::Index>(fields.freeSurfaceAround));
+  fields.waterlineRingElevationPeriods =
+      elevationHarmonics.blocks().block(0, firstPeriod, ringPanels, lastPeriod - firstPeriod);
+  fields.sourceStrengths = strengthHarmonics.amplitude(firstPeriod, lastPeriod);
+  fields.sourceStrengthPeriods = strengthHarmonics.blocks().middleCols(firstPeriod, lastPeriod - firstPeriod);
+  fields.freeSurfaceElevation = elevationHarmonics.amplitude(firstPeriod, lastPeriod);
+  fields.motionPeriods = Eigen::MatrixXcd::Zero(6, lastPeriod - firstPeriod);
+  fields.forcePeriods = Eigen::MatrixXcd::Zero(6, lastPeriod - firstPeriod);
+  const std::size_t periodSamples = static_cast<std::size_t>(engine.stepsPerPeriod_);
+  for (int j = 0; j < 6; ++j) {
+    std::vector<double> motion, force;
+    motion.reserve(result.times.size());
+    force.reserve(result.times.size());
+    for (std::size_t s = 0; s < result.times.size(); ++s) {
+      motion.push_back(result.motions[s](j));
+      force.push_back(result.forcesTime[s](j));
+    }
+    if (modes.free[static_cast<std::size_t>(j)]) {
+      fields.motions(j) =
+          fitHarmonicWithTrend(result.times, motion, omegaE, window.begin, window.end).complexAmplitude();
+    }
+    for (int p = firstPeriod; p < lastPeriod; ++p) {
+      const std::size_t begin = static_cast<std::size_t>(p) * periodSamples;
+      if (modes.free[static_cast<std::size_t>(j)]) {
+        fields.motionPeriods(j, p - firstPeriod) =
+            fitHarmonicWithTrend(result.times, motion, omegaE, begin, begin + periodSamples)
+                .complexAmplitude();
+      }
+      fields.forcePeriods(j, p - firstPeriod) =
+          fitHarmonic(result.times, force, omegaE, begin, begin + periodSamples).complexAmplitude();
+    }
   }
   result.periodsUsed = window.periods;
   result.settled = window.settled;

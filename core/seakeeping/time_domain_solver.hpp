@@ -164,6 +164,43 @@ struct MotionModes {
   std::array<bool, 6> free{{false, false, false, false, false, false}};
 };
 
+/// First-harmonic amplitudes (conventions.hpp time factor: q = Re{Q exp(i omega_e t)}) of the fields of a
+/// wave run, over its steady window, for post-processing that is quadratic in the first-order solution (the
+/// mean drift loads of core/drift) or needs the flow away from the panels (SourceField). Absolute values
+/// for the wave amplitude of the run, not per unit amplitude.
+struct FirstOrderFields {
+  /// Encounter frequency the amplitudes refer to [rad/s].
+  double omegaE = 0.0;
+  /// Amplitude of the source strengths of the disturbance potential phi (scattered + radiated, the
+  /// infinite-frequency part xi'_j psi_j included) [m/s] (#hull + #free surface, RankineProblem order).
+  Eigen::VectorXcd sourceStrengths;
+  /// One-period amplitudes of the same, one column per period of the steady window (for the spread of a
+  /// quadratic mean from period to period).
+  Eigen::MatrixXcd sourceStrengthPeriods;
+  /// Amplitudes of the body motions xi_1..xi_6 over the window [m, rad], fitted with a linear trend so that
+  /// the steady drift a free mode without restoring keeps from the start-up does not leak into them.
+  Eigen::Matrix<std::complex<double>, 6, 1> motions = Eigen::Matrix<std::complex<double>, 6, 1>::Zero();
+  /// One-period amplitudes of the body motions (the same fit per period) (6 x periods of the window).
+  Eigen::MatrixXcd motionPeriods;
+  /// One-period amplitudes of the first-order hydrodynamic force and moment on the body (forcesTime:
+  /// incident + disturbance pressure, without the restoring) [N, N m] (6 x periods of the window).
+  Eigen::MatrixXcd forcePeriods;
+  /// Amplitude of the disturbance wave elevation at the free-surface panel centroids [m] (#free surface).
+  Eigen::VectorXcd freeSurfaceElevation;
+  /// One-period amplitudes of the disturbance elevation on the first two free-surface rings (the waterline
+  /// ones) [m] (2 around x periods of the window).
+  Eigen::MatrixXcd waterlineRingElevationPeriods;
+  /// Steady relative velocity W the run was linearised about, at the hull collocation points (#hull x 3,
+  /// body frame) [m/s]: (-U, 0, 0) for Neumann-Kelvin, grad Phi_B - (U, 0, 0) for the double body.
+  Eigen::MatrixX3d hullRelativeVelocity;
+  /// Whether the run used the double-body linearisation at forward speed (W and its gradient from
+  /// core/basic_flow).
+  bool doubleBody = false;
+  /// Panels around the free-surface grid (FreeSurfaceGrid::around(): ring k, panel i has index k around + i;
+  /// ring 0 starts on the waterline).
+  int freeSurfaceAround = 0;
+};
+
 /// Result of a wave run (diffraction when no mode is free, motions otherwise).
 struct WaveResult {
   double omega = 0.0;
@@ -193,6 +230,8 @@ struct WaveResult {
   std::vector<Eigen::VectorXd> freeSurfaceElevation;
   /// The free-surface grid used (for rendering the fields).
   mesh::PanelMesh freeSurfaceMesh;
+  /// First-harmonic fields over the steady window (empty before the run has a window).
+  FirstOrderFields firstOrder;
 };
 
 /// Forced oscillation xi_j(t) = amplitude * ramp(t) * sin(omega t) of mode j (0..5) at frequency omega

@@ -1,0 +1,540 @@
+#include "core/drift/mean_drift.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <vector>
+
+#include "core/common/conventions.hpp"
+#include "core/common/errors.hpp"
+#include "core/seakeeping/free_surface_grid.hpp"
+#include "core/seakeeping/rigid_body.hpp"
+#include "core/seakeeping/source_field.hpp"
+
+namespace helmwave::drift {
+namespace {
+
+using Complex = std::complex<double>;
+using Vector3cd = Eigen::Matrix<Complex, 3, 1>;
+
+/// Complex amplitude Q of a quantity q(t) = Re{Q e^{i omega t}} known as a function of time:
+/// q(0) = Re Q and q(T/4) = -Im Q.
+template <typename Function>
+Complex complexAmplitude(const Function& quantity, double omega) {
+  return {quantity(0.0), -quantity(0.5 * kPi / omega)};
+}
+
+Vector3cd incidentVelocity(const waves::RegularWave& wave, const Eigen::Vector3d& point, double omega) {
+  const Eigen::Vector3d atZero = wave.velocity(point, 0.0);
+  const Eigen::Vector3d atQuarter = wave.velocity(point, 0.5 * kPi / omega);
+  return atZero.cast<Complex>() - Complex(0.0, 1.0) * atQuarter.cast<Complex>();
+}
+
+/// Mean of the product of two harmonic quantities given by their complex amplitudes.
+double meanProduct(Complex a, Complex b) {
+  return 0.5 * std::real(a * std::conj(b));
+}
+
+/// Generalized normal (n, (x - reference) x n).
+Vector6d generalized(const Eigen::Vector3d& normal, const Eigen::Vector3d& point,
+                     const Eigen::Vector3d& reference) {
+  Vector6d result;
+  result.head<3>() = normal;
+  result.tail<3>() = (point - reference).cross(normal);
+  return result;
+}
+
+/// First-order displacement X = xi_T + theta x (x - reference) of a body point.
+Vector3cd displacement(const Eigen::Matrix<Complex, 6, 1>& motion, const Eigen::Vector3d& point,
+                       const Eigen::Vector3d& reference) {
+  const Vector3cd translation = motion.head<3>();
+  const Vector3cd rotation = motion.tail<3>();
+  const Vector3cd arm = (point - reference).cast<Complex>();
+  return translation + rotation.cross(arm);
+}
+
+/// The closed waterline of the wetted mesh, counter-clockwise seen from above.
+mesh::VertexMatrix orientedWaterline(const seakeeping::SeakeepingBody& body) {
+  mesh::VertexMatrix loop = seakeeping::meshWaterline(body.wetted.mesh);
+  if (loop.rows() < 3 && !body.wetted.waterlines.empty())
+    loop = body.wetted.waterlines.front();
+  if (loop.rows() < 3)
+    throw InputError("drift: the hull has no closed waterline (the waterline term needs one)");
+  double area = 0.0;
+  for (Eigen::Index i = 0; i < loop.rows(); ++i) {
+    const Eigen::Index j = (i + 1) % loop.rows();
+    area += loop(i, 0) * loop(j, 1) - loop(j, 0) * loop(i, 1);
+  }
+  if (area < 0.0)
+    loop = loop.colwise().reverse().eval();
+  return loop;
+}
+
+/// Gauss-Legendre nodes and weights on (0, 1).
+void gaussLegendreUnit(int count, std::vector<double>& nodes, std::vector<double>& weights) {
+  nodes.assign(static_cast<std::size_t>(count), 0.0);
+  weights.assign(static_cast<std::size_t>(count), 0.0);
+  for (int i = 0; i < count; ++i) {
+    double x = std::cos(kPi * (i + 0.75) / (count + 0.5));
+    double derivative = 1.0;
+    for (int iteration = 0; iteration < 100; ++iteration) {
+      double p0 = 1.0, p1 = x;
+      for (int n = 2; n <= count; ++n) {
+        const double p2 = ((2.0 * n - 1.0) * x * p1 - (n - 1.0) * p0) / n;
+        p0 = p1;
+        p1 = p2;
+      }
+      derivative = count * (x * p1 - p0) / (x * x - 1.0);
+      const double step = p1 / derivative;
+      x -= step;
+      if (std::abs(step) < 1e-15)
+        break;
+    }
+    nodes[static_cast<std::size_t>(i)] = 0.5 * (1.0 - x);
+    weights[static_cast<std::size_t>(i)] = 1.0 / ((1.0 - x * x) * derivative * derivative);
+  }
+}
+
+struct WaterlineSegments {
+  Eigen::MatrixX3d midpoints;
+  Eigen::VectorXd lengths;
+  Eigen::MatrixX3d normals;  ///< unit horizontal outward normals
+};
+
+WaterlineSegments waterlineSegments(const mesh::VertexMatrix& loop) {
+  WaterlineSegments segments;
+  const Eigen::Index count = loop.rows();
+  segments.midpoints.resize(count, 3);
+  segments.lengths.resize(count);
+  segments.normals.resize(count, 3);
+  for (Eigen::Index i = 0; i < count; ++i) {
+    const Eigen::Vector3d a = loop.row(i).transpose();
+    const Eigen::Vector3d b = loop.row((i + 1) % count).transpose();
+    const Eigen::Vector3d along = b - a;
+    const double length = std::hypot(along.x(), along.y());
+    segments.midpoints.row(i) = (0.5 * (a + b)).transpose();
+    segments.midpoints(i, 2) = 0.0;
+    segments.lengths(i) = length;
+    // Counter-clockwise loop: the outward normal is the direction of travel turned clockwise.
+    segments.normals.row(i) = length > 0.0 ? Eigen::RowVector3d(along.y() / length, -along.x() / length, 0.0)
+                                           : Eigen::RowVector3d::Zero();
+  }
+  return segments;
+}
+
+/// The waterline as the inner edges of the free-surface grid's first ring (counter-clockwise), with the
+/// disturbance elevation there from the first two rings.
+WaterlineSegments gridWaterline(const mesh::PanelMesh& surface, int around, const Eigen::VectorXcd& elevation,
+                                bool extrapolate, Eigen::VectorXcd& waterlineElevation) {
+  WaterlineSegments segments;
+  segments.midpoints.resize(around, 3);
+  segments.lengths.resize(around);
+  segments.normals.resize(around, 3);
+  waterlineElevation.resize(around);
+  for (int i = 0; i < around; ++i) {
+    const Eigen::Vector3d a = surface.corner(i, 0), b = surface.corner(i, 1);
+    const Eigen::Vector3d along = b - a;
+    const double length = along.head<2>().norm();
+    const Eigen::Vector3d middle = 0.5 * (a + b);
+    segments.midpoints.row(i) = middle.transpose();
+    segments.lengths(i) = length;
+    segments.normals.row(i) = Eigen::RowVector3d(along.y() / length, -along.x() / length, 0.0);
+    const Eigen::Index outer = around + i;
+    if (!extrapolate || outer >= surface.panelCount()) {
+      waterlineElevation(i) = elevation(i);
+      continue;
+    }
+    const double first = (surface.centroids().row(i).transpose() - middle).head<2>().norm();
+    const double second = (surface.centroids().row(outer).transpose() - middle).head<2>().norm();
+    waterlineElevation(i) = elevation(i) - first * (elevation(outer) - elevation(i)) / (second - first);
+  }
+  return segments;
+}
+
+/// Tangential least-squares gradient of a complex surface field on the hull (HullVelocity::SurfaceFit).
+/// values: the field at the collocation points (#hull x K); normalDerivative: its known normal derivative
+/// (#hull x K); extra: per panel, additional points on the panel's edges with their values (the waterline).
+struct ExtraPoint {
+  Eigen::Vector3d point;
+  Eigen::RowVectorXcd value;
+};
+
+std::array<Eigen::MatrixXcd, 3> surfaceFitGradient(const mesh::PanelMesh& hull,
+                                                   const Eigen::MatrixX3d& points,
+                                                   const Eigen::MatrixXcd& values,
+                                                   const Eigen::MatrixXcd& normalDerivative,
+                                                   const std::vector<std::vector<ExtraPoint>>& extra) {
+  const Eigen::Index nH = hull.panelCount();
+  const Eigen::Index columns = values.cols();
+  // Panels sharing a vertex position (patch-built meshes may duplicate vertices along seams).
+  const double size = (hull.vertices().colwise().maxCoeff() - hull.vertices().colwise().minCoeff()).norm();
+  const double tolerance = 1e-9 * std::max(size, 1e-12);
+  std::vector<std::vector<int>> vertexPanels(static_cast<std::size_t>(hull.vertexCount()));
+  std::vector<int> canonical(static_cast<std::size_t>(hull.vertexCount()));
+  {
+    std::vector<int> order(static_cast<std::size_t>(hull.vertexCount()));
+    for (std::size_t i = 0; i < order.size(); ++i)
+      order[i] = static_cast<int>(i);
+    std::sort(order.begin(), order.end(),
+              [&](int a, int b) { return hull.vertices()(a, 0) < hull.vertices()(b, 0); });
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      const int a = order[i];
+      canonical[static_cast<std::size_t>(a)] = a;
+      for (std::size_t j = i; j-- > 0;) {
+        const int b = order[j];
+        if (hull.vertices()(a, 0) - hull.vertices()(b, 0) > tolerance)
+          break;
+        if ((hull.vertices().row(a) - hull.vertices().row(b)).norm() <= tolerance) {
+          canonical[static_cast<std::size_t>(a)] = canonical[static_cast<std::size_t>(b)];
+          break;
+        }
+      }
+    }
+  }
+  for (Eigen::Index p = 0; p < nH; ++p) {
+    const mesh::Panel& panel = hull.panels()[static_cast<std::size_t>(p)];
+    for (int c = 0; c < panel.cornerCount(); ++c)
+      vertexPanels[static_cast<std::size_t>(
+                       canonical[static_cast<std::size_t>(panel.vertices[static_cast<std::size_t>(c)])])]
+          .push_back(static_cast<int>(p));
+  }
+  std::array<Eigen::MatrixXcd, 3> gradient;
+  for (auto& component : gradient)
+    component = Eigen::MatrixXcd::Zero(nH, columns);
+  const double sharpEdge = std::cos(60.0 * kPi / 180.0);
+  for (Eigen::Index p = 0; p < nH; ++p) {
+    const Eigen::Vector3d normal = hull.normals().row(p).transpose();
+    const Eigen::Vector3d centre = points.row(p).transpose();
+    Eigen::Vector3d first = normal.unitOrthogonal();
+    const Eigen::Vector3d second = normal.cross(first);
+    std::vector<int> neighbours;
+    const mesh::Panel& panel = hull.panels()[static_cast<std::size_t>(p)];
+    for (int c = 0; c < panel.cornerCount(); ++c) {
+      for (int q : vertexPanels[static_cast<std::size_t>(
+               canonical[static_cast<std::size_t>(panel.vertices[static_cast<std::size_t>(c)])])]) {
+        if (q != p && std::find(neighbours.begin(), neighbours.end(), q) == neighbours.end() &&
+            hull.normals().row(q).dot(normal.transpose()) > sharpEdge)
+          neighbours.push_back(q);
+      }
+    }
+    Eigen::Matrix2d normalMatrix = Eigen::Matrix2d::Zero();
+    Eigen::Matrix<std::complex<double>, 2, Eigen::Dynamic> rightHandSide =
+        Eigen::Matrix<std::complex<double>, 2, Eigen::Dynamic>::Zero(2, columns);
+    const auto addPoint = [&](const Eigen::Vector3d& x, const Eigen::RowVectorXcd& value) {
+      const Eigen::Vector3d offset = x - centre;
+      const Eigen::Vector2d tangential(offset.dot(first), offset.dot(second));
+      const double distanceSquared = tangential.squaredNorm();
+      if (!(distanceSquared > 0.0))
+        return;
+      const double weight = 1.0 / distanceSquared;
+      normalMatrix += weight * tangential * tangential.transpose();
+      const Eigen::RowVectorXcd difference =
+          value - values.row(p) - offset.dot(normal) * normalDerivative.row(p);
+      rightHandSide.row(0) += weight * tangential.x() * difference;
+      rightHandSide.row(1) += weight * tangential.y() * difference;
+    };
+    for (int q : neighbours)
+      addPoint(points.row(q).transpose(), values.row(q));
+    for (const ExtraPoint& point : extra[static_cast<std::size_t>(p)])
+      addPoint(point.point, point.value);
+    if (std::abs(normalMatrix.determinant()) < 1e-12 * normalMatrix.squaredNorm())
+      continue;  // isolated panel: no tangential gradient
+    const Eigen::Matrix2d inverse = normalMatrix.inverse();
+    const Eigen::Matrix<std::complex<double>, 2, Eigen::Dynamic> tangentialGradient =
+        inverse.cast<std::complex<double>>() * rightHandSide;
+    for (int c = 0; c < 3; ++c) {
+      gradient[static_cast<std::size_t>(c)].row(p) = first(c) * tangentialGradient.row(0) +
+                                                     second(c) * tangentialGradient.row(1) +
+                                                     normal(c) * normalDerivative.row(p);
+    }
+  }
+  return gradient;
+}
+
+/// The far-field drift from the total potential on a control cylinder (zero speed).
+FarFieldDrift farFieldDrift(const seakeeping::SourceField& field, const Eigen::VectorXcd& strengths,
+                            const waves::RegularWave& wave, const Eigen::Vector2d& centre, double radius,
+                            const Eigen::Vector3d& reference, double rho, double omega) {
+  const double k = wave.waveNumber();
+  const int around = std::max(96, static_cast<int>(std::ceil(16.0 * k * radius)));
+  constexpr int kDepthPoints = 16;
+  std::vector<double> nodes, weights;
+  gaussLegendreUnit(kDepthPoints, nodes, weights);
+  // Points: the waterline circle first (z = 0), then the depth nodes, z = ln(s) / (2 k): e^{2 k z} = s makes
+  // the quadratic integrand of the propagating wave smooth in s (dz = ds / (2 k s)).
+  Eigen::MatrixX3d points((1 + kDepthPoints) * around, 3);
+  for (int level = 0; level <= kDepthPoints; ++level) {
+    const double z = level == 0 ? 0.0 : std::log(nodes[static_cast<std::size_t>(level - 1)]) / (2.0 * k);
+    for (int a = 0; a < around; ++a) {
+      const double angle = 2.0 * kPi * a / around;
+      points.row(level * around + a) =
+          Eigen::RowVector3d(centre.x() + radius * std::cos(angle), centre.y() + radius * std::sin(angle), z);
+    }
+  }
+  Eigen::MatrixXcd potential;
+  std::array<Eigen::MatrixXcd, 3> velocity;
+  field.evaluate(points, strengths, potential, velocity);
+  FarFieldDrift result;
+  result.radius = radius;
+  result.centre = centre;
+  const double arc = 2.0 * kPi * radius / around;
+  double forceX = 0.0, forceY = 0.0, momentOrigin = 0.0;
+  for (int level = 0; level <= kDepthPoints; ++level) {
+    for (int a = 0; a < around; ++a) {
+      const Eigen::Index p = level * around + a;
+      const Eigen::Vector3d x = points.row(p).transpose();
+      const double angle = 2.0 * kPi * a / around;
+      const Eigen::Vector3d normal(std::cos(angle), std::sin(angle), 0.0);
+      const double armNormal = x.x() * normal.y() - x.y() * normal.x();  // (x x n)_z
+      const Vector3cd incident = incidentVelocity(wave, x, omega);
+      Vector3cd gradient;
+      for (int c = 0; c < 3; ++c)
+        gradient(c) = incident(c) + velocity[static_cast<std::size_t>(c)](p, 0);
+      if (level == 0) {
+        // Waterline of the control surface: zeta = -(1/g) d phi/dt.
+        const Complex incidentPotential =
+            complexAmplitude([&](double t) { return wave.potential(x, t); }, omega);
+        const Complex zeta = -Complex(0.0, omega / kGravity) * (incidentPotential + potential(p, 0));
+        const double wedge = -0.5 * rho * kGravity * meanProduct(zeta, zeta) * arc;
+        forceX += wedge * normal.x();
+        forceY += wedge * normal.y();
+        momentOrigin += wedge * armNormal;
+        continue;
+      }
+      const double weight = arc * weights[static_cast<std::size_t>(level - 1)] /
+                            (2.0 * k * nodes[static_cast<std::size_t>(level - 1)]);
+      const Complex normalVelocity =
+          gradient(0) * normal.x() + gradient(1) * normal.y() + gradient(2) * normal.z();
+      double squared = 0.0;
+      for (int c = 0; c < 3; ++c)
+        squared += meanProduct(gradient(c), gradient(c));
+      const double pressurePart = 0.5 * rho * squared;
+      forceX += weight * (pressurePart * normal.x() - rho * meanProduct(gradient.x(), normalVelocity));
+      forceY += weight * (pressurePart * normal.y() - rho * meanProduct(gradient.y(), normalVelocity));
+      const Complex angularVelocity = x.x() * gradient.y() - x.y() * gradient.x();
+      momentOrigin +=
+          weight * (pressurePart * armNormal - rho * meanProduct(angularVelocity, normalVelocity));
+    }
+  }
+  result.forceX = forceX;
+  result.forceY = forceY;
+  // About the reference point: M_ref = M_origin - (reference x F)_z.
+  result.momentZ = momentOrigin - (reference.x() * forceY - reference.y() * forceX);
+  return result;
+}
+
+}  // namespace
+
+const std::array<std::string, 4>& nearFieldTermNames() {
+  static const std::array<std::string, 4> names{{"waterline", "velocity_squared", "motion", "rotation"}};
+  return names;
+}
+
+DriftCoefficients driftCoefficients(double forceX, double forceY, double momentZ, double rho,
+                                    double amplitude, double beam, double length) {
+  const double forceScale = rho * kGravity * amplitude * amplitude * beam * beam / length;
+  const double momentScale = rho * kGravity * amplitude * amplitude * beam * beam;
+  return {forceX / forceScale, forceY / forceScale, momentZ / momentScale};
+}
+
+MeanDriftLoads computeMeanDrift(const seakeeping::SeakeepingBody& body, const seakeeping::WaveResult& result,
+                                const waves::RegularWaveParameters& waveParameters,
+                                const MeanDriftOptions& options) {
+  const seakeeping::FirstOrderFields& fields = result.firstOrder;
+  const mesh::PanelMesh& hull = body.wetted.mesh;
+  const mesh::PanelMesh& surface = result.freeSurfaceMesh;
+  const Eigen::Index nH = hull.panelCount();
+  if (fields.sourceStrengths.size() != nH + surface.panelCount() || fields.sourceStrengths.size() == 0)
+    throw InputError("drift: the wave run carries no first-order fields for this hull");
+  if (waveParameters.speed != 0.0)
+    throw InputError(
+        "drift: mean drift loads at forward speed are not implemented yet (zero speed only; docs/drift.md)");
+  const waves::RegularWave wave(waveParameters);
+  const double omega = fields.omegaE;
+  const double rho = options.rho;
+  const Eigen::Vector3d& reference = body.reference;
+  const seakeeping::SourceField field(hull, surface);
+
+  // Evaluation points: hull collocation points, then the waterline segment midpoints.
+  Eigen::VectorXcd gridElevation;
+  const bool fromGrid = options.waterlineElevation != WaterlineElevation::SourcePotential;
+  if (fromGrid && fields.freeSurfaceAround <= 0)
+    throw InputError("drift: the wave run carries no free-surface grid layout");
+  const bool extrapolate = options.waterlineElevation == WaterlineElevation::FreeSurfaceExtrapolated;
+  const WaterlineSegments waterline =
+      fromGrid ? gridWaterline(surface, fields.freeSurfaceAround, fields.freeSurfaceElevation, extrapolate,
+                               gridElevation)
+               : waterlineSegments(orientedWaterline(body));
+  // The same per period of the window (columns 1..periods of the evaluation below).
+  std::vector<Eigen::VectorXcd> gridElevationPeriods;
+  if (fromGrid) {
+    for (Eigen::Index p = 0; p < fields.waterlineRingElevationPeriods.cols(); ++p) {
+      Eigen::VectorXcd rings = Eigen::VectorXcd::Zero(surface.panelCount());
+      rings.head(fields.waterlineRingElevationPeriods.rows()) = fields.waterlineRingElevationPeriods.col(p);
+      Eigen::VectorXcd atWaterline;
+      gridWaterline(surface, fields.freeSurfaceAround, rings, extrapolate, atWaterline);
+      gridElevationPeriods.push_back(atWaterline);
+    }
+  }
+  const Eigen::Index nW = waterline.midpoints.rows();
+  Eigen::MatrixX3d points(nH + nW, 3);
+  points.topRows(nH) = field.hullCollocationPoints();
+  points.bottomRows(nW) = waterline.midpoints;
+  const Eigen::Index periods = fields.sourceStrengthPeriods.cols();
+  Eigen::MatrixXcd strengths(field.panelCount(), 1 + periods);
+  strengths.col(0) = fields.sourceStrengths;
+  strengths.rightCols(periods) = fields.sourceStrengthPeriods;
+  Eigen::MatrixXcd potential;
+  std::array<Eigen::MatrixXcd, 3> velocity;
+  field.evaluate(points, strengths, potential, velocity);
+
+  // Disturbance potential at the waterline points, per column (window, then the periods).
+  Eigen::MatrixXcd waterlinePotential(nW, strengths.cols());
+  for (Eigen::Index column = 0; column < strengths.cols(); ++column) {
+    for (Eigen::Index s = 0; s < nW; ++s) {
+      if (!fromGrid) {
+        waterlinePotential(s, column) = potential(nH + s, column);
+        continue;
+      }
+      const Complex elevation =
+          column == 0 ? gridElevation(s) : gridElevationPeriods[static_cast<std::size_t>(column - 1)](s);
+      waterlinePotential(s, column) = Complex(0.0, kGravity / omega) * elevation;  // phi = (i g / omega) zeta
+    }
+  }
+  if (options.hullVelocity == HullVelocity::SurfaceFit) {
+    // The waterline points lying on each hull panel's edges join that panel's fit.
+    std::vector<std::vector<ExtraPoint>> extra(static_cast<std::size_t>(nH));
+    const double size = (hull.vertices().colwise().maxCoeff() - hull.vertices().colwise().minCoeff()).norm();
+    const double onEdge = 1e-6 * size;
+    for (Eigen::Index p = 0; p < nH; ++p) {
+      const int corners = hull.panels()[static_cast<std::size_t>(p)].cornerCount();
+      for (int c = 0; c < corners; ++c) {
+        const Eigen::Vector3d a = hull.corner(p, c), b = hull.corner(p, (c + 1) % corners);
+        if (std::abs(a.z()) > onEdge || std::abs(b.z()) > onEdge)
+          continue;
+        const Eigen::Vector3d along = b - a;
+        const double length = along.norm();
+        for (Eigen::Index s = 0; s < nW; ++s) {
+          const Eigen::Vector3d m = waterline.midpoints.row(s).transpose();
+          const double t = (m - a).dot(along) / (length * length);
+          if (t < 0.0 || t > 1.0 || (a + t * along - m).norm() > onEdge)
+            continue;
+          extra[static_cast<std::size_t>(p)].push_back({m, waterlinePotential.row(s)});
+        }
+      }
+    }
+    Eigen::MatrixXcd normalDerivative = Eigen::MatrixXcd::Zero(nH, strengths.cols());
+    for (int c = 0; c < 3; ++c)
+      normalDerivative += hull.normals().col(c).cast<Complex>().asDiagonal() *
+                          velocity[static_cast<std::size_t>(c)].topRows(nH);
+    const std::array<Eigen::MatrixXcd, 3> fitted =
+        surfaceFitGradient(hull, points.topRows(nH), potential.topRows(nH), normalDerivative, extra);
+    for (int c = 0; c < 3; ++c)
+      velocity[static_cast<std::size_t>(c)].topRows(nH) = fitted[static_cast<std::size_t>(c)];
+  }
+
+  // Incident wave at the points (independent of the period).
+  std::vector<Vector3cd> incidentGradient(static_cast<std::size_t>(nH));
+  for (Eigen::Index p = 0; p < nH; ++p)
+    incidentGradient[static_cast<std::size_t>(p)] = incidentVelocity(wave, points.row(p).transpose(), omega);
+  Eigen::VectorXcd incidentElevation(nW);
+  for (Eigen::Index s = 0; s < nW; ++s) {
+    const double x = waterline.midpoints(s, 0), y = waterline.midpoints(s, 1);
+    incidentElevation(s) = complexAmplitude([&](double t) { return wave.elevation(x, y, t); }, omega);
+  }
+  const Eigen::MatrixXd normals = seakeeping::generalizedNormals(hull, reference);
+
+  const auto evaluate = [&](Eigen::Index column, const Eigen::Matrix<Complex, 6, 1>& motion,
+                            const Eigen::Matrix<Complex, 6, 1>& hydrodynamicForce) {
+    NearFieldTerms terms;
+    for (Eigen::Index p = 0; p < nH; ++p) {
+      const Eigen::Vector3d x = points.row(p).transpose();
+      Vector3cd gradient = incidentGradient[static_cast<std::size_t>(p)];
+      for (int c = 0; c < 3; ++c)
+        gradient(c) += velocity[static_cast<std::size_t>(c)](p, column);
+      double squared = 0.0;
+      for (int c = 0; c < 3; ++c)
+        squared += meanProduct(gradient(c), gradient(c));
+      const Vector3cd moved = displacement(motion, x, reference);
+      // <X . grad(d phi/dt)> with d phi/dt = i omega phi.
+      const Complex rateFactor(0.0, omega);
+      double motionGradient = 0.0;
+      for (int c = 0; c < 3; ++c)
+        motionGradient += meanProduct(moved(c), rateFactor * gradient(c));
+      const Vector6d weighted = normals.row(p).transpose() * hull.areas()(p);
+      terms.velocitySquared += 0.5 * rho * squared * weighted;
+      terms.motion += rho * motionGradient * weighted;
+    }
+    for (Eigen::Index s = 0; s < nW; ++s) {
+      const Eigen::Vector3d x = waterline.midpoints.row(s).transpose();
+      // zeta = -(1/g) d phi/dt on the free surface (zero speed), relative to the hull's vertical motion.
+      const Complex disturbance = -Complex(0.0, omega / kGravity) * waterlinePotential(s, column);
+      const Complex relative = incidentElevation(s) + disturbance - displacement(motion, x, reference)(2);
+      const Vector6d normal = generalized(waterline.normals.row(s).transpose(), x, reference);
+      terms.waterline +=
+          -0.5 * rho * kGravity * meanProduct(relative, relative) * waterline.lengths(s) * normal;
+    }
+    // Rotation of the first-order fluid force and moment (hydrodynamic minus the restoring change):
+    // <theta x F1>. For the free modes F1 = M xi'' (Pinkster's form); restrained modes keep the force the
+    // restraint carries, so the fluid force itself is used.
+    const Eigen::Matrix<Complex, 6, 1> fluidForce =
+        hydrodynamicForce - body.restoring.cast<Complex>() * motion;
+    const Vector3cd rotation = motion.tail<3>();
+    for (int c = 0; c < 3; ++c) {
+      const Vector3cd force = fluidForce.head<3>();
+      const Vector3cd moment = fluidForce.tail<3>();
+      const int a = (c + 1) % 3, b = (c + 2) % 3;
+      terms.rotation(c) = meanProduct(rotation(a), force(b)) - meanProduct(rotation(b), force(a));
+      terms.rotation(3 + c) = meanProduct(rotation(a), moment(b)) - meanProduct(rotation(b), moment(a));
+    }
+    return terms;
+  };
+
+  Eigen::Matrix<Complex, 6, 1> windowMotion, windowForce;
+  for (int j = 0; j < 6; ++j) {
+    windowMotion(j) = fields.motions(j);
+    windowForce(j) = result.force[static_cast<std::size_t>(j)] * waveParameters.amplitude;
+  }
+  MeanDriftLoads loads;
+  loads.nearField = evaluate(0, windowMotion, windowForce);
+  const Vector6d total = loads.nearField.total();
+  const double length = std::max(body.length, 1e-12);
+  const Eigen::Vector3d horizontal(total(0), total(1), total(5) / length);
+  const double size = horizontal.cwiseAbs().maxCoeff();
+  for (Eigen::Index p = 0; p < periods; ++p) {
+    const Eigen::Matrix<Complex, 6, 1> motion = fields.motionPeriods.col(p);
+    const Eigen::Matrix<Complex, 6, 1> force = fields.forcePeriods.col(p);
+    const Vector6d value = evaluate(1 + p, motion, force).total();
+    const Eigen::Vector3d periodHorizontal(value(0), value(1), value(5) / length);
+    if (size > 0.0)
+      loads.periodSpread =
+          std::max(loads.periodSpread, (periodHorizontal - horizontal).cwiseAbs().maxCoeff() / size);
+  }
+
+  if (options.farField) {
+    // Control cylinder between the body and the beach (the beach damps the waves, so momentum is not
+    // conserved inside it).
+    const mesh::VertexMatrix loop = orientedWaterline(body);
+    const Eigen::Vector2d centre = loop.leftCols<2>().colwise().mean().transpose();
+    double largest = 0.0, smallest = std::numeric_limits<double>::infinity();
+    for (Eigen::Index i = 0; i < loop.rows(); ++i) {
+      const double distance = (loop.row(i).head<2>().transpose() - centre).norm();
+      largest = std::max(largest, distance);
+      smallest = std::min(smallest, distance);
+    }
+    const double outer = smallest + result.discretisation.beachStart;
+    double radius = options.controlRadius;
+    if (radius == 0.0 && outer > 1.1 * largest)
+      radius = std::min(1.5 * largest, 0.5 * (largest + outer));
+    if (radius > 0.0)
+      loads.farField =
+          farFieldDrift(field, fields.sourceStrengths, wave, centre, radius, reference, rho, omega);
+  }
+  return loads;
+}
+
+}  // namespace helmwave::drift

@@ -1,0 +1,96 @@
+// Freely floating hemisphere at zero speed, all six modes free (surge, heave and pitch respond in head seas):
+// the near-field mean drift force (Pinkster: waterline, velocity squared, motion and rotation terms) against
+// the far-field momentum flux of the same solution. The two share only the first-order solution, so their
+// agreement checks the motion and rotation terms, which vanish for the fixed cylinder.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include "core/common/conventions.hpp"
+#include "core/drift/mean_drift.hpp"
+#include "core/mesh/builtin_hulls.hpp"
+#include "core/seakeeping/rigid_body.hpp"
+
+using namespace helmwave;
+
+namespace {
+
+constexpr double kRho = 1025.0;
+
+struct HemisphereDrift {
+  double nearField = 0.0;
+  double farField = 0.0;
+  drift::NearFieldTerms terms;
+  double heaveRao = 0.0;
+};
+
+HemisphereDrift floatingHemisphere(double ka, const std::array<bool, 6>& freeModes, bool graded = false,
+                                   int panels = 600) {
+  mesh::HullMeshOptions meshOptions;
+  meshOptions.targetPanels = panels;
+  const auto hull = mesh::makeBuiltinHull(
+      ParameterSpec::parse(graded ? "hemisphere:r=1,grading=1" : "hemisphere:r=1"), meshOptions);
+  seakeeping::SeakeepingBody body;
+  body.wetted = hull.wetted;
+  body.length = 2.0;
+  const double mass = kRho * seakeeping::computeHydrostatics(hull.wetted.mesh).volume;
+  body.reference = Eigen::Vector3d(0.0, 0.0, -0.2);
+  body.mass = seakeeping::rigidBodyMass(mass, Eigen::Vector3d(0.5, 0.5, 0.5));
+  body.restoring = seakeeping::hydrostaticRestoring(hull.wetted.mesh, kRho, body.reference, body.reference);
+  seakeeping::TimeDomainOptions options;
+  options.rho = kRho;
+  options.periods = 20;
+  options.stepsPerPeriod = 0;  // automatic, as the CLI
+  options.firstSpacingFromHullRow = graded;
+  waves::RegularWaveParameters wave;
+  wave.amplitude = 0.02;
+  wave.omega = std::sqrt(ka * kGravity);
+  wave.heading = kPi;
+  seakeeping::MotionModes modes;
+  modes.free = freeModes;
+  const seakeeping::WaveResult result = seakeeping::runWave(body, wave, modes, options);
+  drift::MeanDriftOptions driftOptions;
+  driftOptions.rho = kRho;
+  const drift::MeanDriftLoads loads = drift::computeMeanDrift(body, result, wave, driftOptions);
+  HemisphereDrift drift;
+  const double scale = kRho * kGravity * wave.amplitude * wave.amplitude;
+  drift.nearField = loads.nearField.total()(0) / scale;
+  drift.farField = loads.farField ? loads.farField->forceX / scale : std::nan("");
+  drift.terms = loads.nearField;
+  drift.heaveRao = std::abs(result.rao[2]);
+  std::printf("K a %.2f: heave RAO %.3f, near %.4f far %.4f (wl %.4f v2 %.4f motion %.4f rotation %.4f)\n",
+              ka, drift.heaveRao, drift.nearField, drift.farField, loads.nearField.waterline(0) / scale,
+              loads.nearField.velocitySquared(0) / scale, loads.nearField.motion(0) / scale,
+              loads.nearField.rotation(0) / scale);
+  return drift;
+}
+
+}  // namespace
+
+// Head seas travelling towards -x: the drift pushes the body towards -x. Surge and heave free at K a = 1
+// (near the heave resonance, RAO 1.85), default 600-panel mesh: near and far field within 10 % (measured 8 %;
+// fixed body 1 %, surge alone 3.5 %), with the motion term a large part of the near field (leaving it out
+// moves the near field by about 75 %). With pitch free they do not agree yet (docs/drift.md, open).
+TEST(HemisphereDrift, SurgeHeaveNearFieldMatchesFarFieldAtKaOne) {
+  const HemisphereDrift drift = floatingHemisphere(1.0, {{true, false, true, false, false, false}});
+  EXPECT_LT(drift.nearField, 0.0);
+  EXPECT_NEAR(drift.nearField / drift.farField, 1.0, 0.10);
+  EXPECT_GT(std::abs(drift.terms.motion(0)), 0.3 * std::abs(drift.terms.total()(0)));
+}
+
+// Diagnostic sweep (not in CI): HW_KA (one K a), HW_MODES (six 0/1 flags, surge..yaw), HW_GRADED,
+// HW_PANELS select the case; docs/drift.md lists what it gave.
+TEST(HemisphereDrift, DISABLED_Sweep) {
+  const char* list = std::getenv("HW_KA");
+  std::array<bool, 6> modes{{true, false, true, false, true, false}};
+  if (const char* selection = std::getenv("HW_MODES"))
+    for (std::size_t j = 0; j < 6 && selection[j] != '\0'; ++j)
+      modes[j] = selection[j] == '1';
+  const int panels = std::getenv("HW_PANELS") ? std::atoi(std::getenv("HW_PANELS")) : 600;
+  for (const double ka : list ? std::vector<double>{std::atof(list)} : std::vector<double>{0.5, 1.0, 2.0})
+    floatingHemisphere(ka, modes, std::getenv("HW_GRADED") != nullptr, panels);
+}
