@@ -48,6 +48,7 @@ void runRadiationCommand(const RadiationOptions& options) {
   seakeeping::TimeDomainOptions settings = options.numerics;
   settings.rho = options.rho;
   settings.speed = options.speed;
+  printEstimateOnStderr(settings);
   // Default amplitude: small against the body (linear theory is amplitude-independent anyway).
   const double amplitude = options.amplitude > 0.0 ? options.amplitude : 0.01 * body.length;
   TerminalProgress progress;
@@ -93,6 +94,7 @@ void runRadiationCommand(const RadiationOptions& options) {
   out["hull_panels"] = d.hullPanels;
   out["free_surface_panels"] = d.freeSurfacePanels;
   out["time_step_s"] = d.timeStep;
+  addEstimateToJson(d, out);
   out["reference_point_m"] = {body.reference.x(), body.reference.y(), body.reference.z()};
   printJson(out);
 }

@@ -1,6 +1,9 @@
 #include "app/cli/time_domain_cli.hpp"
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <string>
 
@@ -89,6 +92,21 @@ void addTimeDomainNumericsOptions(CLI::App* command, seakeeping::TimeDomainOptio
           "pressure-integral with neumann-kelvin); the form used is recorded in the output")
       ->check(CLI::IsMember({"automatic", "tuck-m-terms", "pressure-integral"}))
       ->default_str(seakeeping::convectiveForceFormName(numerics.convectiveForce));
+}
+
+void printEstimateOnStderr(seakeeping::TimeDomainOptions& numerics) {
+  numerics.estimateReady = [](const seakeeping::ResourceEstimate& estimate) {
+    // On a terminal the progress bar may be drawn on the current line: overwrite it, the bar redraws below.
+    const bool terminal = isatty(STDERR_FILENO) != 0;
+    std::fprintf(stderr, "%sestimate: %s%s\n", terminal ? "\r" : "",
+                 seakeeping::describeEstimate(estimate).c_str(), terminal ? "\033[K" : "");
+    std::fflush(stderr);
+  };
+}
+
+void addEstimateToJson(const seakeeping::DiscretisationReport& report, nlohmann::json& json) {
+  json["estimated_memory_bytes"] = report.estimate.memoryBytes;
+  json["estimated_seconds"] = report.estimate.seconds;
 }
 
 }  // namespace helmwave::cli

@@ -4,6 +4,7 @@
 /// seakeeping), declared once so both commands document and default them the same way.
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "core/seakeeping/time_domain_solver.hpp"
@@ -18,5 +19,12 @@ seakeeping::TimeDomainOptions timeDomainCliDefaults();
 /// numerics. periodsHelp describes --periods for this command.
 void addTimeDomainNumericsOptions(CLI::App* command, seakeeping::TimeDomainOptions& numerics,
                                   const std::string& periodsHelp);
+
+/// Makes the run print its memory and time estimate on stderr (one line "estimate: ...") before the influence
+/// matrix is assembled, whatever --json says (stdout stays one JSON object).
+void printEstimateOnStderr(seakeeping::TimeDomainOptions& numerics);
+
+/// The estimate's --json keys: estimated_memory_bytes [bytes] and estimated_seconds [s].
+void addEstimateToJson(const seakeeping::DiscretisationReport& report, nlohmann::json& json);
 
 }  // namespace helmwave::cli

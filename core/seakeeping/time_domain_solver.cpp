@@ -118,6 +118,10 @@ class Engine {
     hull_ = &body.wetted.mesh;
     nH_ = hull_->panelCount();
     nF_ = grid_->panelCount();
+    report_.estimate = estimateResources(*grid_, nH_, omegaE, options);
+    refuseIfMemoryExceeded(report_.estimate, options.grid, nH_);
+    if (options.estimateReady)
+      options.estimateReady(report_.estimate);
     if (progress != nullptr)
       progress->report(0.05, "assembling the influence matrix");
     normals_ = generalizedNormals(*hull_, body.reference);

@@ -23,12 +23,14 @@
 
 #include <Eigen/Core>
 #include <complex>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "core/common/progress.hpp"
 #include "core/mesh/panel_mesh.hpp"
 #include "core/seakeeping/free_surface_grid.hpp"
+#include "core/seakeeping/resource_estimate.hpp"
 #include "core/seakeeping/rigid_body.hpp"
 #include "core/waves/regular_wave.hpp"
 
@@ -106,6 +108,10 @@ struct TimeDomainOptions {
   /// short waves (up to 2-5 % growth per step on the model problem of stableTimeStep, docs/seakeeping.md); at
   /// 0.5 it is below 2e-3 per step.
   double forwardSpeedStepFraction = 0.5;
+  /// Called once with the memory and time estimate, after the free-surface grid is built and before the
+  /// influence matrix is assembled (e.g. to print it); may be empty. A run whose memory would exceed the
+  /// available memory is refused with InputError before this call (resource_estimate.hpp).
+  std::function<void(const ResourceEstimate&)> estimateReady;
 };
 
 /// A body prepared for seakeeping: wetted surface, waterline, inertia and restoring.
@@ -136,6 +142,8 @@ struct DiscretisationReport {
   double stepSeconds = 0.0;
   int steps = 0;
   std::size_t matrixBytes = 0;
+  /// The estimate made before assembly (resource_estimate.hpp).
+  ResourceEstimate estimate;
   std::string linearisation;
   std::string convectiveForce;
 };
