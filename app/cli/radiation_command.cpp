@@ -120,8 +120,10 @@ void registerRadiationCommand(CLI::App& application) {
   command->add_option("--amplitude", options->amplitude, "oscillation amplitude [m or rad] (default 0.01 L)");
   addWaterDensityOption(command, options->rho);
   addTimeDomainNumericsOptions(command, options->numerics, "simulated periods");
-  command->add_flag("--json", options->json,
-                    "print one JSON object: added_mass, damping (SI), rho_kg_m3, omega_e, periods_used, ...");
+  command->add_flag(
+      "--json", options->json,
+      "print one JSON object: added_mass, damping (SI), rho_kg_m3, omega_e, periods_used, ..., "
+      "estimated_memory_bytes, estimated_seconds (the estimate printed on stderr before assembly)");
   command->callback([options]() { runRadiationCommand(*options); });
 }
 

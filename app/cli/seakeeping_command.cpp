@@ -1,5 +1,6 @@
 /// helmwave-cli seakeeping: motion RAOs of a hull in a regular wave at zero or forward speed (time-domain
 /// Rankine panel method, docs/seakeeping.md).
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -17,9 +18,14 @@
 #include "core/common/conventions.hpp"
 #include "core/common/errors.hpp"
 #include "core/io/hull_loader.hpp"
+#include "core/io/mesh_writers.hpp"
+#include "core/seakeeping/harmonic_analysis.hpp"
 #include "core/seakeeping/rigid_body.hpp"
 #include "core/seakeeping/time_domain_solver.hpp"
 #include "core/waves/dispersion.hpp"
+#ifdef HELMWAVE_HAVE_RENDER
+#include "ui/render/seakeeping_figures.hpp"
+#endif
 
 namespace helmwave::cli {
 namespace {
@@ -38,6 +44,7 @@ struct SeakeepingOptions {
   double rollDamping = 0.0;
   seakeeping::TimeDomainOptions numerics = timeDomainCliDefaults();
   std::string out;
+  std::optional<std::string> figures;
   bool json = false;
 };
 
@@ -84,8 +91,71 @@ Eigen::Vector3d parseRadii(const std::string& text, double length, double beam) 
   return radii;
 }
 
+/// First harmonic at frequency omega [rad/s] of per-panel fields sampled at times (the last-period
+/// snapshots): the complex amplitude Q per panel with q(t) = mean + Re{Q exp(i omega t)} (least squares over
+/// all samples).
+Eigen::VectorXcd firstHarmonic(const std::vector<double>& times, const std::vector<Eigen::VectorXd>& fields,
+                               double omega) {
+  if (fields.empty())
+    return {};
+  Eigen::VectorXcd amplitude(fields.front().size());
+  std::vector<double> samples(fields.size());
+  for (Eigen::Index p = 0; p < amplitude.size(); ++p) {
+    for (std::size_t s = 0; s < fields.size(); ++s)
+      samples[s] = fields[s](p);
+    amplitude(p) = seakeeping::fitHarmonic(times, samples, omega, 0, samples.size()).complexAmplitude();
+  }
+  return amplitude;
+}
+
+/// The last-period fields as ParaView files in directory: hull_NNN.vtp (dynamic pressure) and
+/// free_surface_NNN.vtp (elevation) per snapshot, seakeeping.pvd listing both parts at every instant, and
+/// hull_harmonic.vtp / free_surface_harmonic.vtp with the first-harmonic amplitude and phase.
+void writeParaViewFiles(const std::filesystem::path& directory, const seakeeping::WaveResult& result,
+                        const mesh::PanelMesh& hull) {
+  const auto numbered = [](const std::string& stem, std::size_t index) {
+    std::ostringstream name;
+    name << stem << '_' << std::setw(3) << std::setfill('0') << index << ".vtp";
+    return name.str();
+  };
+  std::ostringstream collection;
+  collection << std::setprecision(10);
+  for (std::size_t s = 0; s < result.snapshotTimes.size(); ++s) {
+    io::PanelFields hullFields;
+    hullFields.scalars["dynamic_pressure_Pa"] = result.hullPressure[s];
+    io::writeVtp(directory / numbered("hull", s), hull, hullFields);
+    io::PanelFields surfaceFields;
+    surfaceFields.scalars["elevation_m"] = result.freeSurfaceElevation[s];
+    io::writeVtp(directory / numbered("free_surface", s), result.freeSurfaceMesh, surfaceFields);
+    for (const auto& [part, stem] : {std::pair<int, std::string>{0, "hull"}, {1, "free_surface"}}) {
+      collection << "    <DataSet timestep=\"" << result.snapshotTimes[s] << "\" group=\"\" part=\"" << part
+                 << "\" file=\"" << numbered(stem, s) << "\"/>\n";
+    }
+  }
+  writeFileAtomically(directory / "seakeeping.pvd", [&](std::ostream& stream) {
+    stream << "<?xml version=\"1.0\"?>\n"
+           << "<!-- helmwave seakeeping, last period: part 0 = wetted hull (dynamic pressure), part 1 = free "
+              "surface (elevation) -->\n"
+           << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n  <Collection>\n"
+           << collection.str() << "  </Collection>\n</VTKFile>\n";
+  });
+  const auto harmonicFields = [&](const std::vector<Eigen::VectorXd>& snapshots, const std::string& name,
+                                  const mesh::PanelMesh& mesh) {
+    const Eigen::VectorXcd amplitude = firstHarmonic(result.snapshotTimes, snapshots, result.omegaE);
+    io::PanelFields fields;
+    fields.vectors["panel_centroid_m"] = mesh.centroids();
+    fields.scalars[name + "_amplitude" + (name == "elevation" ? "_m" : "_Pa")] = amplitude.cwiseAbs();
+    fields.scalars[name + "_phase_deg"] =
+        amplitude.unaryExpr([](const std::complex<double>& q) { return radiansToDegrees(std::arg(q)); });
+    return fields;
+  };
+  io::writeVtp(directory / "hull_harmonic.vtp", hull, harmonicFields(result.hullPressure, "pressure", hull));
+  io::writeVtp(directory / "free_surface_harmonic.vtp", result.freeSurfaceMesh,
+               harmonicFields(result.freeSurfaceElevation, "elevation", result.freeSurfaceMesh));
+}
+
 void writeOutputs(const std::filesystem::path& directory, const seakeeping::WaveResult& result,
-                  const nlohmann::json& summary) {
+                  const mesh::PanelMesh& hull, const nlohmann::json& summary) {
   if (!std::filesystem::is_directory(directory)) {
     std::error_code error;
     std::filesystem::create_directories(directory, error);
@@ -138,10 +208,79 @@ void writeOutputs(const std::filesystem::path& directory, const seakeeping::Wave
       stream << '\n';
     }
   });
+  writeParaViewFiles(directory, result, hull);
 }
+
+#ifdef HELMWAVE_HAVE_RENDER
+/// The report figures of `--figures DIR` (ui/render/seakeeping_figures.hpp).
+void writeFigures(const std::filesystem::path& directory, const seakeeping::WaveResult& result,
+                  const io::LoadedHull& hull, const seakeeping::MotionModes& modes,
+                  const SeakeepingOptions& options, const nlohmann::json& summary) {
+  if (result.snapshotTimes.empty())
+    throw InputError("--figures: the run saved no snapshot of the last period");
+  render::SeakeepingFigureData data;
+  data.hull = hull.wetted.mesh;
+  data.waterlines = hull.wetted.waterlines;
+  const double length = summary["wave_length_m"].get<double>();
+  const double shipLength = hull.length > 0.0 ? hull.length : 1.0;
+  data.viewScale = std::max(shipLength, length);
+  data.waveAmplitude = result.waveAmplitude;
+  data.freeSurface = result.freeSurfaceMesh;
+  data.elevation = result.freeSurfaceElevation.back();
+  data.elevationTime = result.snapshotTimes.back();
+  data.elevationAmplitude =
+      firstHarmonic(result.snapshotTimes, result.freeSurfaceElevation, result.omegaE).cwiseAbs();
+  data.pressureAmplitude = firstHarmonic(result.snapshotTimes, result.hullPressure, result.omegaE).cwiseAbs();
+  std::ostringstream caption;
+  caption << std::setprecision(3) << hull.description.substr(0, hull.description.find(" (")) << ", Fn "
+          << summary["froude_number"].get<double>() << ", heading " << options.headingDegrees
+          << " deg, lambda/L " << length / shipLength << ", zeta_a " << result.waveAmplitude << " m";
+  data.caption = caption.str();
+
+  render::TimeHistoryPanel translations{"elevation, translation [m]", {}};
+  translations.series.push_back({"incident wave at the origin zeta_I", result.times, result.incidentElevation,
+                                 render::SeriesStyle::Lines});
+  render::TimeHistoryPanel rotations{"rotation [deg]", {}};
+  for (int j = 0; j < 6; ++j) {
+    if (!modes.free[static_cast<std::size_t>(j)])
+      continue;
+    render::DataSeries series{
+        seakeeping::modeNames()[static_cast<std::size_t>(j)], result.times, {}, render::SeriesStyle::Lines};
+    for (const auto& motion : result.motions)
+      series.y.push_back(j < 3 ? motion(j) : radiansToDegrees(motion(j)));
+    (j < 3 ? translations : rotations).series.push_back(std::move(series));
+  }
+  data.timeHistories.push_back(std::move(translations));
+  if (!rotations.series.empty())
+    data.timeHistories.push_back(std::move(rotations));
+  if (data.timeHistories.size() == 1 && data.timeHistories.front().series.size() == 1) {
+    // A fixed body: the wave forces it is held against.
+    render::TimeHistoryPanel forces{"hydrodynamic force [kN]", {}};
+    for (int j = 0; j < 3; ++j) {
+      render::DataSeries series{
+          "F" + std::to_string(j + 1) + " (" + seakeeping::modeNames()[static_cast<std::size_t>(j)] + ")",
+          result.times,
+          {},
+          render::SeriesStyle::Lines};
+      for (const auto& force : result.forcesTime)
+        series.y.push_back(1e-3 * force(j));
+      forces.series.push_back(std::move(series));
+    }
+    data.timeHistories.push_back(std::move(forces));
+  }
+  render::writeSeakeepingFigures(data, directory);
+}
+#endif
 
 void runSeakeepingCommand(const SeakeepingOptions& options) {
   requirePositiveDensity(options.rho);
+#ifndef HELMWAVE_HAVE_RENDER
+  if (options.figures) {
+    throw InputError(
+        "--figures: this helmwave-cli was built without the render library "
+        "(configure with -DHELMWAVE_BUILD_RENDER=ON); use --out DIR for the CSV and ParaView files");
+  }
+#endif
   if (options.speed && options.froude)
     throw InputError("give either --speed or --froude, not both");
   if (options.waveLength.has_value() == options.omega.has_value()) {
@@ -179,6 +318,7 @@ void runSeakeepingCommand(const SeakeepingOptions& options) {
   seakeeping::TimeDomainOptions settings = options.numerics;
   settings.rho = options.rho;
   settings.speed = speed;
+  printEstimateOnStderr(settings);
   TerminalProgress progress;
   const seakeeping::WaveResult result = seakeeping::runWave(body, wave, modes, settings, &progress);
 
@@ -213,8 +353,13 @@ void runSeakeepingCommand(const SeakeepingOptions& options) {
   summary["hull_panels"] = result.discretisation.hullPanels;
   summary["free_surface_panels"] = result.discretisation.freeSurfacePanels;
   summary["time_step_s"] = result.discretisation.timeStep;
+  addEstimateToJson(result.discretisation, summary);
   if (!options.out.empty())
-    writeOutputs(options.out, result, summary);
+    writeOutputs(options.out, result, hull.wetted.mesh, summary);
+#ifdef HELMWAVE_HAVE_RENDER
+  if (options.figures)
+    writeFigures(*options.figures, result, hull, modes, options, summary);
+#endif
   if (options.json) {
     printJson(summary);
     return;
@@ -264,10 +409,20 @@ void registerSeakeepingCommand(CLI::App& application) {
   addTimeDomainNumericsOptions(command, options->numerics, "simulated encounter periods");
   command->add_option(
       "--out", options->out,
-      "directory for result.json, timeseries.csv and the last-period fields (hull pressure, wave "
-      "elevation)");
-  command->add_flag("--json", options->json,
-                    "print one JSON object: omega_e, rao {mode: {amplitude, phase_deg}}, ...");
+      "directory for result.json, timeseries.csv, the last-period fields as CSV (hull_pressure.csv, "
+      "free_surface_elevation.csv, free_surface_panels.csv) and for ParaView: hull_NNN.vtp (dynamic pressure "
+      "dynamic_pressure_Pa) and free_surface_NNN.vtp (elevation_m) per saved instant, seakeeping.pvd (the "
+      "time "
+      "series of both), hull_harmonic.vtp and free_surface_harmonic.vtp (first-harmonic amplitude and phase "
+      "over the last period)");
+  command->add_option("--figures", options->figures,
+                      "render wave_elevation.png (plan view at the last saved instant), wave_amplitude.png "
+                      "(first-harmonic amplitude / zeta_a over the last period), hull_pressure_amplitude.png "
+                      "and motions.png (time histories) to DIR, headless (no display needed)");
+  command->add_flag(
+      "--json", options->json,
+      "print one JSON object: omega_e, rao {mode: {amplitude, phase_deg}}, ..., "
+      "estimated_memory_bytes, estimated_seconds (the estimate printed on stderr before assembly)");
   command->callback([options]() { runSeakeepingCommand(*options); });
 }
 

@@ -137,7 +137,7 @@ HullScene::HullScene(const mesh::PanelMesh& mesh, const HullSceneOptions& option
   surfaceActor_->SetMapper(surfaceMapper_);
   vtkProperty* property = surfaceActor_->GetProperty();
   property->SetColor(style::kHullSurface[0], style::kHullSurface[1], style::kHullSurface[2]);
-  property->EdgeVisibilityOn();
+  property->SetEdgeVisibility(options_.showPanelEdges ? 1 : 0);
   property->SetEdgeColor(style::kPanelEdges[0], style::kPanelEdges[1], style::kPanelEdges[2]);
   property->SetLineWidth(std::max(1.0F, 0.5F * style::lineWidth(figureHeight)));
   property->SetAmbient(0.25);

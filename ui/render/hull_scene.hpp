@@ -56,6 +56,8 @@ struct HullSceneOptions {
   /// Small x/y/z axes in the lower-left corner showing the body-frame orientation (iso view; the other
   /// views name their direction in a caption).
   bool showOrientationMarker = true;
+  /// Panel edges drawn (off for dense grids such as the free surface, whose edges would hide the colours).
+  bool showPanelEdges = true;
 };
 
 /// A hull mesh scene. Build it once; change the field values (setField) or the view without rebuilding.

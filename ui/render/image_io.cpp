@@ -162,4 +162,13 @@ ImageComparison compareImages(vtkImageData* actual, vtkImageData* baseline, doub
   return result;
 }
 
+void createFigureDirectory(const std::filesystem::path& directory) {
+  std::error_code error;
+  std::filesystem::create_directories(directory, error);
+  if (error || !std::filesystem::is_directory(directory)) {
+    throw FileError("cannot create figure directory " + directory.string() +
+                    (error ? ": " + error.message() : std::string(": a file of that name exists")));
+  }
+}
+
 }  // namespace helmwave::render

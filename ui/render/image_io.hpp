@@ -27,6 +27,10 @@ vtkSmartPointer<vtkImageData> captureImage(vtkRenderWindow* window);
 /// FileError naming path when the directory is missing or unwritable.
 void writePng(vtkImageData* image, const std::filesystem::path& path);
 
+/// Creates directory (and its parents) for figure files when missing. Throws FileError naming it when it
+/// cannot be created or a file of that name exists.
+void createFigureDirectory(const std::filesystem::path& directory);
+
 /// Reads a PNG as RGB unsigned char. Throws FileError naming path when it is missing or not a PNG.
 vtkSmartPointer<vtkImageData> readPng(const std::filesystem::path& path);
 

@@ -1,8 +1,5 @@
 #include "ui/render/maneuver_figures.hpp"
 
-#include <system_error>
-
-#include "core/common/errors.hpp"
 #include "ui/render/image_io.hpp"
 #include "ui/render/maneuver_charts.hpp"
 
@@ -17,12 +14,7 @@ void writeManeuverFigures(const ManeuverResult& result, const std::filesystem::p
   const ImageSize timeSeriesSize{options.timeSeriesWidth, options.timeSeriesHeight};
   validateImageSize(trajectorySize);
   validateImageSize(timeSeriesSize);
-  std::error_code error;
-  std::filesystem::create_directories(directory, error);
-  if (error || !std::filesystem::is_directory(directory)) {
-    throw FileError("cannot create figure directory " + directory.string() +
-                    (error ? ": " + error.message() : std::string(": a file of that name exists")));
-  }
+  createFigureDirectory(directory);
   const OffscreenWindowOptions window{options.multiSamples};
   writePng(renderTrajectoryFigure(result, trajectorySize, options, window), directory / "trajectory.png");
   writePng(renderTimeSeriesFigure(result, timeSeriesSize, window), directory / "timeseries.png");

@@ -4,8 +4,11 @@
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkPoints.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
 
 #include "core/common/errors.hpp"
+#include "ui/render/style.hpp"
 
 namespace helmwave::render {
 
@@ -70,6 +73,18 @@ void PanelMeshPolyData::setVertexPositions(const mesh::VertexMatrix& vertices) {
 void PanelMeshPolyData::clearActiveValues() {
   polyData_->GetCellData()->SetActiveAttribute(-1, vtkDataSetAttributes::SCALARS);
   polyData_->Modified();
+}
+
+vtkSmartPointer<vtkActor> makeNeutralHullActor(const PanelMeshPolyData& surface) {
+  auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+  mapper->SetInputData(surface.polyData());
+  mapper->ScalarVisibilityOff();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(style::kHullSurface[0], style::kHullSurface[1], style::kHullSurface[2]);
+  actor->GetProperty()->SetAmbient(0.3);
+  actor->GetProperty()->SetDiffuse(0.7);
+  return actor;
 }
 
 }  // namespace helmwave::render

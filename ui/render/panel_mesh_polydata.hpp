@@ -4,6 +4,7 @@
 /// GUI replays a simulation by overwriting per-panel values (and, for a moving mesh, the point
 /// coordinates) in place, so each frame costs one copy of #P doubles and no reallocation.
 
+#include <vtkActor.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
@@ -44,5 +45,9 @@ class PanelMeshPolyData {
   Eigen::Index panelCount_ = 0;
   Eigen::Index vertexCount_ = 0;
 };
+
+/// An actor drawing surface (kept alive by the caller) in the neutral hull colour of the style, without
+/// panel edges or values: the hull shown in place in a wave scene.
+vtkSmartPointer<vtkActor> makeNeutralHullActor(const PanelMeshPolyData& surface);
 
 }  // namespace helmwave::render

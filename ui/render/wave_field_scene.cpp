@@ -129,15 +129,7 @@ WaveFieldScene::WaveFieldScene(const WaveFieldGrid& grid, const WaveFieldSceneOp
 
   if (options_.hull && !options_.hull->empty()) {
     hull_ = std::make_unique<PanelMeshPolyData>(*options_.hull);
-    auto hullMapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-    hullMapper->SetInputData(hull_->polyData());
-    hullMapper->ScalarVisibilityOff();
-    hullActor_ = vtkSmartPointer<vtkActor>::New();
-    hullActor_->SetMapper(hullMapper);
-    hullActor_->GetProperty()->SetColor(style::kHullSurface[0], style::kHullSurface[1],
-                                        style::kHullSurface[2]);
-    hullActor_->GetProperty()->SetAmbient(0.3);
-    hullActor_->GetProperty()->SetDiffuse(0.7);
+    hullActor_ = makeNeutralHullActor(*hull_);
     sceneRenderer_->AddActor(hullActor_);
     setShipPose(options_.pose);
   }
