@@ -24,6 +24,7 @@
 #include "core/seakeeping/time_domain_solver.hpp"
 #include "core/waves/dispersion.hpp"
 #ifdef HELMWAVE_HAVE_RENDER
+#include "ui/render/image_io.hpp"
 #include "ui/render/seakeeping_figures.hpp"
 #endif
 
@@ -241,9 +242,11 @@ void writeFigures(const std::filesystem::path& directory, const seakeeping::Wave
   translations.series.push_back({"incident wave at the origin zeta_I", result.times, result.incidentElevation,
                                  render::SeriesStyle::Lines});
   render::TimeHistoryPanel rotations{"rotation [deg]", {}};
+  bool anyFree = false;
   for (int j = 0; j < 6; ++j) {
     if (!modes.free[static_cast<std::size_t>(j)])
       continue;
+    anyFree = true;
     render::DataSeries series{
         seakeeping::modeNames()[static_cast<std::size_t>(j)], result.times, {}, render::SeriesStyle::Lines};
     for (const auto& motion : result.motions)
@@ -253,7 +256,7 @@ void writeFigures(const std::filesystem::path& directory, const seakeeping::Wave
   data.timeHistories.push_back(std::move(translations));
   if (!rotations.series.empty())
     data.timeHistories.push_back(std::move(rotations));
-  if (data.timeHistories.size() == 1 && data.timeHistories.front().series.size() == 1) {
+  if (!anyFree) {
     // A fixed body: the wave forces it is held against.
     render::TimeHistoryPanel forces{"hydrodynamic force [kN]", {}};
     for (int j = 0; j < 3; ++j) {
@@ -274,7 +277,10 @@ void writeFigures(const std::filesystem::path& directory, const seakeeping::Wave
 
 void runSeakeepingCommand(const SeakeepingOptions& options) {
   requirePositiveDensity(options.rho);
-#ifndef HELMWAVE_HAVE_RENDER
+#ifdef HELMWAVE_HAVE_RENDER
+  if (options.figures)
+    render::createFigureDirectory(*options.figures);  // a bad path fails now, not after the run
+#else
   if (options.figures) {
     throw InputError(
         "--figures: this helmwave-cli was built without the render library "
@@ -412,8 +418,8 @@ void registerSeakeepingCommand(CLI::App& application) {
       "directory for result.json, timeseries.csv, the last-period fields as CSV (hull_pressure.csv, "
       "free_surface_elevation.csv, free_surface_panels.csv) and for ParaView: hull_NNN.vtp (dynamic pressure "
       "dynamic_pressure_Pa) and free_surface_NNN.vtp (elevation_m) per saved instant, seakeeping.pvd (the "
-      "time "
-      "series of both), hull_harmonic.vtp and free_surface_harmonic.vtp (first-harmonic amplitude and phase "
+      "time series of both), hull_harmonic.vtp and free_surface_harmonic.vtp (first-harmonic amplitude and "
+      "phase "
       "over the last period)");
   command->add_option("--figures", options->figures,
                       "render wave_elevation.png (plan view at the last saved instant), wave_amplitude.png "

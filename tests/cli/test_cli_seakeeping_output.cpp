@@ -256,3 +256,21 @@ TEST(CliSeakeepingOutput, EstimatedMemoryIsWithinFactorOneAndAHalfOfThePeak) {
   EXPECT_LT(peak / estimate, 1.5) << "peak " << peak << " estimate " << estimate;
   EXPECT_GT(peak / estimate, 1.0 / 1.5) << "peak " << peak << " estimate " << estimate;
 }
+
+// A --figures directory that cannot be created fails in the first second, before any assembly, with one line
+// naming it.
+TEST(CliSeakeepingOutput, UnwritableFiguresDirectoryFailsBeforeTheRun) {
+  const auto blocker = helmwave::testing::scratchDirectoryFor("seakeeping_output") / "a_file";
+  std::ofstream(blocker) << "not a directory\n";
+  const auto start = std::chrono::steady_clock::now();
+  const CliRun r = runCli(
+      "seakeeping --hull cylinder:r=0.5,draft=3 --panels 300 --wave-length 10 "
+      "--amplitude 0.05 --figures " +
+          (blocker / "figures").string(),
+      true);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(r.exitCode, 1) << r.output;
+  EXPECT_NE(r.output.find("cannot create figure directory"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("estimate:"), std::string::npos) << r.output;
+  EXPECT_LT(seconds, 5.0);
+}
