@@ -128,6 +128,8 @@ TEST(CliSeakeepingOutput, FixedCylinderFieldsMatchMacCamyFuchs) {
   const auto json = nlohmann::json::parse(r.output);
   const long long hullPanels = json["hull_panels"].get<long long>();
   const long long surfacePanels = json["free_surface_panels"].get<long long>();
+  EXPECT_GT(json["estimated_memory_bytes"].get<double>(), 0.0);
+  EXPECT_GT(json["estimated_seconds"].get<double>(), 0.0);
 
   // The .pvd lists both parts at every saved instant; every file it names exists with the right cells.
   const std::string pvd = readText(out / "seakeeping.pvd");
