@@ -48,6 +48,7 @@ void runRadiationCommand(const RadiationOptions& options) {
   seakeeping::TimeDomainOptions settings = options.numerics;
   settings.rho = options.rho;
   settings.speed = options.speed;
+  printEstimateOnStderr(settings);
   // Default amplitude: small against the body (linear theory is amplitude-independent anyway).
   const double amplitude = options.amplitude > 0.0 ? options.amplitude : 0.01 * body.length;
   TerminalProgress progress;
@@ -93,6 +94,7 @@ void runRadiationCommand(const RadiationOptions& options) {
   out["hull_panels"] = d.hullPanels;
   out["free_surface_panels"] = d.freeSurfacePanels;
   out["time_step_s"] = d.timeStep;
+  addEstimateToJson(d, out);
   out["reference_point_m"] = {body.reference.x(), body.reference.y(), body.reference.z()};
   printJson(out);
 }
@@ -118,8 +120,10 @@ void registerRadiationCommand(CLI::App& application) {
   command->add_option("--amplitude", options->amplitude, "oscillation amplitude [m or rad] (default 0.01 L)");
   addWaterDensityOption(command, options->rho);
   addTimeDomainNumericsOptions(command, options->numerics, "simulated periods");
-  command->add_flag("--json", options->json,
-                    "print one JSON object: added_mass, damping (SI), rho_kg_m3, omega_e, periods_used, ...");
+  command->add_flag(
+      "--json", options->json,
+      "print one JSON object: added_mass, damping (SI), rho_kg_m3, omega_e, periods_used, ..., "
+      "estimated_memory_bytes, estimated_seconds (the estimate printed on stderr before assembly)");
   command->callback([options]() { runRadiationCommand(*options); });
 }
 
