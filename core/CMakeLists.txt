@@ -23,7 +23,8 @@ helmwave_core_module(maneuvering DEPENDS helmwave_common nlohmann_json::nlohmann
 helmwave_core_module(seakeeping DEPENDS helmwave_bem helmwave_mesh helmwave_waves
   $<TARGET_NAME_IF_EXISTS:helmwave_basic_flow> $<TARGET_NAME_IF_EXISTS:helmwave_hydrostatics>)
 helmwave_core_module(drift DEPENDS helmwave_seakeeping)
-helmwave_core_module(coupling DEPENDS helmwave_maneuvering helmwave_drift)
+# Table coupling needs no drift solver; direct coupling (issue 14) will use helmwave_drift once it exists.
+helmwave_core_module(coupling DEPENDS helmwave_maneuvering helmwave_waves $<TARGET_NAME_IF_EXISTS:helmwave_drift>)
 helmwave_core_module(scenario DEPENDS helmwave_maneuvering nlohmann_json::nlohmann_json)
 # Mesh readers and writers: the only core target that links assimp, so physics tests never need it.
 helmwave_core_module(io DEPENDS helmwave_mesh assimp::assimp)

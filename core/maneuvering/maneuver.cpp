@@ -445,6 +445,9 @@ ManeuverResult simulateManeuver(const MmgModel& model, const ManeuverSettings& s
     sample.rps = rps;
     sample.external = k.external;
     samples.push_back(sample);
+    if (settings.onAcceptedStep) {
+      settings.onAcceptedStep(toBodyFrame(sample));
+    }
   };
 
   // Execute at t = 0 from the straight run at U0.
@@ -526,6 +529,7 @@ ManeuverResult simulateManeuver(const MmgModel& model, const ManeuverSettings& s
 
   ManeuverResult result;
   result.shipName = ship.name;
+  result.shipStatus = ship.status;
   result.maneuverKind = kindName(settings.kind);
   result.description = describe(settings);
   result.lpp = ship.lpp;

@@ -4,6 +4,7 @@
 /// schedule, integrated with fixed-step RK4, and the standard IMO/ITTC indices.
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <utility>
@@ -31,6 +32,9 @@ struct RudderOrder {
 /// Throws FileError naming the file and line for malformed rows and InputError for an angle beyond maxAngle.
 std::vector<RudderOrder> loadRudderSchedule(const std::filesystem::path& file, double maxAngle);
 
+/// Observer of the accepted samples of a maneuver (the slow state in Helmwave's frames).
+using AcceptedStepFunction = std::function<void(const BodyFrameState&)>;
+
 /// What to simulate. Angles in rad (MMG sign convention for the rudder), times in s, speeds in m/s.
 struct ManeuverSettings {
   ManeuverKind kind = ManeuverKind::Turning;
@@ -44,7 +48,11 @@ struct ManeuverSettings {
   std::optional<double> duration;       ///< simulated time [s]; empty = maneuver default (see docs/mmg.md)
   std::optional<double> timeStep;       ///< RK4 step [s]; empty = defaultTimeStepFactor * L / U0
   ExternalLoadFunction externalLoads;   ///< optional X_W, Y_W, N_W (Helmwave body frame); may be empty
-  std::string description;              ///< overrides the automatic description when not empty
+  /// Optional observer, called exactly once per accepted sample (the initial state, every completed RK4 step
+  /// and every zig-zag reversal instant), in time order, never at Runge-Kutta stages or discarded trial
+  /// steps: the hook for live previews and for stateful load models that advance with the maneuver.
+  AcceptedStepFunction onAcceptedStep;
+  std::string description;  ///< overrides the automatic description when not empty
 };
 
 /// Default RK4 step as a fraction of L/U0, chosen by the step-convergence test in

@@ -11,15 +11,30 @@ namespace helmwave::maneuvering {
 
 const char* const kManeuverCsvHeader =
     "t_s,x_m,y_m,psi_rad,u_m_s,v_m_s,r_rad_s,delta_rad,n_rps,X_W_N,Y_W_N,N_W_Nm";
+const char* const kManeuverCsvWaveColumns = "chi_deg,omega_e_rad_s";
 
 void writeManeuverCsv(const ManeuverResult& result, std::ostream& stream) {
   const auto& s = result.series;
-  stream << kManeuverCsvHeader << '\n' << std::setprecision(10);
+  const bool waves =
+      s.relativeWaveHeading.size() == s.size() && s.encounterFrequency.size() == s.size() && s.size() > 0;
+  stream << kManeuverCsvHeader;
+  if (waves) {
+    stream << ',' << kManeuverCsvWaveColumns;
+  }
+  stream << '\n' << std::setprecision(10);
   for (std::size_t i = 0; i < s.size(); ++i) {
     stream << s.time[i] << ',' << s.x[i] << ',' << s.y[i] << ',' << s.psi[i] << ',' << s.u[i] << ',' << s.v[i]
            << ',' << s.r[i] << ',' << s.rudderAngle[i] << ',' << s.propellerRps[i] << ','
-           << s.waveSurgeForce[i] << ',' << s.waveSwayForce[i] << ',' << s.waveYawMoment[i] << '\n';
+           << s.waveSurgeForce[i] << ',' << s.waveSwayForce[i] << ',' << s.waveYawMoment[i];
+    if (waves) {
+      stream << ',' << radiansToDegrees(s.relativeWaveHeading[i]) << ',' << s.encounterFrequency[i];
+    }
+    stream << '\n';
   }
+}
+
+bool shipDataVerified(const ManeuverResult& result) {
+  return result.shipStatus.rfind("verified", 0) == 0;
 }
 
 nlohmann::json maneuverSummaryJson(const ManeuverResult& result) {
@@ -31,6 +46,8 @@ nlohmann::json maneuverSummaryJson(const ManeuverResult& result) {
   summary["ship"] = result.shipName;
   summary["maneuver"] = result.maneuverKind;
   summary["description"] = result.description;
+  summary["ship_status"] = result.shipStatus;
+  summary["ship_data_verified"] = shipDataVerified(result);
   summary["lpp_m"] = result.lpp;
   summary["approach_speed_m_s"] = result.approachSpeed;
   summary["rps"] = result.propellerRps;
@@ -53,6 +70,11 @@ nlohmann::json maneuverSummaryJson(const ManeuverResult& result) {
 }
 
 void writeManeuverOutputs(const ManeuverResult& result, const std::filesystem::path& directory) {
+  writeManeuverOutputs(result, directory, maneuverSummaryJson(result));
+}
+
+void writeManeuverOutputs(const ManeuverResult& result, const std::filesystem::path& directory,
+                          const nlohmann::json& summary) {
   std::error_code error;
   std::filesystem::create_directories(directory, error);
   if (error) {
@@ -61,7 +83,7 @@ void writeManeuverOutputs(const ManeuverResult& result, const std::filesystem::p
   writeFileAtomically(directory / "maneuver_timeseries.csv",
                       [&](std::ostream& stream) { writeManeuverCsv(result, stream); });
   writeFileAtomically(directory / "maneuver_summary.json",
-                      [&](std::ostream& stream) { stream << maneuverSummaryJson(result).dump(2) << '\n'; });
+                      [&](std::ostream& stream) { stream << summary.dump(2) << '\n'; });
 }
 
 }  // namespace helmwave::maneuvering

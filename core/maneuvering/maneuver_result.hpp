@@ -25,6 +25,10 @@ struct ManeuverTimeSeries {
   std::vector<double> waveSurgeForce;  ///< X_W mean wave surge force, body frame [N]
   std::vector<double> waveSwayForce;   ///< Y_W mean wave sway force, body frame, to port [N]
   std::vector<double> waveYawMoment;   ///< N_W mean wave yaw moment, about z up [N m]
+  /// In waves only (empty in calm water; filled by core/coupling): relative wave heading chi = chi0 - psi in
+  /// [0, 2 pi) [rad] and the encounter frequency at midship omega_e [rad/s] (core/coupling/earth_wave.hpp).
+  std::vector<double> relativeWaveHeading;
+  std::vector<double> encounterFrequency;
 
   std::size_t size() const { return time.size(); }
 };
@@ -44,6 +48,7 @@ struct ManeuverIndices {
 /// A complete maneuver result.
 struct ManeuverResult {
   std::string shipName;            ///< ship data file name ("kvlcc2_l7")
+  std::string shipStatus;          ///< the ship file's "status": "verified: ..." or "UNVERIFIED: ..."
   std::string maneuverKind;        ///< "turning", "zigzag" or "schedule"
   std::string description;         ///< e.g. "35 deg starboard turning" or "10/10 zig-zag, first to starboard"
   double lpp = 0.0;                ///< length between perpendiculars [m]

@@ -37,7 +37,9 @@ struct BodyFrameState {
 };
 
 /// External (e.g. mean second-order wave) loads as a function of the slow state: the plug-in point of the
-/// wave issues. Called at every Runge-Kutta stage; must be thread-compatible and cheap (table interpolation).
+/// wave issues. Called at every Runge-Kutta stage, at discarded trial steps and once more per recorded sample
+/// (so several times at one time, and out of time order at zig-zag reversals); must be thread-compatible and
+/// cheap (table interpolation). To observe accepted samples use ManeuverSettings::onAcceptedStep.
 using ExternalLoadFunction = std::function<BodyFrameLoads(const BodyFrameState&)>;
 
 /// One integration sample in the MMG frame (internal to the module, full resolution).

@@ -145,9 +145,33 @@ RudderParameters readRudder(const JsonSection& section, double propellerDiameter
   return r;
 }
 
+/// The optional "seakeeping" section: {"hull", "kg_m", "radii_of_gyration_m": {"roll", "pitch", "yaw"},
+/// "source"}.
+std::optional<SeakeepingLink> readSeakeepingLink(const JsonSection& top) {
+  if (!top.has("seakeeping")) {
+    return std::nullopt;
+  }
+  const JsonSection section = top.section("seakeeping");
+  section.rejectUnknownKeys({"hull", "kg_m", "radii_of_gyration_m", "source", "note"});
+  SeakeepingLink link;
+  link.hull = section.string("hull");
+  if (link.hull.empty()) {
+    throw InputError(section.where("hull") + " must name a hull (e.g. \"s175\")");
+  }
+  link.kg = section.numberInRange("kg_m", 1e-6, 1e4);
+  const JsonSection radii = section.section("radii_of_gyration_m");
+  radii.rejectUnknownKeys({"roll", "pitch", "yaw", "note"});
+  link.rollRadius = radii.numberInRange("roll", 1e-6, 1e4);
+  link.pitchRadius = radii.numberInRange("pitch", 1e-6, 1e4);
+  link.yawRadius = radii.numberInRange("yaw", 1e-6, 1e4);
+  link.source = section.string("source");
+  return link;
+}
+
 MmgShip readFullShip(const JsonSection& top, const std::string& name) {
   top.rejectUnknownKeys({"format", "format_version", "name", "description", "source", "status", "principal",
-                         "added_mass", "hull", "propeller", "rudder", "approach_speed_m_s", "note"});
+                         "added_mass", "hull", "propeller", "rudder", "approach_speed_m_s", "seakeeping",
+                         "note"});
   MmgShip ship;
   ship.name = name;
   ship.description = top.optionalString("description").value_or(name);
@@ -177,6 +201,7 @@ MmgShip readFullShip(const JsonSection& top, const std::string& name) {
   ship.propeller = readPropeller(top.section("propeller"));
   ship.rudder = readRudder(top.section("rudder"), ship.propeller.diameter);
   ship.approachSpeed = top.numberInRange("approach_speed_m_s", 1e-6, 100.0);
+  ship.seakeeping = readSeakeepingLink(top);
   return ship;
 }
 
@@ -200,7 +225,7 @@ MmgShip readShipFile(const std::filesystem::path& file, int depth) {
   }
   // A ship defined as the Froude-scaled version of another ship file (e.g. full scale from the model).
   top.rejectUnknownKeys({"format", "format_version", "name", "description", "source", "status",
-                         "froude_scaled_from", "scale_ratio", "density_kg_m3", "note"});
+                         "froude_scaled_from", "scale_ratio", "density_kg_m3", "seakeeping", "note"});
   const std::filesystem::path base = file.parent_path() / top.string("froude_scaled_from");
   std::error_code error;
   if (!std::filesystem::exists(base, error)) {
@@ -213,6 +238,8 @@ MmgShip readShipFile(const std::filesystem::path& file, int depth) {
   ship.description = top.optionalString("description").value_or(name);
   ship.source = top.string("source") + " | scaled from: " + model.source;
   ship.status = top.optionalString("status").value_or(model.status);
+  // A hull does not scale with the coefficients: the scaled ship links its own hull, or none.
+  ship.seakeeping = readSeakeepingLink(top);
   return ship;
 }
 

@@ -9,6 +9,7 @@
 /// y to starboard). Older drift-angle sets (beta = -v') are converted once, when the file is read.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,17 @@ struct RudderParameters {
   double rate = 0.0;        ///< default steering rate [rad/s]
 };
 
+/// The seakeeping half of a ship, linked from its ship file (section "seakeeping"): the hull and the mass
+/// distribution the panel method needs, so that one ship name gives both halves of the model.
+struct SeakeepingLink {
+  std::string hull;          ///< hull spec (built-in name such as "s175", or a mesh path as given)
+  double kg = 0.0;           ///< KG, centre of gravity above the keel [m]
+  double rollRadius = 0.0;   ///< k_xx, roll radius of gyration [m]
+  double pitchRadius = 0.0;  ///< k_yy, pitch radius of gyration [m]
+  double yawRadius = 0.0;    ///< k_zz, yaw radius of gyration [m]
+  std::string source;        ///< provenance of these values
+};
+
 /// A ship for the MMG model. Dimensional values at the scale of this file (model or full scale).
 struct MmgShip {
   std::string name;                     ///< file stem, e.g. "kvlcc2_l7"
@@ -82,6 +94,7 @@ struct MmgShip {
   HullCoefficients hull;
   PropellerParameters propeller;
   RudderParameters rudder;
+  std::optional<SeakeepingLink> seakeeping;  ///< hull and mass distribution for the panel method, if linked
 
   /// I_zG = m k_zz^2 [kg m^2].
   double yawInertia() const { return mass * yawRadiusOfGyration * yawRadiusOfGyration; }

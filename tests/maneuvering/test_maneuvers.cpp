@@ -8,9 +8,11 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include "core/common/conventions.hpp"
 #include "core/common/errors.hpp"
@@ -250,6 +252,46 @@ TEST(Maneuvers, ExternalLoadsEnterInHelmwavesFrame) {
   };
   simulateManeuver(kvlcc2(), t);
   EXPECT_LT(lastR, 0.0);
+}
+
+TEST(Maneuvers, OnAcceptedStepSeesEverySampleOnceAndNoRungeKuttaStage) {
+  // A zig-zag has every kind of step: RK4 stages, steps shortened at the rudder's kinks, and trial steps that
+  // are discarded and re-integrated to the exact reversal instant. The observer must see exactly the recorded
+  // samples, in time order, with the recorded state; the load callback is called far more often.
+  ManeuverSettings s = zigzag(20.0, 20.0, TurnSide::Starboard);
+  std::vector<BodyFrameState> seen;
+  std::size_t loadCalls = 0;
+  s.onAcceptedStep = [&](const BodyFrameState& state) { seen.push_back(state); };
+  s.externalLoads = [&](const BodyFrameState&) {
+    ++loadCalls;
+    return BodyFrameLoads{};
+  };
+  const ManeuverResult result = simulateManeuver(kvlcc2(), s);
+  const auto& series = result.series;
+  ASSERT_EQ(seen.size(), series.size());
+  ASSERT_EQ(result.indices.rudderReversalTimes.size(), 4u);
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    EXPECT_EQ(seen[i].time, series.time[i]) << i;
+    EXPECT_EQ(seen[i].psi, series.psi[i]) << i;
+    EXPECT_EQ(seen[i].v, series.v[i]) << i;
+    EXPECT_EQ(seen[i].r, series.r[i]) << i;
+    EXPECT_EQ(seen[i].rudderAngle, series.rudderAngle[i]) << i;
+    if (i > 0) {
+      EXPECT_GT(seen[i].time, seen[i - 1].time) << i;
+    }
+  }
+  // Each reversal instant is a sample the observer saw.
+  for (double t : result.indices.rudderReversalTimes) {
+    EXPECT_TRUE(std::any_of(seen.begin(), seen.end(), [&](const BodyFrameState& x) { return x.time == t; }))
+        << t;
+  }
+  // 4 stages per step plus one per sample plus the discarded trial steps.
+  EXPECT_GE(loadCalls, 5 * (series.size() - 1));
+  // The observer changes nothing.
+  ManeuverSettings plain = zigzag(20.0, 20.0, TurnSide::Starboard);
+  const ManeuverResult reference = simulateManeuver(kvlcc2(), plain);
+  ASSERT_EQ(reference.series.size(), series.size());
+  EXPECT_EQ(reference.series.psi.back(), series.psi.back());
 }
 
 TEST(Maneuvers, InvalidSettingsGiveClearMessages) {

@@ -147,3 +147,71 @@ TEST(ShipFiles, AUserShipFileByPath) {
 
 }  // namespace
 }  // namespace helmwave::maneuvering
+
+namespace helmwave::maneuvering {
+namespace {
+
+/// The number after "KEY=" in the ShipX/VERES input transcript (NaN when absent).
+double veresValue(const std::string& text, const std::string& key) {
+  const auto at = text.find(key + "=");
+  return at == std::string::npos ? std::nan("") : std::stod(text.substr(at + key.size() + 1));
+}
+
+TEST(ShipFiles, S175LinksItsHullKgAndRadiiOfGyrationFromTheShipxInput) {
+  // One name gives both halves of the model: the MMG data and, for the panel method, the built-in hull with
+  // the mass distribution of shared/reference/s175/s175_shipx_veres_mass_and_bilgekeel.txt (ZG above the
+  // waterline at the design draught, EI44/EI55/EI66 radii of gyration).
+  std::ifstream in(std::filesystem::path(HELMWAVE_SHARED_DIR) / "reference" / "s175" /
+                   "s175_shipx_veres_mass_and_bilgekeel.txt");
+  ASSERT_TRUE(in) << "reference file missing";
+  std::ostringstream text;
+  text << in.rdbuf();
+  const MmgShip ship = loadShip("s175");
+  ASSERT_TRUE(ship.seakeeping.has_value());
+  const SeakeepingLink& link = *ship.seakeeping;
+  EXPECT_EQ(link.hull, "s175");
+  EXPECT_NEAR(link.kg, veresValue(text.str(), "ZWLINE") + veresValue(text.str(), "ZG"), 1e-12);
+  EXPECT_DOUBLE_EQ(link.kg, 9.55);
+  EXPECT_DOUBLE_EQ(link.rollRadius, veresValue(text.str(), "EI44"));
+  EXPECT_DOUBLE_EQ(link.pitchRadius, veresValue(text.str(), "EI55"));
+  EXPECT_DOUBLE_EQ(link.yawRadius, veresValue(text.str(), "EI66"));
+  // The MMG half uses the same yaw radius (0.24 Lpp of the model file, Froude-scaled to 175 m).
+  EXPECT_NEAR(ship.yawRadiusOfGyration, link.yawRadius, 1e-9);
+  EXPECT_DOUBLE_EQ(ship.lpp, 175.0);
+  // Its coefficients are still the unverified candidate set, and the status says so.
+  EXPECT_EQ(ship.status.rfind("UNVERIFIED", 0), 0u) << ship.status;
+  EXPECT_NE(ship.status.find("candidate set (a)"), std::string::npos) << ship.status;
+  // The model-scale file links no hull (the built-in s175 is full scale).
+  EXPECT_FALSE(loadShip("s175_model").seakeeping.has_value());
+}
+
+TEST(ShipFiles, SeakeepingSectionFieldsAreChecked) {
+  std::string ship = referenceShipText();
+  const auto close = ship.rfind('}');
+  const std::string base = ship.substr(0, close);
+  const auto withLink = [&](const std::string& link) {
+    return base.substr(0, base.find_last_not_of(" \n") + 1) + ",\n  \"seakeeping\": " + link + "\n}\n";
+  };
+  const MmgShip linked = loadShipFile(scratch(
+      "linked.json", withLink("{\"hull\": \"box:L=7,B=1.27,T=0.46\", \"kg_m\": 0.4, \"radii_of_gyration_m\": "
+                              "{\"roll\": 0.5, \"pitch\": 1.75, \"yaw\": 1.75}, \"source\": \"test\"}")));
+  ASSERT_TRUE(linked.seakeeping.has_value());
+  EXPECT_EQ(linked.seakeeping->hull, "box:L=7,B=1.27,T=0.46");
+  EXPECT_DOUBLE_EQ(linked.seakeeping->pitchRadius, 1.75);
+  const std::string missing = messageOf([&] {
+    loadShipFile(scratch("no_kg.json", withLink("{\"hull\": \"s175\", \"radii_of_gyration_m\": {\"roll\": 1, "
+                                                "\"pitch\": 1, \"yaw\": 1}, \"source\": \"x\"}")));
+  });
+  EXPECT_NE(missing.find("field 'seakeeping.kg_m' is missing"), std::string::npos) << missing;
+  const std::string unknown = messageOf([&] {
+    loadShipFile(scratch("bad_radius.json",
+                         withLink("{\"hull\": \"s175\", \"kg_m\": 1, \"radii_of_gyration_m\": {\"roll\": 1, "
+                                  "\"pitch\": 1, \"yaw\": 1, \"heave\": 2}, \"source\": \"x\"}")));
+  });
+  EXPECT_NE(unknown.find("field 'seakeeping.radii_of_gyration_m.heave' is not a known field"),
+            std::string::npos)
+      << unknown;
+}
+
+}  // namespace
+}  // namespace helmwave::maneuvering
