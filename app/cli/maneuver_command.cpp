@@ -1,19 +1,27 @@
-/// helmwave-cli maneuver: calm-water (MMG standard method) turning, zig-zag and rudder-schedule maneuvers
-/// with the standard indices. Flags override the scenario file; see docs/mmg.md and docs/scenario-format.md.
+/// helmwave-cli maneuver: MMG standard method turning, zig-zag and rudder-schedule maneuvers with the
+/// standard indices, in calm water or in a regular wave (mean wave loads from a drift table,
+/// docs/coupling.md). Flags override the scenario file; see docs/mmg.md and docs/scenario-format.md.
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/cli/cli_support.hpp"
 #include "app/cli/command_registry.hpp"
 #include "core/common/conventions.hpp"
 #include "core/common/errors.hpp"
+#include "core/coupling/drift_table.hpp"
+#include "core/coupling/earth_wave.hpp"
+#include "core/coupling/table_coupling.hpp"
+#include "core/coupling/turning_drift.hpp"
 #include "core/maneuvering/maneuver.hpp"
 #include "core/maneuvering/maneuver_output.hpp"
 #include "core/scenario/scenario.hpp"
+#include "core/waves/dispersion.hpp"
 #ifdef HELMWAVE_HAVE_RENDER
 #include "ui/render/maneuver_figures.hpp"
 #endif
@@ -37,10 +45,168 @@ struct ManeuverOptions {
   std::optional<std::string> schedule;
   std::optional<std::string> out;
   std::optional<std::string> figures;
+  std::optional<double> waveAmplitude;
+  std::optional<double> waveLength;
+  std::optional<double> waveLengthRatio;
+  std::optional<double> waveOmega;
+  std::optional<double> waveHeading;
+  std::optional<std::string> coupling;
+  std::optional<std::string> driftTable;
   bool json = false;
 };
 
-void printHuman(const maneuvering::ManeuverResult& result) {
+/// The wave of a run in waves and the table-coupled load model (alive during the maneuver).
+struct WaveRun {
+  coupling::EarthWave wave;
+  std::string mode;
+  std::filesystem::path driftTable;
+  std::unique_ptr<coupling::TableWaveLoads> loads;
+  std::vector<std::string> warnings;
+};
+
+void warn(std::vector<std::string>& warnings, const std::string& text) {
+  std::cerr << "helmwave-cli: " << text << std::endl;
+  warnings.push_back(text);
+}
+
+/// Applies the wave flags to the scenario's "waves" and "coupling" sections and, unless the result is calm
+/// water, builds the wave and its load model. Flags that would be silently ignored are errors.
+std::optional<WaveRun> prepareWaves(const ManeuverOptions& options, const scenario::Scenario& input,
+                                    const maneuvering::MmgShip& ship, std::vector<std::string>& warnings) {
+  scenario::WaveFields waves = scenario::readWaveFields(input);
+  scenario::CouplingFields couplingFields = scenario::readCouplingFields(input);
+  if (options.waveAmplitude) {
+    waves.amplitudeM = *options.waveAmplitude;
+    waves.calm = false;
+  }
+  const std::pair<const std::optional<double>*, scenario::WaveLengthKey> lengthFlags[] = {
+      {&options.waveLength, scenario::WaveLengthKey::Wavelength},
+      {&options.waveLengthRatio, scenario::WaveLengthKey::LambdaOverL},
+      {&options.waveOmega, scenario::WaveLengthKey::Omega}};
+  for (const auto& [flag, key] : lengthFlags) {
+    if (flag->has_value()) {
+      waves.lengthKey = key;
+      waves.lengthValue = **flag;
+      waves.calm = false;
+    }
+  }
+  if (options.waveHeading) {
+    waves.directionDeg = *options.waveHeading;
+  }
+  if (options.coupling) {
+    couplingFields.mode = *options.coupling;
+  }
+  if (options.driftTable) {
+    couplingFields.driftTable = *options.driftTable;
+  }
+  const bool waveGiven = waves.amplitudeM.has_value() || waves.lengthKey.has_value();
+  if (waves.calm || !waveGiven) {
+    for (const auto& [given, flag] : {std::pair{options.waveHeading.has_value(), "--wave-heading"},
+                                      {options.coupling.has_value(), "--coupling"},
+                                      {options.driftTable.has_value(), "--drift-table"}}) {
+      if (given) {
+        throw InputError(std::string(flag) +
+                         " applies to a run in waves: give --wave-amplitude A and a wave "
+                         "length (--wave-length, --wave-length-ratio or --wave-omega)" +
+                         (waves.calm ? " (the scenario says \"calm\": true)" : ""));
+      }
+    }
+    return std::nullopt;
+  }
+  if (!waves.amplitudeM) {
+    throw InputError("a run in waves needs the wave amplitude: --wave-amplitude A [m] or waves.amplitude_m");
+  }
+  if (!waves.lengthKey) {
+    throw InputError(
+        "a run in waves needs the wave length: --wave-length M, --wave-length-ratio R (lambda/L) "
+        "or --wave-omega W, or waves.wavelength_m / lambda_over_l / period_s / omega_rad_s");
+  }
+  if (!(waves.lengthValue > 0.0) || !std::isfinite(waves.lengthValue)) {
+    throw InputError("the wave length (or frequency) must be > 0, got " + std::to_string(waves.lengthValue));
+  }
+  double omega = 0.0;
+  switch (*waves.lengthKey) {
+    case scenario::WaveLengthKey::Wavelength:
+      omega = waves::frequencyFromWaveLength(waves.lengthValue);
+      break;
+    case scenario::WaveLengthKey::LambdaOverL:
+      omega = waves::frequencyFromWaveLength(waves.lengthValue * ship.lpp);
+      break;
+    case scenario::WaveLengthKey::Period:
+      omega = 2.0 * kPi / waves.lengthValue;
+      break;
+    case scenario::WaveLengthKey::Omega:
+      omega = waves.lengthValue;
+      break;
+  }
+  WaveRun run;
+  run.wave = coupling::makeEarthWave(*waves.amplitudeM, omega,
+                                     degreesToRadians(waves.directionDeg.value_or(180.0)), "wave input");
+  if (const auto text = coupling::linearRangeWarning(run.wave)) {
+    warn(warnings, *text);
+  }
+  run.mode = couplingFields.mode.value_or("table");
+  if (run.mode == "direct") {
+    throw InputError(
+        "--coupling direct: not yet available (issue 13/14); use --coupling table --drift-table FILE");
+  }
+  if (!couplingFields.driftTable) {
+    throw InputError(
+        "--coupling table needs a drift table: --drift-table FILE or coupling.drift_table "
+        "(format: docs/coupling.md)");
+  }
+  run.driftTable = *couplingFields.driftTable;
+  coupling::DriftTableInterpolator table(coupling::readDriftTable(run.driftTable), run.driftTable.string());
+  run.loads = std::make_unique<coupling::TableWaveLoads>(
+      std::move(table), run.wave, coupling::LoadScales{ship.lpp, ship.beam, ship.density});
+  run.loads->setWarningSink([&warnings](const std::string& text) { warn(warnings, "warning: " + text); });
+  return run;
+}
+
+nlohmann::json wavesJson(const WaveRun& run, double lpp) {
+  const auto& w = run.wave;
+  return {{"amplitude_m", w.amplitude},
+          {"wave_length_m", w.waveLength},
+          {"wave_length_over_lpp", w.waveLength / lpp},
+          {"omega_rad_s", w.omega},
+          {"period_s", 2.0 * kPi / w.omega},
+          {"wave_number_rad_m", w.waveNumber},
+          {"heading_deg", radiansToDegrees(w.direction)},
+          {"steepness_H_over_lambda", coupling::steepness(w)},
+          {"wave_slope_k_zeta_a", w.waveNumber * w.amplitude},
+          {"beyond_linear_range", coupling::linearRangeWarning(w).has_value()}};
+}
+
+nlohmann::json couplingJson(const WaveRun& run) {
+  const auto& table = run.loads->table();
+  return {{"mode", run.mode},
+          {"drift_table", run.driftTable.string()},
+          {"table_hull", table.metadata().hull},
+          {"heading_interpolation", table.mirrorFilled() ? "periodic linear, 0-180 deg mirror-filled"
+                                                         : "periodic linear over 0-360 deg"},
+          {"out_of_range", "clamped to the table's range with a one-time warning"},
+          {"clamp_warnings", run.loads->warnings()}};
+}
+
+nlohmann::json driftJson(const std::vector<coupling::LoopDrift>& loops, const std::optional<WaveRun>& run,
+                         double lpp) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& loop : loops) {
+    list.push_back({{"start_time_s", loop.startTime},
+                    {"end_time_s", loop.endTime},
+                    {"heading_change_at_start_deg", radiansToDegrees(loop.headingChange)},
+                    {"distance_m", loop.distance},
+                    {"distance_L", loop.distance / lpp},
+                    {"direction_deg", run ? nlohmann::json(radiansToDegrees(
+                                                coupling::driftDirectionFromWaves(loop, run->wave)))
+                                          : nlohmann::json(nullptr)},
+                    {"earth_direction_deg", radiansToDegrees(loop.earthDirection)}});
+  }
+  return list;
+}
+
+void printHuman(const maneuvering::ManeuverResult& result, const std::optional<WaveRun>& run,
+                const std::vector<coupling::LoopDrift>& loops) {
   const auto& i = result.indices;
   auto line = [](const char* name, const std::optional<double>& value, double factor, const char* unit) {
     std::cout << "  " << std::left << std::setw(26) << name;
@@ -53,7 +219,16 @@ void printHuman(const maneuvering::ManeuverResult& result) {
   std::cout << result.shipName << ": " << result.description << "\n  approach speed            "
             << result.approachSpeed << " m/s, propeller " << result.propellerRps << " 1/s"
             << (result.rpsSelfPropulsion ? " (self-propulsion point)" : "") << ", Lpp " << result.lpp
-            << " m\n";
+            << " m\n  ship data                 " << result.shipStatus << '\n';
+  if (run) {
+    const auto& w = run->wave;
+    std::cout << "  waves                     zeta_a " << w.amplitude << " m, lambda " << w.waveLength
+              << " m (lambda/L " << w.waveLength / result.lpp << "), omega " << w.omega << " rad/s, heading "
+              << radiansToDegrees(w.direction) << " deg; " << run->mode << " coupling ("
+              << run->driftTable.string() << ")\n";
+  } else {
+    std::cout << "  waves                     none (calm water)\n";
+  }
   if (result.maneuverKind == "zigzag") {
     line("1st overshoot", i.firstOvershoot, 180.0 / kPi, "deg");
     line("2nd overshoot", i.secondOvershoot, 180.0 / kPi, "deg");
@@ -71,6 +246,18 @@ void printHuman(const maneuvering::ManeuverResult& result) {
     line("tactical diameter / Lpp", i.tacticalDiameter, perL, "");
     line("steady turning diameter", i.steadyTurningDiameter, 1.0, "m");
     line("steady speed ratio", i.steadySpeedRatio, 1.0, "");
+    for (std::size_t k = 0; k < loops.size(); ++k) {
+      const auto& loop = loops[k];
+      std::cout << "  drift in loop " << k + 1 << "           " << std::setprecision(4)
+                << loop.distance / result.lpp << " L towards ";
+      if (run) {
+        std::cout << radiansToDegrees(coupling::driftDirectionFromWaves(loop, run->wave))
+                  << " deg from the wave direction";
+      } else {
+        std::cout << radiansToDegrees(loop.earthDirection) << " deg from the initial heading";
+      }
+      std::cout << " (t " << loop.startTime << "-" << loop.endTime << " s)\n" << std::setprecision(6);
+    }
   }
 }
 
@@ -145,14 +332,30 @@ void runManeuver(const ManeuverOptions& options) {
     throw InputError("--maneuver zigzag needs --zigzag A/B (e.g. --zigzag 10/10)");
   }
 
-  const scenario::ResolvedManeuver resolved = scenario::resolveManeuver(input);
+  scenario::ResolvedManeuver resolved = scenario::resolveManeuver(input);
+  std::vector<std::string> warnings;
+  const std::optional<WaveRun> run = prepareWaves(options, input, resolved.ship, warnings);
+  if (run) {
+    resolved.settings.externalLoads = coupling::externalLoadFunction(*run->loads);
+  }
+  if (resolved.ship.status.rfind("verified", 0) != 0) {
+    warn(warnings, "warning: ship '" + resolved.ship.name + "': " + resolved.ship.status);
+  }
   const maneuvering::MmgModel model(resolved.ship);
   TerminalProgress progress;
-  const maneuvering::ManeuverResult result =
-      maneuvering::simulateManeuver(model, resolved.settings, &progress);
+  maneuvering::ManeuverResult result = maneuvering::simulateManeuver(model, resolved.settings, &progress);
+  if (run) {
+    coupling::fillWaveColumns(run->wave, result.series);
+  }
+  const std::vector<coupling::LoopDrift> loops = coupling::driftPerLoop(result.series);
 
+  nlohmann::json summary = maneuvering::maneuverSummaryJson(result);
+  summary["waves"] = run ? wavesJson(*run, result.lpp) : nlohmann::json(nullptr);
+  summary["coupling"] = run ? couplingJson(*run) : nlohmann::json(nullptr);
+  summary["drift_per_loop"] = driftJson(loops, run, result.lpp);
+  summary["warnings"] = warnings;
   if (input.outputDirectory) {
-    maneuvering::writeManeuverOutputs(result, *input.outputDirectory);
+    maneuvering::writeManeuverOutputs(result, *input.outputDirectory, summary);
   }
 #ifdef HELMWAVE_HAVE_RENDER
   if (options.figures) {
@@ -160,13 +363,12 @@ void runManeuver(const ManeuverOptions& options) {
   }
 #endif
   if (options.json) {
-    nlohmann::json summary = maneuvering::maneuverSummaryJson(result);
     if (input.outputDirectory) {
       summary["out_dir"] = input.outputDirectory->string();
     }
     printJson(summary);
   } else {
-    printHuman(result);
+    printHuman(result, run, loops);
     if (input.outputDirectory) {
       std::cout << "  written: " << (*input.outputDirectory / "maneuver_timeseries.csv").string() << ", "
                 << (*input.outputDirectory / "maneuver_summary.json").string() << '\n';
@@ -177,7 +379,10 @@ void runManeuver(const ManeuverOptions& options) {
 void registerManeuverCommand(CLI::App& application) {
   auto options = std::make_shared<ManeuverOptions>();
   CLI::App* command = application.add_subcommand(
-      "maneuver", "Calm-water maneuver with the MMG standard method: turning, zig-zag or rudder schedule");
+      "maneuver",
+      "Maneuver with the MMG standard method (turning, zig-zag or rudder schedule) in calm water or in a "
+      "regular "
+      "wave, whose mean loads X_W, Y_W, N_W come from a drift table (docs/coupling.md)");
   command->add_option("scenario", options->scenarioFile, "scenario JSON file (docs/scenario-format.md)");
   command->add_option("--ship", options->ship, "built-in ship (kvlcc2_l7, kvlcc2, s175) or ship file .json");
   command->add_option("--maneuver", options->maneuver, "turning | zigzag | schedule")
@@ -199,6 +404,29 @@ void registerManeuverCommand(CLI::App& application) {
   command->add_option("--out", options->out,
                       "write maneuver_timeseries.csv and maneuver_summary.json to DIR");
   command->add_option("--figures", options->figures, "render trajectory.png and timeseries.png to DIR");
+  command->add_option(
+      "--wave-amplitude", options->waveAmplitude,
+      "regular wave amplitude zeta_a [m] (>= 0; 0 gives the calm-water maneuver); refused "
+      "above the breaking steepness H/lambda 1/7, warned beyond the linear range k zeta_a 0.1");
+  auto* length = command->add_option("--wave-length", options->waveLength, "wave length lambda [m]");
+  auto* ratio = command->add_option("--wave-length-ratio", options->waveLengthRatio,
+                                    "wave length as lambda/L (L = Lpp of the ship)");
+  auto* omega =
+      command->add_option("--wave-omega", options->waveOmega, "wave frequency omega [rad/s] (deep water)");
+  length->excludes(ratio)->excludes(omega);
+  ratio->excludes(omega);
+  command->add_option(
+      "--wave-heading", options->waveHeading,
+      "direction the wave travels towards, earth frame, relative to the initial heading [deg]: "
+      "180 = head seas at the start, 90 = from starboard (default 180)");
+  command
+      ->add_option("--coupling", options->coupling,
+                   "how the wave loads enter: table (interpolated from --drift-table; default) | direct "
+                   "(not yet available)")
+      ->check(CLI::IsMember({"table", "direct"}));
+  command->add_option(
+      "--drift-table", options->driftTable,
+      "drift table CSV (C_XW, C_YW, C_NW over speed, heading, wave length...; docs/coupling.md)");
   command->add_flag("--json", options->json, "print the summary as one JSON object (SI units)");
   command->callback([options]() { runManeuver(*options); });
 }

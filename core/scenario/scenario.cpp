@@ -21,6 +21,11 @@ std::filesystem::path resolveAgainst(const std::filesystem::path& file, const st
   return file.parent_path() / path;
 }
 
+/// The file name used in field messages ("<scenario>" when the scenario was built without a file).
+std::string fileLabel(const Scenario& scenario) {
+  return scenario.sourceFile.empty() ? std::string("<scenario>") : scenario.sourceFile.string();
+}
+
 /// Prefix for messages: "FILE: " when the scenario came from a file.
 std::string origin(const Scenario& scenario) {
   return scenario.sourceFile.empty() ? std::string() : scenario.sourceFile.string() + ": ";
@@ -170,7 +175,81 @@ Scenario loadScenario(const std::filesystem::path& file) {
       *target = top.raw(key);
     }
   }
+  readWaveFields(s);
+  readCouplingFields(s);
   return s;
+}
+
+WaveFields readWaveFields(const Scenario& scenario) {
+  WaveFields fields;
+  if (scenario.waves.is_null()) {
+    return fields;
+  }
+  if (!scenario.waves.is_object()) {
+    throw InputError(fileLabel(scenario) + ": field 'waves' must be a JSON object {...}");
+  }
+  const JsonSection waves(scenario.waves, fileLabel(scenario), "waves");
+  waves.rejectUnknownKeys({"calm", "amplitude_m", "direction_deg", "wavelength_m", "lambda_over_l",
+                           "period_s", "omega_rad_s", "note"});
+  if (waves.has("calm")) {
+    const auto& calm = waves.raw("calm");
+    if (!calm.is_boolean()) {
+      throw InputError(waves.where("calm") + " must be true or false, got " + calm.dump());
+    }
+    fields.calm = calm.get<bool>();
+  }
+  fields.amplitudeM = waves.optionalNumber("amplitude_m");
+  if (fields.amplitudeM && *fields.amplitudeM < 0.0) {
+    throw InputError(waves.where("amplitude_m") +
+                     " must be >= 0 m (the wave amplitude zeta_a, half the height)");
+  }
+  fields.directionDeg = waves.optionalNumber("direction_deg");
+  const std::pair<const char*, WaveLengthKey> lengths[] = {{"wavelength_m", WaveLengthKey::Wavelength},
+                                                           {"lambda_over_l", WaveLengthKey::LambdaOverL},
+                                                           {"period_s", WaveLengthKey::Period},
+                                                           {"omega_rad_s", WaveLengthKey::Omega}};
+  const char* given = nullptr;
+  for (const auto& [key, kind] : lengths) {
+    if (!waves.has(key)) {
+      continue;
+    }
+    if (given) {
+      throw InputError(waves.where(key) +
+                       ": give one of wavelength_m, lambda_over_l, period_s, omega_rad_s (" + given +
+                       " is given too)");
+    }
+    given = key;
+    fields.lengthKey = kind;
+    fields.lengthValue = waves.number(key);
+    if (!(fields.lengthValue > 0.0)) {
+      throw InputError(waves.where(key) + " must be > 0");
+    }
+  }
+  return fields;
+}
+
+CouplingFields readCouplingFields(const Scenario& scenario) {
+  CouplingFields fields;
+  if (scenario.coupling.is_null()) {
+    return fields;
+  }
+  if (!scenario.coupling.is_object()) {
+    throw InputError(fileLabel(scenario) + ": field 'coupling' must be a JSON object {...}");
+  }
+  const JsonSection coupling(scenario.coupling, fileLabel(scenario), "coupling");
+  coupling.rejectUnknownKeys({"mode", "drift_table", "note"});
+  fields.mode = coupling.optionalString("mode");
+  if (fields.mode && *fields.mode != "table" && *fields.mode != "direct") {
+    throw InputError(coupling.where("mode") + " = \"" + *fields.mode + "\" must be \"table\" or \"direct\"");
+  }
+  if (coupling.has("drift_table")) {
+    const std::string table = coupling.string("drift_table");
+    if (table.empty()) {
+      throw InputError(coupling.where("drift_table") + " must be a file path");
+    }
+    fields.driftTable = resolveAgainst(scenario.sourceFile, table);
+  }
+  return fields;
 }
 
 nlohmann::json scenarioToJson(const Scenario& s) {

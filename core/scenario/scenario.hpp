@@ -35,8 +35,8 @@ struct Scenario {
   std::optional<double> durationS;                       ///< simulated time [s]
   std::optional<double> timeStepS;                       ///< RK4 step [s]
   std::optional<std::filesystem::path> outputDirectory;  ///< output directory (resolved against the file)
-  /// Sections owned by other modules, kept verbatim: "waves", "seakeeping", "coupling", "gui" (null when
-  /// absent).
+  /// Sections kept verbatim (null when absent): "waves" and "coupling" are validated when the file is read
+  /// (readWaveFields, readCouplingFields); "seakeeping" and "gui" belong to their modules.
   nlohmann::json waves;
   nlohmann::json seakeeping;
   nlohmann::json coupling;
@@ -52,6 +52,36 @@ nlohmann::json scenarioToJson(const Scenario& scenario);
 
 /// Writes scenarioToJson(scenario) to file atomically (FileError naming the file on failure).
 void saveScenario(const Scenario& scenario, const std::filesystem::path& file);
+
+/// How the wave length of a scenario's wave is given (the field name in "waves").
+enum class WaveLengthKey {
+  Wavelength,   ///< "wavelength_m": lambda [m]
+  LambdaOverL,  ///< "lambda_over_l": lambda / Lpp [-]
+  Period,       ///< "period_s": wave period [s] (deep water)
+  Omega,        ///< "omega_rad_s": wave frequency [rad/s]
+};
+
+/// The "waves" section, typed. Every field is optional (command-line flags complete or override it); the
+/// values given are checked (amplitude >= 0, length > 0, all finite, at most one length field).
+struct WaveFields {
+  bool calm = false;                       ///< "calm": true = calm water whatever the other fields say
+  std::optional<double> amplitudeM;        ///< "amplitude_m": zeta_a [m]
+  std::optional<double> directionDeg;      ///< "direction_deg": chi0 relative to the initial heading [deg]
+  std::optional<WaveLengthKey> lengthKey;  ///< which length field was given
+  double lengthValue = 0.0;                ///< its value, in that field's unit
+};
+
+/// The "coupling" section, typed.
+struct CouplingFields {
+  std::optional<std::string> mode;                  ///< "mode": "table" or "direct"
+  std::optional<std::filesystem::path> driftTable;  ///< "drift_table": CSV path, resolved against the file
+};
+
+/// The scenario's "waves" section checked and typed (all empty when the section is absent). Throws
+/// InputError naming the file and the field ("FILE: field 'waves.amplitude_m' ...").
+WaveFields readWaveFields(const Scenario& scenario);
+/// The scenario's "coupling" section checked and typed; throws InputError naming the file and the field.
+CouplingFields readCouplingFields(const Scenario& scenario);
 
 /// Parses "A/B" (degrees, e.g. "10/10" or "20/20"); `where` names the flag or field in the message.
 std::pair<double, double> parseZigZag(const std::string& text, const std::string& where);

@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "tests/cli/cli_runner.hpp"
 
@@ -122,6 +124,177 @@ TEST(CliManeuver, BadInputsGiveClearMessagesAndNonZeroExits) {
   }
   // A CLI11 parse error (unknown side) also exits non-zero.
   EXPECT_NE(runManeuverCli("--ship kvlcc2_l7 --side left").exitCode, 0);
+}
+
+/// A drift table for the S-175 that pushes the ship down-wave (C_XW = 5 cos chi, C_YW = 5 sin chi) over two
+/// speeds and the full circle every 30 deg, written as the format says (docs/coupling.md).
+std::filesystem::path downWaveTable() {
+  const auto file = scratchDirectory() / "downwave.csv";
+  std::ofstream out(file);
+  out << "# format: helmwave-drift-table 1\n# hull: s175\n# length_m: 175\n# beam_m: 25.4\n# rho_kg_m3: "
+         "1025\n"
+         "# gravity: 9.80665\n"
+         "speed_m_s,heading_deg,wave_length_m,omega_rad_s,omega_e_rad_s,drift_angle_deg,yaw_rate_rad_s,"
+         "amplitude_m,C_XW,C_YW,C_NW,settled,period_spread\n";
+  out.precision(17);
+  for (double speed : {2.0, 8.0}) {
+    for (int heading = 0; heading < 360; heading += 30) {
+      const double chi = heading * 3.14159265358979323846 / 180.0;
+      out << speed << ',' << heading << ",175,0.5934,0.6,0,0,1," << 5.0 * std::cos(chi) << ','
+          << 5.0 * std::sin(chi) << ",0,1,0\n";
+    }
+  }
+  return file;
+}
+
+const std::string kS175Turning = "--ship s175 --froude 0.15 --rudder 35 --duration 1900 ";
+
+TEST(CliManeuver, WavesJsonEchoesTheWaveTheCouplingAndTheDriftPerLoop) {
+  const auto directory = scratchDirectory() / "waves";
+  std::filesystem::remove_all(directory);
+  const CliRun r = runManeuverCli(kS175Turning +
+                                  "--wave-amplitude 1.75 --wave-length-ratio 1 --wave-heading 90 "
+                                  "--drift-table " +
+                                  downWaveTable().string() + " --out " + directory.string() + " --json");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const auto json = nlohmann::json::parse(r.output);
+  const auto& waves = json["waves"];
+  EXPECT_DOUBLE_EQ(waves["amplitude_m"].get<double>(), 1.75);
+  EXPECT_NEAR(waves["wave_length_m"].get<double>(), 175.0, 1e-9);
+  EXPECT_NEAR(waves["omega_rad_s"].get<double>(), std::sqrt(2.0 * 3.14159265358979323846 * 9.80665 / 175.0),
+              1e-12);
+  EXPECT_DOUBLE_EQ(waves["heading_deg"].get<double>(), 90.0);
+  EXPECT_NEAR(waves["steepness_H_over_lambda"].get<double>(), 3.5 / 175.0, 1e-12);
+  EXPECT_FALSE(waves["beyond_linear_range"].get<bool>());
+  EXPECT_EQ(json["coupling"]["mode"], "table");
+  EXPECT_NE(json["coupling"]["drift_table"].get<std::string>().find("downwave.csv"), std::string::npos);
+  // The ship data status travels with every result that uses the S-175 coefficients.
+  EXPECT_FALSE(json["ship_data_verified"].get<bool>());
+  EXPECT_NE(json["ship_status"].get<std::string>().find("unverified candidate set"), std::string::npos);
+  // 1900 s is about three loops: instants at 360 and 720 deg at least, so one loop or more.
+  ASSERT_GE(json["drift_per_loop"].size(), 1u);
+  const auto& loop = json["drift_per_loop"][0];
+  EXPECT_GT(loop["distance_L"].get<double>(), 0.1);
+  const double direction = loop["direction_deg"].get<double>();
+  EXPECT_LT(direction, 0.0);  // a starboard turn drifts down-wave, deflected clockwise (tests/coupling)
+  EXPECT_GT(direction, -90.0);
+  EXPECT_NEAR(loop["distance_m"].get<double>(), 175.0 * loop["distance_L"].get<double>(), 1e-9);
+  // The same summary in the output directory, and the wave columns in the CSV.
+  std::ifstream summaryFile(directory / "maneuver_summary.json");
+  EXPECT_EQ(nlohmann::json::parse(summaryFile)["drift_per_loop"], json["drift_per_loop"]);
+  std::ifstream csv(directory / "maneuver_timeseries.csv");
+  std::string header;
+  std::string first;
+  std::getline(csv, header);
+  std::getline(csv, first);
+  EXPECT_EQ(
+      header,
+      "t_s,x_m,y_m,psi_rad,u_m_s,v_m_s,r_rad_s,delta_rad,n_rps,X_W_N,Y_W_N,N_W_Nm,chi_deg,omega_e_rad_s");
+  // At t = 0 the wave comes from starboard (chi = 90 deg), omega_e = omega, and Y_W pushes to port:
+  // 5 rho g zeta^2 B^2 / L = 5 * 1025 * 9.80665 * 1.75^2 * 25.4^2 / 175.
+  std::stringstream row(first);
+  std::vector<double> values;
+  for (std::string cell; std::getline(row, cell, ',');) {
+    values.push_back(std::stod(cell));
+  }
+  ASSERT_EQ(values.size(), 14u);
+  EXPECT_NEAR(values[12], 90.0, 1e-9);
+  EXPECT_NEAR(values[13], waves["omega_rad_s"].get<double>(), 1e-9);
+  EXPECT_NEAR(values[10], 5.0 * 1025 * 9.80665 * 1.75 * 1.75 * 25.4 * 25.4 / 175.0, 1.0);
+  EXPECT_NEAR(values[9], 0.0, 1e-3);
+}
+
+TEST(CliManeuver, ZeroAmplitudeGivesTheCalmWaterResult) {
+  const CliRun calm = runManeuverCli(kS175Turning + "--json");
+  const CliRun zero = runManeuverCli(kS175Turning + "--wave-amplitude 0 --wave-length 150 --drift-table " +
+                                     downWaveTable().string() + " --json");
+  ASSERT_EQ(calm.exitCode, 0) << calm.output;
+  ASSERT_EQ(zero.exitCode, 0) << zero.output;
+  const auto a = nlohmann::json::parse(calm.output);
+  const auto b = nlohmann::json::parse(zero.output);
+  EXPECT_TRUE(a["waves"].is_null());
+  EXPECT_TRUE(a["coupling"].is_null());
+  for (const char* key : {"advance_m", "transfer_m", "tactical_diameter_m", "duration_s"}) {
+    EXPECT_EQ(a[key], b[key]) << key;
+  }
+  ASSERT_EQ(a["drift_per_loop"].size(), b["drift_per_loop"].size());
+  EXPECT_EQ(a["drift_per_loop"][0]["distance_m"], b["drift_per_loop"][0]["distance_m"]);
+  EXPECT_TRUE(a["drift_per_loop"][0]["direction_deg"].is_null());  // calm water: no wave direction
+}
+
+TEST(CliManeuver, BadWaveInputsAreRefusedOrWarned) {
+  const std::string table = " --drift-table " + downWaveTable().string();
+  struct Case {
+    std::string arguments;
+    std::string message;
+  };
+  const Case refused[] = {
+      {"--wave-amplitude 1e9 --wave-length-ratio 1" + table,
+       "steeper than breaking: H/lambda = 1.14286e+07 > 1/7"},
+      {"--wave-amplitude 13 --wave-length 175" + table, "steeper than breaking"},
+      {"--wave-amplitude -1 --wave-length 175" + table, "wave amplitude must be >= 0 m, got -1"},
+      {"--wave-amplitude 1 --wave-length-ratio 1 --coupling direct",
+       "--coupling direct: not yet available (issue 13/14)"},
+      {"--wave-amplitude 1 --wave-length-ratio 1", "--coupling table needs a drift table"},
+      {"--wave-amplitude 1", "a run in waves needs the wave length"},
+      {"--wave-length 100" + table, "a run in waves needs the wave amplitude"},
+      {"--wave-heading 90", "--wave-heading applies to a run in waves"},
+      {"--drift-table x.csv", "--drift-table applies to a run in waves"},
+      {"--wave-amplitude 1 --wave-length 100 --drift-table /nonexistent.csv",
+       "/nonexistent.csv: cannot be read"},
+  };
+  for (const auto& c : refused) {
+    const CliRun r = runManeuverCli("--ship s175 --duration 50 " + c.arguments, true);
+    EXPECT_NE(r.exitCode, 0) << c.arguments;
+    EXPECT_NE(r.output.find("helmwave-cli: error: "), std::string::npos) << c.arguments << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << c.arguments << "\n" << r.output;
+  }
+  EXPECT_NE(runManeuverCli("--ship s175 --wave-length 100 --wave-omega 0.5").exitCode, 0);
+  // A table of another ship (the S-175's for the 7 m KVLCC2 model).
+  const CliRun other =
+      runManeuverCli("--ship kvlcc2_l7 --wave-amplitude 0.01 --wave-length-ratio 1" + table, true);
+  EXPECT_NE(other.exitCode, 0);
+  EXPECT_NE(other.output.find("length_m 175 m differs from the ship's 7 m"), std::string::npos)
+      << other.output;
+  // Beyond the linear range (k zeta_a = 0.215): accepted with a warning on stderr, flagged in the JSON.
+  const CliRun steep =
+      runManeuverCli("--ship s175 --duration 50 --wave-amplitude 6 --wave-length-ratio 1" + table, true);
+  EXPECT_EQ(steep.exitCode, 0) << steep.output;
+  EXPECT_NE(steep.output.find("warning: the wave is beyond the linear range: k zeta_a = 0.215"),
+            std::string::npos)
+      << steep.output;
+  const CliRun steepJson = runManeuverCli(
+      "--ship s175 --duration 50 --wave-amplitude 6 --wave-length-ratio 1" + table + " --json");
+  ASSERT_EQ(steepJson.exitCode, 0);
+  EXPECT_TRUE(nlohmann::json::parse(steepJson.output)["waves"]["beyond_linear_range"].get<bool>());
+}
+
+TEST(CliManeuver, ScenarioWavesAndCouplingSectionsAndFlagOverrides) {
+  // The scenario gives the wave and the table (relative to the scenario file); a flag overrides the heading.
+  const auto directory = scratchDirectory() / "scenario_waves";
+  std::filesystem::create_directories(directory);
+  std::filesystem::copy_file(downWaveTable(), directory / "table.csv",
+                             std::filesystem::copy_options::overwrite_existing);
+  const auto file = directory / "s175_waves.json";
+  std::ofstream(file)
+      << "{\"format\": \"helmwave-scenario\", \"format_version\": 1, \"ship\": \"s175\",\n"
+         " \"approach\": {\"froude\": 0.15}, \"numerics\": {\"duration_s\": 200},\n"
+         " \"waves\": {\"amplitude_m\": 1.75, \"wavelength_m\": 122.5, \"direction_deg\": 180},\n"
+         " \"coupling\": {\"mode\": \"table\", \"drift_table\": \"table.csv\"}}\n";
+  const CliRun r = runManeuverCli(file.string() + " --wave-heading 45 --json");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const auto json = nlohmann::json::parse(r.output);
+  EXPECT_NEAR(json["waves"]["wave_length_over_lpp"].get<double>(), 0.7, 1e-12);
+  EXPECT_DOUBLE_EQ(json["waves"]["heading_deg"].get<double>(), 45.0);
+  EXPECT_EQ(json["coupling"]["drift_table"].get<std::string>(), (directory / "table.csv").string());
+  // A bad section value names the file and the field.
+  std::ofstream(directory / "bad.json") << "{\"format\": \"helmwave-scenario\", \"format_version\": 1, "
+                                           "\"ship\": \"s175\", \"coupling\": {\"mode\": \"fast\"}}\n";
+  const CliRun bad = runManeuverCli((directory / "bad.json").string(), true);
+  EXPECT_NE(bad.exitCode, 0);
+  EXPECT_NE(bad.output.find("bad.json: field 'coupling.mode' = \"fast\" must be \"table\" or \"direct\""),
+            std::string::npos)
+      << bad.output;
 }
 
 }  // namespace

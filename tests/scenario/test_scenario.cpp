@@ -94,11 +94,66 @@ TEST(Scenario, InvalidFieldsAreNamed) {
 }
 
 TEST(Scenario, SectionsOfOtherModulesAreKeptVerbatim) {
-  const Scenario s = loadScenario(
-      scratch("waves.json",
-              kHeader + "  \"ship\": \"s175\",\n  \"waves\": {\"amplitude_m\": 1.75, \"chi0_deg\": 180}\n}"));
+  const Scenario s = loadScenario(scratch(
+      "waves.json",
+      kHeader + "  \"ship\": \"s175\",\n  \"waves\": {\"amplitude_m\": 1.75, \"direction_deg\": 180},\n"
+                "  \"seakeeping\": {\"anything\": 1}\n}"));
   EXPECT_DOUBLE_EQ(s.waves.at("amplitude_m").get<double>(), 1.75);
+  EXPECT_EQ(s.seakeeping.at("anything"), 1);
   EXPECT_TRUE(s.gui.is_null());
+}
+
+TEST(Scenario, WavesAndCouplingSectionsAreValidatedAndTyped) {
+  const Scenario s = loadScenario(scratch(
+      "coupled.json",
+      kHeader + "  \"ship\": \"s175\",\n"
+                "  \"waves\": {\"amplitude_m\": 1.75, \"lambda_over_l\": 1.2, \"direction_deg\": 90},\n"
+                "  \"coupling\": {\"mode\": \"table\", \"drift_table\": \"tables/s175.csv\"}\n}"));
+  const WaveFields waves = readWaveFields(s);
+  EXPECT_FALSE(waves.calm);
+  EXPECT_EQ(waves.amplitudeM, 1.75);
+  EXPECT_EQ(waves.directionDeg, 90.0);
+  ASSERT_TRUE(waves.lengthKey.has_value());
+  EXPECT_EQ(*waves.lengthKey, WaveLengthKey::LambdaOverL);
+  EXPECT_EQ(waves.lengthValue, 1.2);
+  const CouplingFields coupling = readCouplingFields(s);
+  EXPECT_EQ(coupling.mode, "table");
+  // Relative to the scenario file, like every path in it.
+  EXPECT_EQ(*coupling.driftTable, s.sourceFile.parent_path() / "tables" / "s175.csv");
+  // What the GUI writes: calm water with the wave it would use.
+  const Scenario gui = loadScenario(scratch(
+      "gui.json",
+      kHeader +
+          "  \"waves\": {\"calm\": true, \"amplitude_m\": 1, \"direction_deg\": 180, \"period_s\": 10}\n}"));
+  EXPECT_TRUE(readWaveFields(gui).calm);
+  EXPECT_EQ(*readWaveFields(gui).lengthKey, WaveLengthKey::Period);
+  EXPECT_FALSE(readWaveFields(Scenario{}).lengthKey.has_value());
+
+  struct Case {
+    std::string section;
+    std::string message;
+  };
+  const Case cases[] = {
+      {"\"waves\": {\"chi0_deg\": 180}", "bad.json: field 'waves.chi0_deg' is not a known field"},
+      {"\"waves\": {\"amplitude_m\": -1}", "field 'waves.amplitude_m' must be >= 0 m"},
+      {"\"waves\": {\"amplitude_m\": \"big\"}", "field 'waves.amplitude_m' must be a number"},
+      {"\"waves\": {\"wavelength_m\": 0}", "field 'waves.wavelength_m' must be > 0"},
+      {"\"waves\": {\"wavelength_m\": 100, \"omega_rad_s\": 0.7}",
+       "field 'waves.omega_rad_s': give one of wavelength_m, lambda_over_l, period_s, omega_rad_s "
+       "(wavelength_m is "
+       "given too)"},
+      {"\"waves\": {\"calm\": \"yes\"}", "field 'waves.calm' must be true or false"},
+      {"\"waves\": [1, 2]", "field 'waves' must be a JSON object"},
+      {"\"coupling\": {\"mode\": \"fast\"}",
+       "field 'coupling.mode' = \"fast\" must be \"table\" or \"direct\""},
+      {"\"coupling\": {\"table\": \"x.csv\"}", "field 'coupling.table' is not a known field"},
+      {"\"coupling\": {\"drift_table\": 3}", "field 'coupling.drift_table' must be a string"},
+  };
+  for (const auto& c : cases) {
+    const std::string message =
+        messageOf([&] { loadScenario(scratch("bad.json", kHeader + "  " + c.section + "\n}")); });
+    EXPECT_NE(message.find(c.message), std::string::npos) << c.section << "\n got: " << message;
+  }
 }
 
 TEST(Scenario, SaveAndReloadRoundTrip) {
