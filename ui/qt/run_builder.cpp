@@ -60,8 +60,8 @@ constexpr PreviewColumn kPreviewColumns[] = {
     {&maneuvering::BodyFrameState::rudderAngle, &maneuvering::ManeuverTimeSeries::rudderAngle},
 };
 
-/// Collects the integrator's states for the live preview: one per distinct time (the last call at a time
-/// wins, which at step ends is the accepted state of the next step's first stage).
+/// Collects the integrator's accepted samples (ManeuverSettings::onAcceptedStep: once each, in time order)
+/// for the live preview, thinned to one per minimumSpacing seconds.
 class PreviewRecorder {
  public:
   PreviewRecorder(maneuvering::ManeuverResult header, double minimumSpacing,
@@ -70,11 +70,6 @@ class PreviewRecorder {
 
   void record(const maneuvering::BodyFrameState& state) {
     auto& s = preview_.series;
-    if (!s.time.empty() && state.time <= s.time.back() + 1e-12) {
-      if (state.time >= s.time.back() - 1e-12)
-        overwriteLast(state);
-      return;
-    }
     if (!s.time.empty() && state.time < s.time.back() + spacing_)
       return;
     s.time.push_back(state.time);
@@ -85,11 +80,6 @@ class PreviewRecorder {
   }
 
  private:
-  void overwriteLast(const maneuvering::BodyFrameState& state) {
-    for (const PreviewColumn& column : kPreviewColumns)
-      (preview_.series.*column.series).back() = state.*column.state;
-  }
-
   maneuvering::ManeuverResult preview_;
   double spacing_;
   const PartialResultCallback& partial_;
@@ -119,14 +109,11 @@ std::shared_ptr<const SimulationJob> makeManeuverJob(const GuiScenario& scenario
     header.beam = ship.beam;
     header.approachSpeed = settings.approachSpeed;
     header.maneuverKind = snapshot.zigzag ? "zigzag" : "turning";
-    // One preview point per ~1 % of L/U0 keeps the copies the worker makes small.
+    // One preview point per 2 % of L/U0 keeps the copies the worker makes small.
     const double spacing = 0.02 * ship.lpp / std::max(settings.approachSpeed, 1e-6);
     PreviewRecorder recorder(header, spacing, partial);
-    // Calm water: no wave loads. The callback is the integrator's per-stage hook, used here only to watch
-    // the state; it adds nothing.
-    settings.externalLoads = [&recorder](const maneuvering::BodyFrameState& state) {
+    settings.onAcceptedStep = [&recorder](const maneuvering::BodyFrameState& state) {
       recorder.record(state);
-      return maneuvering::BodyFrameLoads{};
     };
     return maneuvering::simulateManeuver(model, settings, &progress);
   };

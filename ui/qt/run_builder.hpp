@@ -18,8 +18,8 @@ maneuvering::ManeuverSettings makeManeuverSettings(const GuiScenario& scenario,
                                                    const maneuvering::MmgShip& ship);
 
 /// The job of a run: loads the ship and runs the maneuver on the worker thread from a copy of scenario.
-/// Partial results are streamed from the integrator's load callback (the slow state at each Runge-Kutta
-/// stage, thinned to one per output step); the final result replaces them.
+/// Partial results are streamed from the integrator's accepted samples (ManeuverSettings::onAcceptedStep,
+/// thinned to one per 0.02 L/U0); the final result replaces them.
 std::shared_ptr<const SimulationJob> makeManeuverJob(const GuiScenario& scenario);
 
 /// Wavelength [m] of the scenario's wave for a ship of length lpp [m] (deep water for periods).
