@@ -69,6 +69,14 @@ void warn(std::vector<std::string>& warnings, const std::string& text) {
   warnings.push_back(text);
 }
 
+/// target = *flag when the flag was given.
+template <typename Target, typename Flag>
+void overrideWith(std::optional<Target>& target, const std::optional<Flag>& flag) {
+  if (flag) {
+    target = *flag;
+  }
+}
+
 /// Applies the wave flags to the scenario's "waves" and "coupling" sections and, unless the result is calm
 /// water, builds the wave and its load model. Flags that would be silently ignored are errors.
 std::optional<WaveRun> prepareWaves(const ManeuverOptions& options, const scenario::Scenario& input,
@@ -90,15 +98,9 @@ std::optional<WaveRun> prepareWaves(const ManeuverOptions& options, const scenar
       waves.calm = false;
     }
   }
-  if (options.waveHeading) {
-    waves.directionDeg = *options.waveHeading;
-  }
-  if (options.coupling) {
-    couplingFields.mode = *options.coupling;
-  }
-  if (options.driftTable) {
-    couplingFields.driftTable = *options.driftTable;
-  }
+  overrideWith(waves.directionDeg, options.waveHeading);
+  overrideWith(couplingFields.mode, options.coupling);
+  overrideWith(couplingFields.driftTable, options.driftTable);
   const bool waveGiven = waves.amplitudeM.has_value() || waves.lengthKey.has_value();
   if (waves.calm || !waveGiven) {
     for (const auto& [given, flag] : {std::pair{options.waveHeading.has_value(), "--wave-heading"},
@@ -380,9 +382,8 @@ void registerManeuverCommand(CLI::App& application) {
   auto options = std::make_shared<ManeuverOptions>();
   CLI::App* command = application.add_subcommand(
       "maneuver",
-      "Maneuver with the MMG standard method (turning, zig-zag or rudder schedule) in calm water or in a "
-      "regular "
-      "wave, whose mean loads X_W, Y_W, N_W come from a drift table (docs/coupling.md)");
+      "MMG maneuver (turning, zig-zag or rudder schedule) in calm water or in a regular wave whose mean "
+      "loads come from a drift table (docs/coupling.md)");
   command->add_option("scenario", options->scenarioFile, "scenario JSON file (docs/scenario-format.md)");
   command->add_option("--ship", options->ship, "built-in ship (kvlcc2_l7, kvlcc2, s175) or ship file .json");
   command->add_option("--maneuver", options->maneuver, "turning | zigzag | schedule")
@@ -418,7 +419,7 @@ void registerManeuverCommand(CLI::App& application) {
   command->add_option(
       "--wave-heading", options->waveHeading,
       "direction the wave travels towards, earth frame, relative to the initial heading [deg]: "
-      "180 = head seas at the start, 90 = from starboard (default 180)");
+      "180 = head seas at the start, 90 = waves from starboard at the start (default 180)");
   command
       ->add_option("--coupling", options->coupling,
                    "how the wave loads enter: table (interpolated from --drift-table; default) | direct "

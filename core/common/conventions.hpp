@@ -21,6 +21,10 @@
 ///   chi = 0 following seas, chi = 90 deg waves travelling towards +y (coming from starboard).
 /// - Incident elevation: zeta_I(x, y, t) = zeta_a cos(omega_e t - k (x cos chi + y sin chi)) in the
 ///   body frame moving at forward speed U (deep water k = omega^2 / g), omega_e = omega - k U cos chi.
+/// - Maneuvers in waves (core/coupling): chi0 fixed in the earth frame (psi(0) = 0, so chi0 is the relative
+///   heading at the start); drift angle beta = atan2(-v, u), v to port (opposite sign to the MMG literature's
+///   beta); the drift of a turning circle per loop is measured from chi0, counter-clockwise
+///   (docs/conventions.md).
 ///
 /// Time factor
 /// - A harmonic quantity is q(t) = Re{ Q exp(i omega t) }; amplitude |Q|, phase arg(Q). A positive

@@ -39,13 +39,11 @@ constexpr const char* kAxisColumns[] = {"speed_m_s", "heading_deg", "wave_length
                                         "yaw_rate_rad_s"};
 constexpr const char* kAxisUnits[] = {"m/s", "deg", "m", "deg", "rad/s"};
 
-std::string trim(const std::string& text) {
-  const auto first = text.find_first_not_of(" \t");
-  if (first == std::string::npos) {
-    return {};
-  }
-  const auto last = text.find_last_not_of(" \t");
-  return text.substr(first, last - first + 1);
+std::string trim(std::string text) {
+  const auto notBlank = [](char c) { return c != ' ' && c != '\t'; };
+  text.erase(std::find_if(text.rbegin(), text.rend(), notBlank).base(), text.end());
+  text.erase(text.begin(), std::find_if(text.begin(), text.end(), notBlank));
+  return text;
 }
 
 std::vector<std::string> splitFields(const std::string& line) {

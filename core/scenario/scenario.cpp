@@ -180,15 +180,22 @@ Scenario loadScenario(const std::filesystem::path& file) {
   return s;
 }
 
+namespace {
+
+/// A kept-verbatim section of the scenario as a JsonSection for checking (an empty one when absent).
+JsonSection keptSection(const Scenario& scenario, const nlohmann::json& value, const char* key) {
+  static const nlohmann::json absent = nlohmann::json::object();
+  if (!value.is_null() && !value.is_object()) {
+    throw InputError(fileLabel(scenario) + ": field '" + key + "' must be a JSON object {...}");
+  }
+  return JsonSection(value.is_null() ? absent : value, fileLabel(scenario), key);
+}
+
+}  // namespace
+
 WaveFields readWaveFields(const Scenario& scenario) {
   WaveFields fields;
-  if (scenario.waves.is_null()) {
-    return fields;
-  }
-  if (!scenario.waves.is_object()) {
-    throw InputError(fileLabel(scenario) + ": field 'waves' must be a JSON object {...}");
-  }
-  const JsonSection waves(scenario.waves, fileLabel(scenario), "waves");
+  const JsonSection waves = keptSection(scenario, scenario.waves, "waves");
   waves.rejectUnknownKeys({"calm", "amplitude_m", "direction_deg", "wavelength_m", "lambda_over_l",
                            "period_s", "omega_rad_s", "note"});
   if (waves.has("calm")) {
@@ -230,13 +237,7 @@ WaveFields readWaveFields(const Scenario& scenario) {
 
 CouplingFields readCouplingFields(const Scenario& scenario) {
   CouplingFields fields;
-  if (scenario.coupling.is_null()) {
-    return fields;
-  }
-  if (!scenario.coupling.is_object()) {
-    throw InputError(fileLabel(scenario) + ": field 'coupling' must be a JSON object {...}");
-  }
-  const JsonSection coupling(scenario.coupling, fileLabel(scenario), "coupling");
+  const JsonSection coupling = keptSection(scenario, scenario.coupling, "coupling");
   coupling.rejectUnknownKeys({"mode", "drift_table", "note"});
   fields.mode = coupling.optionalString("mode");
   if (fields.mode && *fields.mode != "table" && *fields.mode != "direct") {

@@ -20,13 +20,16 @@ namespace {
 using testing::SyntheticGrid;
 using testing::syntheticTable;
 
-std::string messageOf(const std::function<void()>& action) {
+/// Expects action to throw a helmwave::Error whose message contains fragment.
+void expectError(const std::function<void()>& action, const std::string& fragment) {
   try {
     action();
   } catch (const Error& error) {
-    return error.what();
+    EXPECT_NE(std::string(error.what()).find(fragment), std::string::npos)
+        << "expected: " << fragment << "\n     got: " << error.what();
+    return;
   }
-  return "(no error)";
+  ADD_FAILURE() << "no error; expected: " << fragment;
 }
 
 const std::string kMetadata =
@@ -143,13 +146,9 @@ TEST(DriftTable, ReaderMessagesNameTheLineColumnAndValue) {
       {kMetadata, "bad.csv: no header line"},
   };
   for (const auto& c : cases) {
-    const std::string message = messageOf([&] { parseDriftTable(c.text, "bad.csv"); });
-    EXPECT_NE(message.find(c.message), std::string::npos) << c.message << "\n got: " << message;
+    expectError([&] { parseDriftTable(c.text, "bad.csv"); }, c.message);
   }
-  EXPECT_NE(messageOf([] {
-              readDriftTable("/nonexistent/table.csv");
-            }).find("/nonexistent/table.csv: cannot be read"),
-            std::string::npos);
+  expectError([] { readDriftTable("/nonexistent/table.csv"); }, "/nonexistent/table.csv: cannot be read");
 }
 
 TEST(DriftTable, InterpolationIsExactOnMultilinearData) {
@@ -217,8 +216,7 @@ TEST(DriftTable, HeadingIsPeriodicAcross360Degrees) {
   }
   EXPECT_NO_THROW(DriftTableInterpolator(closed, "closed"));
   closed.rows.back().cxw = 360.0;
-  EXPECT_NE(messageOf([&] { DriftTableInterpolator(closed, "closed"); }).find("with different coefficients"),
-            std::string::npos);
+  expectError([&] { DriftTableInterpolator(closed, "closed"); }, "with different coefficients");
 }
 
 TEST(DriftTable, HalfCircleTablesAreMirrorFilled) {
@@ -260,10 +258,8 @@ TEST(DriftTable, HalfCircleTablesAreMirrorFilled) {
   // Mirror fill needs drift-angle and yaw-rate grids symmetric about 0.
   grid.headings = testing::headingsEvery(15.0, 180.0);
   grid.driftAngles = {0.0, 8.0};
-  EXPECT_NE(messageOf([&] {
-              DriftTableInterpolator(syntheticTable(formula, grid), "asym");
-            }).find("must be symmetric about 0"),
-            std::string::npos);
+  expectError([&] { DriftTableInterpolator(syntheticTable(formula, grid), "asym"); },
+              "must be symmetric about 0");
 }
 
 TEST(DriftTable, OutsideTheRangeIsClampedWithOneWarningPerAxisAndSide) {
@@ -301,29 +297,21 @@ TEST(DriftTable, TablesThatAreNotAGridAreRefused) {
   };
   DriftTable missing = syntheticTable(constant);
   missing.rows.erase(missing.rows.begin() + 5);
-  const std::string gap = messageOf([&] { DriftTableInterpolator(missing, "gap.csv"); });
-  EXPECT_NE(
-      gap.find("gap.csv: the rows do not form a full grid; missing the point speed_m_s 2, heading_deg 75"),
-      std::string::npos)
-      << gap;
+  expectError([&] { DriftTableInterpolator(missing, "gap.csv"); },
+              "gap.csv: the rows do not form a full grid; missing the point speed_m_s 2, heading_deg 75");
   DriftTable duplicate = syntheticTable(constant);
   duplicate.rows.push_back(duplicate.rows[3]);
-  EXPECT_NE(messageOf([&] {
-              DriftTableInterpolator(duplicate, "dup.csv");
-            }).find("data rows 4 and 49 are the same"),
-            std::string::npos);
-  SyntheticGrid quarter;
-  quarter.headings = testing::headingsEvery(15.0, 90.0);
-  EXPECT_NE(messageOf([&] {
-              DriftTableInterpolator(syntheticTable(constant, quarter), "q.csv");
-            }).find("heading_deg covers 0-90 deg: a table must cover 0-180 deg"),
-            std::string::npos);
-  SyntheticGrid wide;
-  wide.headings = testing::headingsEvery(20.0, 200.0);
-  EXPECT_NE(messageOf([&] {
-              DriftTableInterpolator(syntheticTable(constant, wide), "w.csv");
-            }).find("the gap of 160 deg across 360 deg is wider than the table's spacing"),
-            std::string::npos);
+  expectError([&] { DriftTableInterpolator(duplicate, "dup.csv"); }, "data rows 4 and 49 are the same");
+  // Heading coverage: a quarter circle, and a half circle plus a bit (a 160 deg gap across 360 deg).
+  const std::pair<std::vector<double>, std::string> coverages[] = {
+      {testing::headingsEvery(15.0, 90.0), "heading_deg covers 0-90 deg: a table must cover 0-180 deg"},
+      {testing::headingsEvery(20.0, 200.0),
+       "the gap of 160 deg across 360 deg is wider than the table's spacing"}};
+  for (const auto& [headings, message] : coverages) {
+    SyntheticGrid grid;
+    grid.headings = headings;
+    expectError([&] { DriftTableInterpolator(syntheticTable(constant, grid), "h.csv"); }, message);
+  }
 }
 
 }  // namespace
