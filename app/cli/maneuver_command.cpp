@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -87,14 +88,24 @@ std::optional<WaveRun> prepareWaves(const ManeuverOptions& options, const scenar
     waves.amplitudeM = *options.waveAmplitude;
     waves.calm = false;
   }
-  const std::pair<const std::optional<double>*, scenario::WaveLengthKey> lengthFlags[] = {
-      {&options.waveLength, scenario::WaveLengthKey::Wavelength},
-      {&options.waveLengthRatio, scenario::WaveLengthKey::LambdaOverL},
-      {&options.waveOmega, scenario::WaveLengthKey::Omega}};
-  for (const auto& [flag, key] : lengthFlags) {
-    if (flag->has_value()) {
-      waves.lengthKey = key;
-      waves.lengthValue = **flag;
+  struct LengthFlag {
+    const std::optional<double>* value;
+    scenario::WaveLengthKey key;
+    const char* name;
+  };
+  const LengthFlag lengthFlags[] = {
+      {&options.waveLength, scenario::WaveLengthKey::Wavelength, "--wave-length"},
+      {&options.waveLengthRatio, scenario::WaveLengthKey::LambdaOverL, "--wave-length-ratio"},
+      {&options.waveOmega, scenario::WaveLengthKey::Omega, "--wave-omega"}};
+  for (const auto& flag : lengthFlags) {
+    if (flag.value->has_value()) {
+      if (!(**flag.value > 0.0) || !std::isfinite(**flag.value)) {
+        std::ostringstream message;
+        message << flag.name << " must be > 0, got " << **flag.value;
+        throw InputError(message.str());
+      }
+      waves.lengthKey = flag.key;
+      waves.lengthValue = **flag.value;
       waves.calm = false;
     }
   }
@@ -122,9 +133,6 @@ std::optional<WaveRun> prepareWaves(const ManeuverOptions& options, const scenar
     throw InputError(
         "a run in waves needs the wave length: --wave-length M, --wave-length-ratio R (lambda/L) "
         "or --wave-omega W, or waves.wavelength_m / lambda_over_l / period_s / omega_rad_s");
-  }
-  if (!(waves.lengthValue > 0.0) || !std::isfinite(waves.lengthValue)) {
-    throw InputError("the wave length (or frequency) must be > 0, got " + std::to_string(waves.lengthValue));
   }
   double omega = 0.0;
   switch (*waves.lengthKey) {

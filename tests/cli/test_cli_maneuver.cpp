@@ -237,6 +237,7 @@ TEST(CliManeuver, BadWaveInputsAreRefusedOrWarned) {
        "--coupling direct: not yet available (issue 13/14)"},
       {"--wave-amplitude 1 --wave-length-ratio 1", "--coupling table needs a drift table"},
       {"--wave-amplitude 1", "a run in waves needs the wave length"},
+      {"--wave-amplitude 1 --wave-length-ratio -1" + table, "--wave-length-ratio must be > 0, got -1"},
       {"--wave-length 100" + table, "a run in waves needs the wave amplitude"},
       {"--wave-heading 90", "--wave-heading applies to a run in waves"},
       {"--drift-table x.csv", "--drift-table applies to a run in waves"},
