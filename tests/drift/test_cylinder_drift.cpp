@@ -120,6 +120,13 @@ TEST(CylinderDrift, DISABLED_WaterlineElevationChoice) {
   }
 }
 
+// The range k a 0.5-3 at the default 800 panels and at 1600 (scripts/validate-drift).
+TEST(CylinderDrift, DISABLED_KaRange) {
+  for (const int panels : {800, 1600})
+    for (const double ka : {0.5, 1.0, 1.5, 2.0, 3.0})
+      runFixedCylinder(ka, panels);
+}
+
 TEST(CylinderDrift, DISABLED_ControlRadius) {
   for (const double ka : {1.0, 2.0})
     for (const double radius : {1.5, 2.0, 2.5})
