@@ -20,56 +20,50 @@
 
 namespace helmwave::drift::testing {
 
+/// J_n(x) and Y_n(x) for any integer order (J_{-n} = (-1)^n J_n, likewise Y).
+inline double besselJ(int n, double x) {
+  return n < 0 ? std::pow(-1.0, n) * std::cyl_bessel_j(-n, x) : std::cyl_bessel_j(n, x);
+}
+inline double besselY(int n, double x) {
+  return n < 0 ? std::pow(-1.0, n) * std::cyl_neumann(-n, x) : std::cyl_neumann(n, x);
+}
+/// H_m^(2)(x) = J_m - i Y_m (outgoing waves for the time factor e^{i omega t}) and its derivative.
+inline std::complex<double> hankel(int m, double x) {
+  return {besselJ(m, x), -besselY(m, x)};
+}
+inline std::complex<double> hankelDerivative(int m, double x) {
+  return {0.5 * (besselJ(m - 1, x) - besselJ(m + 1, x)), -0.5 * (besselY(m - 1, x) - besselY(m + 1, x))};
+}
+/// Coefficients c_m of S(theta) = sum_m c_m cos(m theta) on the wall, m = 0..modes-1.
+inline std::vector<std::complex<double>> wallCoefficients(double ka, int modes) {
+  const double pi = 3.14159265358979323846;
+  std::vector<std::complex<double>> coefficients;
+  for (int m = 0; m < modes; ++m) {
+    coefficients.push_back((m == 0 ? 1.0 : 2.0) * std::pow(std::complex<double>(0.0, -1.0), m) *
+                           std::complex<double>(0.0, -2.0 / (pi * ka)) / hankelDerivative(m, ka));
+  }
+  return coefficients;
+}
+
 /// The angular function S(theta) and dS/dtheta of the total potential on the wall r = a (see above).
 inline std::pair<std::complex<double>, std::complex<double>> macCamyFuchsWall(double ka, double theta) {
-  using Complex = std::complex<double>;
-  const double pi = 3.14159265358979323846;
-  const int modes = static_cast<int>(ka) + 30;
-  Complex s = 0.0, derivative = 0.0;
-  for (int m = 0; m < modes; ++m) {
-    const auto j = [&](int n) {
-      return n < 0 ? std::pow(-1.0, n) * std::cyl_bessel_j(-n, ka) : std::cyl_bessel_j(n, ka);
-    };
-    const auto y = [&](int n) {
-      return n < 0 ? std::pow(-1.0, n) * std::cyl_neumann(-n, ka) : std::cyl_neumann(n, ka);
-    };
-    const Complex hankelDerivative(0.5 * (j(m - 1) - j(m + 1)), -0.5 * (y(m - 1) - y(m + 1)));
-    const Complex c = (m == 0 ? 1.0 : 2.0) * std::pow(Complex(0.0, -1.0), m) *
-                      Complex(0.0, -2.0 / (pi * ka)) / hankelDerivative;
-    s += c * std::cos(m * theta);
-    derivative -= c * (m * std::sin(m * theta));
+  const std::vector<std::complex<double>> coefficients = wallCoefficients(ka, static_cast<int>(ka) + 30);
+  std::complex<double> s = 0.0, derivative = 0.0;
+  for (std::size_t m = 0; m < coefficients.size(); ++m) {
+    s += coefficients[m] * std::cos(static_cast<double>(m) * theta);
+    derivative -= coefficients[m] * (static_cast<double>(m) * std::sin(static_cast<double>(m) * theta));
   }
   return {s, derivative};
 }
 
 /// Mean drift force F_x / (rho g A^2 a) [-] on the deep vertical cylinder at k a.
 inline double macCamyFuchsDriftCoefficient(double ka) {
-  using Complex = std::complex<double>;
   const double pi = 3.14159265358979323846;
-  const int modes = static_cast<int>(ka) + 30;
-  const int angles = 4 * modes + 64;
-  // Coefficients c_m of S = sum c_m cos(m theta).
-  std::vector<Complex> coefficients;
-  for (int m = 0; m < modes; ++m) {
-    const auto j = [&](int n) {
-      return n < 0 ? std::pow(-1.0, n) * std::cyl_bessel_j(-n, ka) : std::cyl_bessel_j(n, ka);
-    };
-    const auto y = [&](int n) {
-      return n < 0 ? std::pow(-1.0, n) * std::cyl_neumann(-n, ka) : std::cyl_neumann(n, ka);
-    };
-    const Complex hankelDerivative(0.5 * (j(m - 1) - j(m + 1)), -0.5 * (y(m - 1) - y(m + 1)));
-    const double neumannFactor = m == 0 ? 1.0 : 2.0;
-    coefficients.push_back(neumannFactor * std::pow(Complex(0.0, -1.0), m) * Complex(0.0, -2.0 / (pi * ka)) /
-                           hankelDerivative);
-  }
+  const int angles = 4 * (static_cast<int>(ka) + 30) + 64;
   double integral = 0.0;
   for (int a = 0; a < angles; ++a) {
     const double theta = 2.0 * pi * a / angles;
-    Complex s = 0.0, derivative = 0.0;
-    for (int m = 0; m < modes; ++m) {
-      s += coefficients[static_cast<std::size_t>(m)] * std::cos(m * theta);
-      derivative -= coefficients[static_cast<std::size_t>(m)] * (m * std::sin(m * theta));
-    }
+    const auto [s, derivative] = macCamyFuchsWall(ka, theta);
     integral += (-0.5 * std::norm(s) + std::norm(derivative) / (2.0 * ka * ka)) * std::cos(theta);
   }
   return 0.25 * integral * 2.0 * pi / angles;
@@ -85,27 +79,15 @@ inline double macCamyFuchsFarFieldCoefficient(double ka, double radiusRatio) {
   const double kr = ka * radiusRatio;
   const int modes = static_cast<int>(kr) + 30;
   const int angles = 4 * modes + 64;
-  const auto bessel = [](int n, double x) {
-    return n < 0 ? std::pow(-1.0, n) * std::cyl_bessel_j(-n, x) : std::cyl_bessel_j(n, x);
-  };
-  const auto neumann = [](int n, double x) {
-    return n < 0 ? std::pow(-1.0, n) * std::cyl_neumann(-n, x) : std::cyl_neumann(n, x);
-  };
   // Radial functions R_m(kr) = J_m - (J_m'(ka) / H_m'(ka)) H_m and their derivatives in kr, times
   // eps_m (-i)^m. Phi / (i g A / omega) = e^{kz} sum R_m cos(m theta).
   std::vector<Complex> radial, radialDerivative;
   for (int m = 0; m < modes; ++m) {
-    const Complex hankelDerivativeBody(0.5 * (bessel(m - 1, ka) - bessel(m + 1, ka)),
-                                       -0.5 * (neumann(m - 1, ka) - neumann(m + 1, ka)));
-    const double besselDerivativeBody = 0.5 * (bessel(m - 1, ka) - bessel(m + 1, ka));
-    const Complex ratio = besselDerivativeBody / hankelDerivativeBody;
-    const Complex hankel(bessel(m, kr), -neumann(m, kr));
-    const Complex hankelDerivative(0.5 * (bessel(m - 1, kr) - bessel(m + 1, kr)),
-                                   -0.5 * (neumann(m - 1, kr) - neumann(m + 1, kr)));
+    const Complex ratio = 0.5 * (besselJ(m - 1, ka) - besselJ(m + 1, ka)) / hankelDerivative(m, ka);
     const Complex factor = (m == 0 ? 1.0 : 2.0) * std::pow(Complex(0.0, -1.0), m);
-    radial.push_back(factor * (bessel(m, kr) - ratio * hankel));
-    radialDerivative.push_back(factor *
-                               (0.5 * (bessel(m - 1, kr) - bessel(m + 1, kr)) - ratio * hankelDerivative));
+    radial.push_back(factor * (besselJ(m, kr) - ratio * hankel(m, kr)));
+    radialDerivative.push_back(
+        factor * (0.5 * (besselJ(m - 1, kr) - besselJ(m + 1, kr)) - ratio * hankelDerivative(m, kr)));
   }
   // In units of C = i g A / omega, |C|^2 = g A^2 / k; zeta = -(i omega / g) Phi = A e^{..} sum R_m cos.
   double waterline = 0.0, flux = 0.0;
