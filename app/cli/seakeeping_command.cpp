@@ -213,20 +213,26 @@ void writeOutputs(const std::filesystem::path& directory, const seakeeping::Wave
   writeParaViewFiles(directory, result, hull);
 }
 
-/// The mean drift loads of the run into the JSON summary (docs/drift.md; keys of the drift issue). At
-/// forward speed they are not available yet: `mean_drift` says so instead of printing zero-speed terms.
+/// The mean drift loads of the run into the JSON summary (docs/drift.md; keys of the drift issue). At forward
+/// speed only with the double-body linearisation; otherwise `mean_drift` says why instead of printing
+/// numbers.
 void addMeanDrift(nlohmann::json& summary, const seakeeping::SeakeepingBody& body,
                   const seakeeping::WaveResult& result, const waves::RegularWaveParameters& wave,
                   double speed, double rho, double beam, double length, double headingDegrees) {
-  if (speed != 0.0) {
-    summary["mean_drift"] = "not available at forward speed yet (docs/drift.md)";
-    return;
-  }
   drift::MeanDriftOptions driftOptions;
   driftOptions.rho = rho;
-  const drift::MeanDriftLoads loads = drift::computeMeanDrift(body, result, wave, driftOptions);
+  waves::RegularWaveParameters moving = wave;
+  moving.speed = speed;
+  drift::MeanDriftLoads loads;
+  if (speed != 0.0 && result.discretisation.linearisation != "double-body") {
+    summary["mean_drift"] =
+        "not available with the Neumann-Kelvin linearisation at forward speed (docs/drift.md)";
+    return;
+  }
+  loads = drift::computeMeanDrift(body, result, moving, driftOptions);
   const seakeeping::Vector6d total = loads.nearField.total();
-  summary["mean_drift"] = "near field (Pinkster), zero speed";
+  summary["mean_drift"] = speed != 0.0 ? "near field (Pinkster with the double-body terms), forward speed"
+                                       : "near field (Pinkster), zero speed";
   summary["mean_drift_force_N"] = {total(0), total(1), total(2)};
   summary["mean_drift_moment_Nm"] = {total(3), total(4), total(5)};
   nlohmann::json terms = nlohmann::json::object();

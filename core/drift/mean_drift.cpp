@@ -9,6 +9,7 @@
 #include <limits>
 #include <vector>
 
+#include "core/basic_flow/basic_flow.hpp"
 #include "core/common/conventions.hpp"
 #include "core/common/errors.hpp"
 #include "core/seakeeping/free_surface_grid.hpp"
@@ -350,9 +351,14 @@ MeanDriftLoads computeMeanDrift(const seakeeping::SeakeepingBody& body, const se
   const Eigen::Index nH = hull.panelCount();
   if (fields.sourceStrengths.size() != nH + surface.panelCount() || fields.sourceStrengths.size() == 0)
     throw InputError("drift: the wave run carries no first-order fields for this hull");
-  if (waveParameters.speed != 0.0)
+  const double speed = waveParameters.speed;
+  const bool forwardSpeed = speed != 0.0;
+  if (forwardSpeed && !fields.doubleBody)
     throw InputError(
-        "drift: mean drift loads at forward speed are not implemented yet (zero speed only; docs/drift.md)");
+        "drift: mean drift loads at forward speed need the double-body linearisation (its steady flow is "
+        "tangent to the hull, docs/drift.md); this run used Neumann-Kelvin");
+  if (forwardSpeed && options.waterlineElevation == WaterlineElevation::SourcePotential)
+    throw InputError("drift: the source-potential waterline elevation holds at zero speed only");
   const waves::RegularWave wave(waveParameters);
   const double omega = fields.omegaE;
   const double rho = options.rho;
@@ -396,7 +402,8 @@ MeanDriftLoads computeMeanDrift(const seakeeping::SeakeepingBody& body, const se
   Eigen::MatrixXcd waterlinePotential(nW, strengths.cols());
   for (Eigen::Index column = 0; column < strengths.cols(); ++column) {
     for (Eigen::Index s = 0; s < nW; ++s) {
-      if (!fromGrid) {
+      if (!fromGrid || forwardSpeed) {
+        // At forward speed zeta = -(i omega_e phi + W.grad phi) / g: the potential is the source one.
         waterlinePotential(s, column) = potential(nH + s, column);
         continue;
       }
@@ -448,6 +455,40 @@ MeanDriftLoads computeMeanDrift(const seakeeping::SeakeepingBody& body, const se
   }
   const Eigen::MatrixXd normals = seakeeping::generalizedNormals(hull, reference);
 
+  // Forward speed (double body): the first-order pressure is -rho (d phi/dt + W.grad phi), so the motion term
+  // needs grad(W.grad phi) = H_B grad phi + (W.grad) grad phi, H_B = grad grad Phi_B (W = grad Phi_B - U e_x
+  // is tangent to the hull, so W.grad is a surface derivative).
+  std::vector<Eigen::Matrix3d> basicHessian;
+  std::array<std::array<Eigen::MatrixXcd, 3>, 3> disturbanceGradientJacobian;  // [c][i]: d(grad_c phi_D)/dx_i
+  const std::vector<std::vector<ExtraPoint>> noExtra(static_cast<std::size_t>(nH));
+  if (forwardSpeed) {
+    basic_flow::BasicFlowOptions flowOptions;
+    flowOptions.trailingWake = false;  // the solver's straight-course basic flow (time_domain_solver.cpp)
+    flowOptions.antisymmetricModes = false;
+    const basic_flow::BasicFlow flow(hull, flowOptions);
+    const basic_flow::Motion motion{speed, 0.0, 0.0};
+    const Eigen::MatrixX3d basicVelocity = flow.surfaceVelocity(motion);
+    const Eigen::MatrixX3d basicNormalDerivative = flow.normalDerivativeOfVelocity(motion);
+    // Each component of grad Phi_B fitted over the surface, with its normal derivative (H n)_c: the rows of
+    // H.
+    const std::array<Eigen::MatrixXcd, 3> rows =
+        surfaceFitGradient(hull, points.topRows(nH), basicVelocity.cast<Complex>(),
+                           basicNormalDerivative.cast<Complex>(), noExtra);
+    basicHessian.assign(static_cast<std::size_t>(nH), Eigen::Matrix3d::Zero());
+    for (Eigen::Index p = 0; p < nH; ++p) {
+      Eigen::Matrix3d hessian;
+      for (int c = 0; c < 3; ++c)
+        for (int i = 0; i < 3; ++i)
+          hessian(c, i) = rows[static_cast<std::size_t>(i)](p, c).real();
+      basicHessian[static_cast<std::size_t>(p)] = 0.5 * (hessian + hessian.transpose());
+    }
+    // Tangential Jacobian of each component of grad phi_D (normal derivative unknown: only W.grad is used).
+    const Eigen::MatrixXcd zero = Eigen::MatrixXcd::Zero(nH, strengths.cols());
+    for (int c = 0; c < 3; ++c)
+      disturbanceGradientJacobian[static_cast<std::size_t>(c)] = surfaceFitGradient(
+          hull, points.topRows(nH), velocity[static_cast<std::size_t>(c)].topRows(nH), zero, noExtra);
+  }
+
   const auto evaluate = [&](Eigen::Index column, const Eigen::Matrix<Complex, 6, 1>& motion,
                             const Eigen::Matrix<Complex, 6, 1>& hydrodynamicForce) {
     NearFieldTerms terms;
@@ -460,11 +501,35 @@ MeanDriftLoads computeMeanDrift(const seakeeping::SeakeepingBody& body, const se
       for (int c = 0; c < 3; ++c)
         squared += meanProduct(gradient(c), gradient(c));
       const Vector3cd moved = displacement(motion, x, reference);
-      // <X . grad(d phi/dt)> with d phi/dt = i omega phi.
-      const Complex rateFactor(0.0, omega);
+      // <X . grad(d phi/dt + W.grad phi)> with d phi/dt = i omega phi (W = 0 at zero speed).
+      Vector3cd pressureGradient = Complex(0.0, omega) * gradient;
+      if (forwardSpeed) {
+        const Eigen::Vector3d steady = fields.hullRelativeVelocity.row(p).transpose();
+        pressureGradient += basicHessian[static_cast<std::size_t>(p)].cast<Complex>() * gradient;
+        // (W.grad) grad phi: the incident part by central differences of the analytic field along W, the
+        // disturbance part from the surface fit.
+        const double speedHere = steady.norm();
+        if (speedHere > 0.0) {
+          const double step = 1e-4 * wave.waveLength();
+          const Eigen::Vector3d direction = steady / speedHere;
+          pressureGradient += speedHere *
+                              (incidentVelocity(wave, x + step * direction, omega) -
+                               incidentVelocity(wave, x - step * direction, omega)) /
+                              (2.0 * step);
+        }
+        for (int c = 0; c < 3; ++c) {
+          Complex convected = 0.0;
+          for (int i = 0; i < 3; ++i)
+            convected +=
+                steady(i) *
+                disturbanceGradientJacobian[static_cast<std::size_t>(c)][static_cast<std::size_t>(i)](p,
+                                                                                                      column);
+          pressureGradient(c) += convected;
+        }
+      }
       double motionGradient = 0.0;
       for (int c = 0; c < 3; ++c)
-        motionGradient += meanProduct(moved(c), rateFactor * gradient(c));
+        motionGradient += meanProduct(moved(c), pressureGradient(c));
       const Vector6d weighted = normals.row(p).transpose() * hull.areas()(p);
       terms.velocitySquared += 0.5 * rho * squared * weighted;
       terms.motion += rho * motionGradient * weighted;
@@ -472,7 +537,10 @@ MeanDriftLoads computeMeanDrift(const seakeeping::SeakeepingBody& body, const se
     for (Eigen::Index s = 0; s < nW; ++s) {
       const Eigen::Vector3d x = waterline.midpoints.row(s).transpose();
       // zeta = -(1/g) d phi/dt on the free surface (zero speed), relative to the hull's vertical motion.
-      const Complex disturbance = -Complex(0.0, omega / kGravity) * waterlinePotential(s, column);
+      const Complex disturbance = !fromGrid ? -Complex(0.0, omega / kGravity) * waterlinePotential(s, column)
+                                  : column == 0
+                                      ? gridElevation(s)
+                                      : gridElevationPeriods[static_cast<std::size_t>(column - 1)](s);
       const Complex relative = incidentElevation(s) + disturbance - displacement(motion, x, reference)(2);
       const Vector6d normal = generalized(waterline.normals.row(s).transpose(), x, reference);
       terms.waterline +=
@@ -515,7 +583,7 @@ MeanDriftLoads computeMeanDrift(const seakeeping::SeakeepingBody& body, const se
           std::max(loads.periodSpread, (periodHorizontal - horizontal).cwiseAbs().maxCoeff() / size);
   }
 
-  if (options.farField) {
+  if (options.farField && !forwardSpeed) {
     // Control cylinder between the body and the beach (the beach damps the waves, so momentum is not
     // conserved inside it).
     const mesh::VertexMatrix loop = orientedWaterline(body);

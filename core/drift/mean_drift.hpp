@@ -106,7 +106,7 @@ struct MeanDriftOptions {
 /// Mean drift loads of a finished wave run (seakeeping::runWave) on body with incident wave `wave` (the
 /// same parameters as the run, speed included). The far field is skipped when the domain inside the beach
 /// is too small for a control cylinder around the body. Throws InputError when the run carries no
-/// first-order fields for this hull, or for a forward-speed run (not implemented yet).
+/// first-order fields for this hull, or a forward-speed run that was not linearised about the double body.
 MeanDriftLoads computeMeanDrift(const seakeeping::SeakeepingBody& body, const seakeeping::WaveResult& result,
                                 const waves::RegularWaveParameters& wave, const MeanDriftOptions& options);
 

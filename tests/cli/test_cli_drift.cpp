@@ -49,14 +49,21 @@ TEST(CliDrift, FixedCylinderDriftKeys) {
   EXPECT_LT(json["drift_period_spread"].get<double>(), 0.05);
 }
 
-// At forward speed the drift is not available yet, and the output says so instead of zero-speed numbers.
-TEST(CliDrift, ForwardSpeedSaysNotAvailable) {
-  const CliRun r = runCli(
+// At forward speed the drift comes with the double body (the default) and is refused, with the reason in
+// `mean_drift`, for Neumann-Kelvin; no far field at speed.
+TEST(CliDrift, ForwardSpeedNeedsTheDoubleBody) {
+  const std::string run =
       "seakeeping --hull wigley --panels 200 --froude 0.2 --wave-length 3 --amplitude 0.01 --periods 6 "
-      "--fs-panels-per-wavelength 6 --fs-domain 1.5 --fs-beach 0.75 --json");
-  ASSERT_EQ(r.exitCode, 0) << r.output;
-  const auto json = nlohmann::json::parse(r.output);
-  EXPECT_FALSE(json.contains("mean_drift_force_N"));
-  ASSERT_TRUE(json.contains("mean_drift"));
-  EXPECT_NE(json["mean_drift"].get<std::string>().find("not available"), std::string::npos);
+      "--fs-panels-per-wavelength 6 --fs-domain 1.5 --fs-beach 0.75 --json";
+  const CliRun doubleBody = runCli(run);
+  ASSERT_EQ(doubleBody.exitCode, 0) << doubleBody.output;
+  const auto json = nlohmann::json::parse(doubleBody.output);
+  ASSERT_TRUE(json.contains("mean_drift_force_N"));
+  EXPECT_TRUE(json.contains("added_resistance_coefficient"));
+  EXPECT_FALSE(json.contains("far_field_drift"));
+  const CliRun neumannKelvin = runCli(run + " --free-surface neumann-kelvin");
+  ASSERT_EQ(neumannKelvin.exitCode, 0) << neumannKelvin.output;
+  const auto other = nlohmann::json::parse(neumannKelvin.output);
+  EXPECT_FALSE(other.contains("mean_drift_force_N"));
+  EXPECT_NE(other["mean_drift"].get<std::string>().find("not available"), std::string::npos);
 }
