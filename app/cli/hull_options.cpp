@@ -1,8 +1,10 @@
 #include "app/cli/hull_options.hpp"
 
 #include <iostream>
+#include <sstream>
 
 #include "core/common/errors.hpp"
+#include "core/hydrostatics/hydrostatics.hpp"
 #include "core/mesh/builtin_hulls.hpp"
 
 namespace helmwave::cli {
@@ -53,6 +55,76 @@ void requirePositiveDensity(double rho) {
 
 double floatingDraft(const io::LoadedHull& hull) {
   return hull.draft > 0.0 ? hull.draft : -hull.wetted.mesh.bounds().first.z();
+}
+
+namespace {
+
+std::string metres(double value) {
+  std::ostringstream text;
+  text.precision(4);
+  text << value << " m";
+  return text.str();
+}
+
+}  // namespace
+
+std::vector<std::string> warnImplausibleLoading(const io::LoadedHull& hull, const std::optional<double>& kg,
+                                                const std::optional<Eigen::Vector3d>& radii) {
+  std::vector<std::string> warnings;
+  const auto [low, high] = hull.wetted.mesh.bounds();
+  const double length = hull.length > 0.0 ? hull.length : high.x() - low.x();
+  const double beam = hull.beam > 0.0 ? hull.beam : high.y() - low.y();
+  const double draft = floatingDraft(hull);
+  if (kg && *kg < 0.0) {
+    warnings.push_back("--kg " + metres(*kg) + " is below the keel: KG is measured up from the keel (a z_G " +
+                       "above the waterline, e.g. WAMIT's ZG, is KG = z_G + draught = z_G + " +
+                       metres(draft) + ")");
+  }
+  if (kg && hull.wetted.waterlines.size() > 0) {
+    hydrostatics::HydrostaticOptions settings;
+    settings.kg = *kg;
+    settings.draft = draft;
+    const hydrostatics::Hydrostatics h = hydrostatics::computeHydrostatics(hull.wetted, settings);
+    if (h.gmt && *h.gmt > beam) {
+      warnings.push_back("GMt = " + metres(*h.gmt) + " with --kg " + metres(*kg) +
+                         " is larger than the beam " + metres(beam) +
+                         ": implausible for a ship (is KG measured from the keel?)");
+    } else if (h.gmt && *h.gmt < 0.0) {
+      warnings.push_back("GMt = " + metres(*h.gmt) + " with --kg " + metres(*kg) +
+                         " is negative: the hull is unstable in roll at this loading");
+    }
+  }
+  if (radii) {
+    const std::array<double, 3> extent{{beam, length, length}};
+    const std::array<const char*, 3> names{{"RXX", "RYY", "RZZ"}};
+    const std::array<const char*, 3> against{{"beam", "length", "length"}};
+    for (int i = 0; i < 3; ++i) {
+      const double ratio = (*radii)(i) / extent[static_cast<std::size_t>(i)];
+      if (!(ratio >= 0.1 && ratio <= 0.5)) {
+        std::ostringstream text;
+        text.precision(3);
+        text << "radius of gyration " << names[static_cast<std::size_t>(i)] << " = " << (*radii)(i)
+             << " m is " << ratio << " of the " << against[static_cast<std::size_t>(i)] << " ("
+             << extent[static_cast<std::size_t>(i)]
+             << " m), outside the usual 0.1-0.5 (ships: RXX about 0.35 B, RYY and RZZ about 0.25 L)";
+        warnings.push_back(text.str());
+      }
+    }
+  }
+  for (const std::string& warning : warnings) {
+    std::cerr << "helmwave-cli: warning: " << warning << std::endl;
+  }
+  return warnings;
+}
+
+void warnIfUnsettled(bool settled, int simulatedPeriods, const std::string& what) {
+  if (!settled) {
+    std::cerr
+        << "helmwave-cli: warning: " << what << " did not settle within the " << simulatedPeriods
+        << " simulated periods: the fit over the last ones is approximate. More periods are needed; try "
+           "--periods "
+        << 2 * simulatedPeriods << " (twice as many) and check that it then settles" << std::endl;
+  }
 }
 
 void printHullHeading(const io::LoadedHull& hull) {

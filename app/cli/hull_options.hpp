@@ -5,8 +5,10 @@
 /// same way; and the water density option of the commands that compute loads.
 
 #include <CLI/CLI.hpp>
+#include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/io/hull_loader.hpp"
 
@@ -48,6 +50,18 @@ void requirePositiveDensity(double rho);
 
 /// The hull's draught [m]: its nominal draught when known, else the depth of its lowest wetted point.
 double floatingDraft(const io::LoadedHull& hull);
+
+/// Loading sanity (never refusing): the warnings for a KG below the keel (negative), a GMt larger than the
+/// beam or negative, and radii of gyration [m] (RXX, RYY, RZZ) outside 0.1-0.5 of the hull's extent (RXX
+/// against the beam, RYY and RZZ against the length). kg [m] above the keel; radii only where the command
+/// uses them. Each warning is printed on stderr as "helmwave-cli: warning: ..." and returned.
+std::vector<std::string> warnImplausibleLoading(const io::LoadedHull& hull, const std::optional<double>& kg,
+                                                const std::optional<Eigen::Vector3d>& radii = std::nullopt);
+
+/// A time-domain result that did not settle, said on stderr as well as in the JSON: "helmwave-cli: warning:
+/// ... did not settle within the N simulated periods ... try --periods 2N". The solver does not estimate how
+/// many periods the transient needs; doubling is the suggestion.
+void warnIfUnsettled(bool settled, int simulatedPeriods, const std::string& what);
 
 /// Prints the hull's description and its notes (one "  note: ..." line each) on stdout.
 void printHullHeading(const io::LoadedHull& hull);

@@ -73,6 +73,7 @@ void runHydrostatics(const HydrostaticsOptions& options) {
     settings.draft = hull.draft;
   }
   const hydrostatics::Hydrostatics h = hydrostatics::computeHydrostatics(hull.wetted, settings);
+  warnImplausibleLoading(hull, options.hull.kg);
   if (!options.json) {
     printTable(hull, h, options.rho);
     return;

@@ -37,6 +37,7 @@ void runRadiationCommand(const RadiationOptions& options) {
     throw InputError("--omega must be a positive frequency in rad/s");
   const int mode = seakeeping::modeIndex(options.dof);
   const io::LoadedHull hull = options.hull.load();
+  warnImplausibleLoading(hull, options.hull.kg);
   seakeeping::SeakeepingBody body;
   body.wetted = hull.wetted;
   body.length = hull.length > 0.0 ? hull.length : 1.0;
@@ -54,6 +55,7 @@ void runRadiationCommand(const RadiationOptions& options) {
   const seakeeping::RadiationResult result =
       seakeeping::runRadiation(body, mode, options.omega, amplitude, settings, &progress);
   const auto& d = result.discretisation;
+  warnIfUnsettled(result.settled, settings.periods, "the radiation force");
   if (!options.json) {
     std::cout << hull.description << "\n"
               << "  forced " << options.dof << " at omega_e = " << options.omega

@@ -54,6 +54,33 @@ void checkOutputPath(const std::filesystem::path& out) {
   }
 }
 
+/// Draws the whole surface of a mesh file that the loader refuses, its defects (holes, non-manifold edges,
+/// waterline gaps) as thick red lines, and says what is wrong on stderr; the picture is the result.
+void renderDefects(const io::HullInspection& inspection, const RenderOptions& options, render::HullView view,
+                   const render::ImageSize& size, const std::filesystem::path& out) {
+  render::HullSceneOptions scene;
+  scene.view = view;
+  std::size_t marked = 0;
+  for (const auto* segments :
+       {&inspection.defects.holes, &inspection.defects.nonManifold, &inspection.defects.waterlineGaps}) {
+    for (const io::MeshDefects::Segment& segment : *segments) {
+      mesh::VertexMatrix line(2, 3);
+      line.row(0) = segment[0].transpose();
+      line.row(1) = segment[1].transpose();
+      scene.markedLines.push_back(std::move(line));
+      ++marked;
+    }
+  }
+  scene.title = options.title ? *options.title
+                              : std::filesystem::path(options.hull.spec).filename().string() + ": " +
+                                    std::to_string(marked) + " defects marked in red";
+  render::writeHullPng(inspection.surface, scene, size, out);
+  std::cerr << "helmwave-cli: warning: " << inspection.problem << "\n";
+  std::cout << "wrote " << out.string() << " (" << size.width << "x" << size.height << " px, "
+            << inspection.surface.panelCount() << " panels as read, " << marked
+            << " defective edges marked in red; the mesh cannot be used as it is)\n";
+}
+
 void runRender(const RenderOptions& options) {
   // Validate every flag before the (possibly slow) hull generation.
   const render::ImageSize size = render::parseImageSize(options.size);
@@ -77,7 +104,19 @@ void runRender(const RenderOptions& options) {
   const std::filesystem::path out(options.out);
   checkOutputPath(out);
 
-  const io::LoadedHull hull = options.hull.load();
+  std::optional<io::LoadedHull> loaded;
+  try {
+    loaded = options.hull.load();
+  } catch (const MeshError&) {
+    // A mesh file with defects that the loader refuses is drawn as it is, with the defects marked.
+    const io::HullInspection inspection = io::inspectHull(options.hull.spec, options.hull.loadOptions());
+    if (inspection.problem.empty()) {
+      throw;
+    }
+    renderDefects(inspection, options, view, size, out);
+    return;
+  }
+  const io::LoadedHull& hull = *loaded;
   const bool closed = options.surface == "closed";
   const mesh::PanelMesh& panels = closed ? hull.closedHull : hull.wetted.mesh;
   if (panels.empty()) {

@@ -164,8 +164,9 @@ void runSeakeepingCommand(const SeakeepingOptions& options) {
   const double kg = options.hull.kg.value_or(draft);
   body.reference = seakeeping::floatingCentreOfGravity(hull.wetted.mesh, kg, draft);
   const double mass = options.rho * seakeeping::computeHydrostatics(hull.wetted.mesh).volume;
-  body.mass =
-      seakeeping::rigidBodyMass(mass, parseRadii(options.radii, length, hull.beam > 0 ? hull.beam : length));
+  const Eigen::Vector3d radii = parseRadii(options.radii, length, hull.beam > 0 ? hull.beam : length);
+  warnImplausibleLoading(hull, options.hull.kg, radii);
+  body.mass = seakeeping::rigidBodyMass(mass, radii);
   body.restoring =
       seakeeping::hydrostaticRestoring(hull.wetted.mesh, options.rho, body.reference, body.reference);
   body.rollDampingFraction = options.rollDamping;
@@ -181,6 +182,7 @@ void runSeakeepingCommand(const SeakeepingOptions& options) {
   settings.speed = speed;
   TerminalProgress progress;
   const seakeeping::WaveResult result = seakeeping::runWave(body, wave, modes, settings, &progress);
+  warnIfUnsettled(result.settled, settings.periods, "the wave response");
 
   nlohmann::json summary;
   summary["hull"] = hull.description;

@@ -8,6 +8,7 @@
 
 #include "core/common/errors.hpp"
 #include "core/mesh/mesh_building.hpp"
+#include "core/mesh/seams.hpp"
 
 namespace helmwave::hydrostatics {
 namespace {
@@ -64,18 +65,20 @@ Hydrostatics computeHydrostatics(const mesh::PanelMesh& surface, const Hydrostat
   }
   const auto [low, high] = surface.bounds();
   const double size = std::max((high - low).norm(), 1e-300);
-  // The surface must be closed (a submerged body) or closed by the waterplane: every open edge on z = 0.
+  // The surface must be closed (a submerged body) or closed by the waterplane: every open edge on z = 0,
+  // except non-conforming seams (open edges matched by others, core/mesh/seams.hpp).
   const double onWater = 1e-7 * size;
-  const auto openEdges = mesh::boundaryEdges(surface);
-  for (const auto& [from, to] : openEdges) {
+  const mesh::EdgeTopology topology = mesh::analyzeEdges(surface);
+  const mesh::OpenEdgeClasses openEdges =
+      mesh::classifyOpenEdges(surface, topology, mesh::kSeamGapRelative * size, onWater);
+  if (!openEdges.holes.empty()) {
+    const auto& [from, to] = topology.boundaryEdges[static_cast<std::size_t>(openEdges.holes.front())];
     const Eigen::Vector3d a = surface.vertices().row(from).transpose();
     const Eigen::Vector3d b = surface.vertices().row(to).transpose();
-    if (std::abs(a.z()) > onWater || std::abs(b.z()) > onWater) {
-      throw MeshError("hydrostatics: the wetted surface is open below the waterline (open edge from " +
-                      formatPoint(a) + " to " + formatPoint(b) + " m)");
-    }
+    throw MeshError("hydrostatics: the wetted surface is open below the waterline (open edge from " +
+                    formatPoint(a) + " to " + formatPoint(b) + " m)");
   }
-  if (!openEdges.empty() && high.z() > onWater) {
+  if (!openEdges.waterline.empty() && high.z() > onWater) {
     throw MeshError("hydrostatics: the wetted surface reaches above the waterline (z = " +
                     std::to_string(high.z()) + " m); clip it at z = 0 first");
   }

@@ -1,5 +1,6 @@
 #include "core/io/hull_loader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -9,6 +10,8 @@
 #include "core/io/mesh_readers.hpp"
 #include "core/mesh/clipping.hpp"
 #include "core/mesh/mesh_checks.hpp"
+#include "core/mesh/refinement.hpp"
+#include "core/mesh/seams.hpp"
 
 namespace helmwave::io {
 namespace {
@@ -79,27 +82,63 @@ std::string panelSummary(const mesh::PanelMesh& surface) {
   return text;
 }
 
-LoadedHull loadFile(const std::string& spec, const HullLoadOptions& options) {
+MeshDefects::Segment segmentOf(const mesh::PanelMesh& surface, const std::array<int, 2>& edge) {
+  return {{surface.vertices().row(edge[0]).transpose(), surface.vertices().row(edge[1]).transpose()}};
+}
+
+std::string segmentText(const MeshDefects::Segment& segment) {
+  return pointText(segment[0].transpose()) + " and " + pointText(segment[1].transpose());
+}
+
+/// Where panel p of the file is defined: "panel 12 (line 40 of the file)"; a symmetry copy names the line
+/// of the panel it mirrors.
+std::string panelPlace(const MeshFileContents& contents, int panel) {
+  std::string text = "panel " + std::to_string(panel + 1);
+  const auto index = static_cast<std::size_t>(panel);
+  if (index < contents.sourceLines.size() && contents.sourceLines[index] > 0) {
+    text += " (line " + std::to_string(contents.sourceLines[index]) + " of the file)";
+  }
+  return text;
+}
+
+/// The state of a mesh file's loading, kept when it fails so that inspectHull can show it.
+struct FileLoad {
+  LoadedHull hull;
+  mesh::PanelMesh surface;
+};
+
+void loadFile(const std::string& spec, const HullLoadOptions& options, FileLoad& state) {
   const std::filesystem::path path(spec);
   MeshFileContents contents = readMeshFile(path);
-  LoadedHull loaded;
+  LoadedHull& loaded = state.hull;
+  MeshDefects& defects = loaded.defects;
   loaded.notes = contents.notes;
   const std::string fileName = path.filename().string();
   loaded.description = fileName + " (" + contents.format + ", " + panelSummary(contents.mesh) + ")";
-  if (options.targetPanels) {
-    loaded.notes.push_back("--panels is ignored for a mesh file: its own panels are used");
-  }
-  mesh::PanelMesh surface = options.scale == 1.0 ? contents.mesh : contents.mesh.scaled(options.scale);
+  mesh::PanelMesh& surface = state.surface;
+  surface = options.scale == 1.0 ? contents.mesh : contents.mesh.scaled(options.scale);
 
   const mesh::EdgeTopology topology = mesh::analyzeEdges(surface);
   if (!topology.nonManifoldEdges.empty()) {
-    const auto& edge = topology.nonManifoldEdges.front();
+    for (const auto& edge : topology.nonManifoldEdges) {
+      defects.nonManifold.push_back(segmentOf(surface, edge));
+    }
     throw MeshError(spec + ": " + std::to_string(topology.nonManifoldEdges.size()) +
                     " edges are shared by more than two panels (non-manifold), the first between " +
-                    pointText(surface.vertices().row(edge[0])) + " and " +
-                    pointText(surface.vertices().row(edge[1])));
+                    segmentText(defects.nonManifold.front()) +
+                    "; remove the duplicated or overlapping panels at the source");
   }
-  const bool closed = topology.closed();
+  const auto [fileLow, fileHigh] = surface.bounds();
+  const double size = (fileHigh - fileLow).norm();
+  const double tolerance = mesh::kWaterlineRelative * size;
+  const double gapTolerance = mesh::kSeamGapRelative * size;
+  // Every open edge tested (no waterline exemption): open edges matched by others are seams; a mesh whose
+  // open edges are all seams is closed for the panel method (a closed hull built of patches).
+  const mesh::OpenEdgeClasses openEdges =
+      mesh::classifyOpenEdges(surface, topology, gapTolerance, tolerance, /*exemptWaterline=*/false);
+  std::vector<int> unmatched = openEdges.waterline;
+  unmatched.insert(unmatched.end(), openEdges.holes.begin(), openEdges.holes.end());
+  const bool closed = unmatched.empty();
 
   // Floating position: lowest point at z = -draft, then trim about the origin (positive bow down).
   if (!std::isfinite(options.trimDegrees) || std::abs(options.trimDegrees) >= 90.0) {
@@ -108,10 +147,8 @@ LoadedHull loadFile(const std::string& spec, const HullLoadOptions& options) {
   }
   if (!closed && (options.draft || options.trimDegrees != 0.0)) {
     // An open wetted surface ends on its own waterline; moving it would leave open edges off z = 0.
-    const auto [fileLow, fileHigh] = surface.bounds();
-    const bool endsOnWaterline = std::abs(fileHigh(2)) <= 1e-6 * (fileHigh - fileLow).norm();
-    const bool sameDraft =
-        options.draft && std::abs(-fileLow(2) - *options.draft) <= 1e-6 * (fileHigh - fileLow).norm();
+    const bool endsOnWaterline = std::abs(fileHigh(2)) <= tolerance;
+    const bool sameDraft = options.draft && std::abs(-fileLow(2) - *options.draft) <= tolerance;
     if (endsOnWaterline && (options.trimDegrees != 0.0 || !sameDraft)) {
       throw InputError(spec + ": the file holds an open wetted surface (it ends on z = 0), which cannot be " +
                        "re-floated with --draft or --trim; give a closed hull to float it differently");
@@ -122,16 +159,41 @@ LoadedHull loadFile(const std::string& spec, const HullLoadOptions& options) {
   } else if (options.trimDegrees != 0.0) {
     surface = mesh::positionHull(surface, 0.0, options.trimDegrees);
   }
-
+  for (int e : openEdges.seams) {
+    defects.seams.push_back(segmentOf(surface, topology.boundaryEdges[static_cast<std::size_t>(e)]));
+  }
+  // After floating: the unmatched open edges must be the waterline of a wetted surface.
+  std::vector<int> holes;
+  for (int e : unmatched) {
+    const auto& edge = topology.boundaryEdges[static_cast<std::size_t>(e)];
+    if (std::abs(surface.vertices()(edge[0], 2)) > tolerance ||
+        std::abs(surface.vertices()(edge[1], 2)) > tolerance) {
+      holes.push_back(e);
+      defects.holes.push_back(segmentOf(surface, edge));
+    }
+  }
+  std::sort(holes.begin(), holes.end());
   const auto [low, high] = surface.bounds();
-  const double tolerance = 1e-6 * (high - low).norm();
   if (!closed && high(2) > tolerance) {
-    const auto& edge = topology.boundaryEdges.front();
-    throw MeshError(spec + ": the mesh is open (" + std::to_string(topology.boundaryEdges.size()) +
-                    " open edges, the first between " + pointText(surface.vertices().row(edge[0])) + " and " +
-                    pointText(surface.vertices().row(edge[1])) +
+    const int first = unmatched.front();
+    throw MeshError(spec + ": the mesh is open (" + std::to_string(unmatched.size()) +
+                    " open edges that no other panel edge meets, the first between " +
+                    segmentText(segmentOf(surface, topology.boundaryEdges[static_cast<std::size_t>(first)])) +
+                    ", " +
+                    panelPlace(contents, topology.boundaryEdgePanels[static_cast<std::size_t>(first)]) +
                     ") and reaches above the waterline (z up to " + shortNumber(high(2)) +
                     " m): a closed hull is needed to cut it at z = 0");
+  }
+  if (!holes.empty()) {
+    const int first = holes.front();
+    throw MeshError(
+        spec + ": the mesh has open edges below the waterline where a closed hull is needed: " +
+        std::to_string(holes.size()) + " open edges that no other panel edge meets within " +
+        shortNumber(gapTolerance) + " m (a hole, not a seam), the first between " +
+        segmentText(segmentOf(surface, topology.boundaryEdges[static_cast<std::size_t>(first)])) + ", " +
+        panelPlace(contents, topology.boundaryEdgePanels[static_cast<std::size_t>(first)]) +
+        "; if the file describes half of a symmetric hull, set its symmetry flag (GDF ISX/ISY, NEMOH ISYM), "
+        "otherwise close the hole at the source (`render --hull FILE` marks it in red)");
   }
 
   mesh::OrientationResult oriented = mesh::orientPanels(surface);
@@ -144,34 +206,55 @@ LoadedHull loadFile(const std::string& spec, const HullLoadOptions& options) {
                            " part(s) of the mesh enclose no volume: their outward side could not be decided");
   }
   surface = std::move(oriented.mesh);
+  if (!openEdges.seams.empty()) {
+    loaded.notes.push_back(
+        std::to_string(openEdges.seams.size()) +
+        " open edges are non-conforming seams (T-junctions, hanging nodes or cracks up to " +
+        shortNumber(openEdges.largestSeamGap) + " m wide) of " + std::to_string(oriented.components) +
+        " patches: accepted, a source panel method needs no conforming mesh");
+  }
 
-  if (closed) {
+  mesh::PanelMesh wetted;
+  if (topology.closed()) {
     loaded.closedHull = surface;
-    loaded.wetted = mesh::clipAtWaterline(surface);
+    wetted = mesh::clipAtWaterline(surface).mesh;
+  } else if (closed) {
+    // A closed hull of patches: cut it panel by panel, then weld the cut points that seams share.
+    loaded.closedHull = surface;
+    wetted = mesh::clipAtWaterline(surface).mesh.withMergedVertices(kWeldRelative * size);
   } else {
-    // An open mesh below the waterline is the wetted surface; its open edges must all be on z = 0.
-    for (std::size_t e = 0; e < topology.boundaryEdges.size(); ++e) {
-      const auto& edge = topology.boundaryEdges[e];
-      const double z0 = surface.vertices()(edge[0], 2);
-      const double z1 = surface.vertices()(edge[1], 2);
-      if (std::abs(z0) > tolerance || std::abs(z1) > tolerance) {
-        throw MeshError(
-            spec + ": the mesh has open edges below the waterline where a closed hull is needed (" +
-            "the first between " + pointText(surface.vertices().row(edge[0])) + " and " +
-            pointText(surface.vertices().row(edge[1])) +
-            "); if the file describes half of a symmetric hull, set its symmetry flag (GDF ISX/ISY, "
-            "NEMOH ISYM)");
-      }
-    }
-    mesh::VertexMatrix snapped = surface.vertices();
-    for (const auto& edge : topology.boundaryEdges) {
-      snapped(edge[0], 2) = 0.0;
-      snapped(edge[1], 2) = 0.0;
-    }
-    loaded.wetted.mesh = mesh::PanelMesh(std::move(snapped), surface.panels());
-    loaded.wetted.waterlines = mesh::boundaryLoops(loaded.wetted.mesh);
+    wetted = surface;
     loaded.notes.push_back("the mesh is open and lies below z = 0: it is taken as the wetted surface");
   }
+  if (options.targetPanels) {
+    if (*options.targetPanels > wetted.panelCount()) {
+      loaded.notes.push_back("--panels " + std::to_string(*options.targetPanels) + ": the file's " +
+                             std::to_string(wetted.panelCount()) +
+                             " wetted panels refined by splitting the largest (surface and waterline kept)");
+      wetted = mesh::refineToPanelCount(wetted, *options.targetPanels);
+    } else {
+      loaded.notes.push_back("--panels " + std::to_string(*options.targetPanels) +
+                             " is not above the file's " + std::to_string(wetted.panelCount()) +
+                             " wetted panels: a mesh file is refined, never coarsened; its panels are kept");
+    }
+  }
+  mesh::WaterlineRepair waterline = mesh::closeWaterline(wetted, gapTolerance, tolerance);
+  if (waterline.joinedGaps > 0) {
+    loaded.notes.push_back("waterline: " + std::to_string(waterline.joinedGaps) +
+                           " crack(s) where seams meet it closed (up to " +
+                           shortNumber(waterline.largestJoinedGap) + " m)");
+  }
+  if (!waterline.unclosedEnds.empty()) {
+    defects.waterlineGaps = waterline.unclosedEnds;
+    const auto& gap = waterline.unclosedEnds.front();
+    throw MeshError(spec +
+                    ": the waterline cannot be found: " + std::to_string(waterline.unclosedEnds.size()) +
+                    " chain(s) of open edges on z = 0 do not close, the first runs from " +
+                    pointText(gap[0].transpose()) + " to " + pointText(gap[1].transpose()) +
+                    " with no other chain within " + shortNumber(gapTolerance) +
+                    " m of its end; close the gap at the source (`render --hull FILE` marks it)");
+  }
+  loaded.wetted = std::move(waterline.wetted);
   if (loaded.wetted.mesh.empty()) {
     throw MeshError(spec + ": no panel lies below the waterline z = 0 (give --draft?)");
   }
@@ -179,7 +262,6 @@ LoadedHull loadFile(const std::string& spec, const HullLoadOptions& options) {
   loaded.length = wetHigh(0) - wetLow(0);
   loaded.beam = wetHigh(1) - wetLow(1);
   loaded.draft = -wetLow(2);
-  return loaded;
 }
 
 }  // namespace
@@ -198,7 +280,32 @@ LoadedHull loadHull(const std::string& spec, const HullLoadOptions& options) {
     throw InputError("unknown hull '" + text + "': not a built-in hull (" + joinedNames() +
                      ") and no such mesh file");
   }
-  return loadFile(text, options);
+  FileLoad state;
+  loadFile(text, options, state);
+  return std::move(state.hull);
+}
+
+HullInspection inspectHull(const std::string& spec, const HullLoadOptions& options) {
+  HullInspection inspection;
+  const std::string text = trimmed(spec);
+  if (mesh::isBuiltinHullName(trimmed(text.substr(0, text.find(':'))))) {
+    LoadedHull hull = loadHull(text, options);
+    inspection.surface = hull.closedHull.empty() ? hull.wetted.mesh : hull.closedHull;
+    return inspection;
+  }
+  FileLoad state;
+  try {
+    loadFile(text, options, state);
+    inspection.surface = state.hull.closedHull.empty() ? state.hull.wetted.mesh : state.hull.closedHull;
+  } catch (const MeshError& error) {
+    if (!state.hull.defects.refused()) {
+      throw;
+    }
+    inspection.problem = error.what();
+    inspection.surface = state.surface;
+  }
+  inspection.defects = std::move(state.hull.defects);
+  return inspection;
 }
 
 }  // namespace helmwave::io

@@ -7,8 +7,13 @@
 /// A mesh file is read (core/io/mesh_readers.hpp), scaled, floated (draft, then trim), oriented with normals
 /// out of the body (a note says how many panels were flipped), and then either clipped at z = 0 when it is
 /// closed, or taken as the wetted surface when it is open and lies below z = 0 with its open edges on z = 0.
+/// Patch-built meshes are taken as they are: near-coincident vertices are welded, and open edges matched by
+/// other open edges (non-conforming seams: T-junctions, hanging nodes, small cracks) count as closed, since a
+/// source panel method needs no conforming mesh (core/mesh/seams.hpp).
 /// The rules and every message are in docs/mesh-formats.md.
 
+#include <Eigen/Core>
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,7 +25,8 @@ namespace helmwave::io {
 
 /// How to load and float a hull.
 struct HullLoadOptions {
-  /// Built-in hulls only: target wetted panel count.
+  /// Target wetted panel count. Built-in hulls: meshed for it. Mesh files: the wetted panels are refined to
+  /// exactly this count when it is above theirs (mesh::refineToPanelCount), never coarsened.
   std::optional<int> targetPanels;
   /// Draught [m]. Built-in hulls: keel to waterline. Mesh files: the mesh is moved vertically so that
   /// its lowest point is at z = -draft; without it the file's z = 0 is the calm waterline.
@@ -29,6 +35,22 @@ struct HullLoadOptions {
   double trimDegrees = 0.0;
   /// Mesh files only: factor applied to the file's coordinates (e.g. 0.001 for millimetres).
   double scale = 1.0;
+};
+
+/// Defects and repairs of a mesh file, as segments [m] in the body frame (after scaling and floating), for
+/// messages and for drawing them (`render` marks them on a mesh it cannot accept).
+struct MeshDefects {
+  using Segment = std::array<Eigen::Vector3d, 2>;
+  /// Open edges with nothing against them, off the waterline: holes (or the plane of a half hull).
+  std::vector<Segment> holes;
+  /// Edges shared by more than two panels.
+  std::vector<Segment> nonManifold;
+  /// Non-conforming seams that were accepted (T-junctions, hanging nodes, small cracks).
+  std::vector<Segment> seams;
+  /// Waterline chains that could not be closed (from the chain's start to its end).
+  std::vector<Segment> waterlineGaps;
+  /// True when any of the above makes the mesh unusable (everything except accepted seams).
+  bool refused() const { return !holes.empty() || !nonManifold.empty() || !waterlineGaps.empty(); }
 };
 
 /// A loaded hull, floated.
@@ -46,7 +68,24 @@ struct LoadedHull {
   double length = 0.0;
   double beam = 0.0;
   double draft = 0.0;
+  /// Mesh files: seams accepted (the other defects are refused by loadHull).
+  MeshDefects defects;
 };
+
+/// What inspectHull found in a hull that loadHull may refuse.
+struct HullInspection {
+  /// The surface as read, scaled, floated and oriented where possible (all panels, above and below z = 0).
+  mesh::PanelMesh surface;
+  /// Its defects.
+  MeshDefects defects;
+  /// loadHull's message for the first defect that it refuses ("" when the hull loads).
+  std::string problem;
+};
+
+/// Like loadHull, but a mesh file whose defects loadHull refuses (holes, non-manifold edges, a waterline that
+/// cannot be closed) comes back with the defects instead of an exception, so that it can be drawn. Other
+/// errors (unreadable or malformed file, bad options) still throw.
+HullInspection inspectHull(const std::string& spec, const HullLoadOptions& options);
 
 /// Loads spec as a built-in hull (when the part before ':' is a built-in name) or a mesh file. Throws
 /// InputError (bad spec or value, --scale on a built-in, re-floating an open wetted surface), FileError

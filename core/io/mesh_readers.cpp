@@ -236,8 +236,8 @@ std::vector<int> mergeCoincidentPoints(const std::vector<Eigen::RowVector3d>& po
   return representative;
 }
 
-/// Merges coincident vertices (within 1e-9 of the bounding-box diagonal), turns quads with a repeated
-/// vertex into triangles, and rejects degenerate panels naming their line.
+/// Merges coincident vertices (within kWeldRelative of the bounding-box diagonal), turns quads with a
+/// repeated vertex into triangles, and rejects degenerate panels naming their line.
 MeshFileContents finish(PolygonSoup soup, const std::string& fileName, std::string format,
                         std::vector<std::string> notes) {
   if (soup.panels.empty()) {
@@ -264,18 +264,31 @@ MeshFileContents finish(PolygonSoup soup, const std::string& fileName, std::stri
                     " are far larger than the mesh extent " + std::to_string(diagonal) +
                     " (wrong units or garbage?)");
   }
-  const std::vector<int> newIndex = mergeCoincidentPoints(soup.points, 1e-9 * diagonal);
+  const double weldTolerance = kWeldRelative * diagonal;
+  const std::vector<int> newIndex = mergeCoincidentPoints(soup.points, weldTolerance);
   int keptCount = 0;
   for (int index : newIndex) {
     keptCount = std::max(keptCount, index + 1);
   }
   mesh::VertexMatrix kept(keptCount, 3);
   std::vector<char> placed(static_cast<std::size_t>(keptCount), 0);
+  int welded = 0;
+  double weldedDistance = 0.0;
   for (std::size_t i = 0; i < newIndex.size(); ++i) {
     if (!placed[static_cast<std::size_t>(newIndex[i])]) {  // the first occurrence represents the others
       placed[static_cast<std::size_t>(newIndex[i])] = 1;
       kept.row(newIndex[i]) = soup.points[i];
+    } else if (const double distance = (kept.row(newIndex[i]) - soup.points[i]).norm(); distance > 0.0) {
+      ++welded;
+      weldedDistance = std::max(weldedDistance, distance);
     }
+  }
+  if (welded > 0) {
+    std::ostringstream note;
+    note.precision(3);
+    note << "welded " << welded << " near-coincident vertices (apart by up to " << weldedDistance
+         << " in file units; tolerance " << weldTolerance << " = " << kWeldRelative << " of the mesh size)";
+    notes.push_back(note.str());
   }
   std::vector<mesh::Panel> panels;
   panels.reserve(soup.panels.size());
@@ -364,6 +377,18 @@ MeshFileContents parseGdf(std::istream& input, const std::string& fileName) {
   header = tokens.nextLineTokens();
   if (header.empty()) {
     tokens.fail("file ends before the NPAN line");
+  }
+  // Higher-order GDF: "NPATCH IGDEF" with IGDEF != 0 (B-splines, or IGDEF < 0: a patch subroutine or its
+  // table), followed by an NLINES line. Low order has NPAN alone (or IGDEF = 0).
+  if (header.size() >= 2) {
+    char* end = nullptr;
+    const long long igdef = std::strtoll(header[1].c_str(), &end, 10);
+    if (end == header[1].c_str() + header[1].size() && igdef != 0) {
+      tokens.fail(
+          "higher-order GDF (NPATCH " + header[0] + ", IGDEF = " + header[1] +
+          ") is not supported: Helmwave reads low-order GDF (4 vertices per panel). Export the "
+          "panels of the geometry (e.g. WAMIT's low-order .gdf, a NEMOH .dat or an STL) and load that");
+    }
   }
   const long long declared = tokens.integer(header[0], "NPAN", 1, 1'000'000'000'000'000LL);
   const int npanLine = tokens.line();

@@ -15,6 +15,10 @@
 
 namespace helmwave::io {
 
+/// Vertices closer than this fraction of the mesh's bounding-box diagonal are welded into one [-]
+/// (patch-built meshes repeat seam vertices with round-off of about 1e-6 m).
+inline constexpr double kWeldRelative = 1e-6;
+
 /// The surface read from a mesh file.
 struct MeshFileContents {
   /// The panels in file units, symmetry copies included, vertices merged. Vertex order as in the file

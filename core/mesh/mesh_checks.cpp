@@ -51,6 +51,82 @@ std::string pointText(const Eigen::RowVector3d& point) {
   return text.str();
 }
 
+/// True when some panel of group has an open edge (used by that panel alone) with an end off z = 0.
+bool openOffWaterline(const PanelMesh& mesh, const EdgeMap& edges, const std::vector<int>& group,
+                      double onWaterline) {
+  for (int p : group) {
+    const Panel& panel = mesh.panels()[static_cast<std::size_t>(p)];
+    const int corners = panel.cornerCount();
+    for (int c = 0; c < corners; ++c) {
+      const int a = panel.vertices[static_cast<std::size_t>(c)];
+      const int b = panel.vertices[static_cast<std::size_t>((c + 1) % corners)];
+      if (a != b && edges.at(edgeKey(a, b)).size() == 1 &&
+          (std::abs(mesh.vertices()(a, 2)) > onWaterline || std::abs(mesh.vertices()(b, 2)) > onWaterline)) {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+/// Number of crossings of the ray origin + t direction (t > 0) with the panels of mesh (quads as two
+/// triangles; Moeller-Trumbore).
+int rayCrossings(const PanelMesh& mesh, const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) {
+  int crossings = 0;
+  auto crosses = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+    const Eigen::Vector3d e1 = b - a;
+    const Eigen::Vector3d e2 = c - a;
+    const Eigen::Vector3d h = direction.cross(e2);
+    const double det = e1.dot(h);
+    if (std::abs(det) < 1e-300) {
+      return false;
+    }
+    const Eigen::Vector3d s = origin - a;
+    const double u = s.dot(h) / det;
+    if (u < 0.0 || u > 1.0) {
+      return false;
+    }
+    const Eigen::Vector3d q = s.cross(e1);
+    const double w = direction.dot(q) / det;
+    return w >= 0.0 && u + w <= 1.0 && e2.dot(q) / det > 0.0;
+  };
+  for (Eigen::Index p = 0; p < mesh.panelCount(); ++p) {
+    const Eigen::Vector3d a = mesh.corner(p, 0);
+    const Eigen::Vector3d b = mesh.corner(p, 1);
+    const Eigen::Vector3d c = mesh.corner(p, 2);
+    crossings += crosses(a, b, c) ? 1 : 0;
+    if (!mesh.panels()[static_cast<std::size_t>(p)].isTriangle()) {
+      crossings += crosses(a, c, mesh.corner(p, 3)) ? 1 : 0;
+    }
+  }
+  return crossings;
+}
+
+/// +1 when the normals of group point out of the body that the whole mesh (closed, or closed by z = 0)
+/// bounds, -1 when into it, 0 when undecided: from points just off a few of its panels along their normals,
+/// a ray mostly downward (never reaching z = 0 from below) crosses the surface an even number of times
+/// outside and an odd number inside; the majority of the samples decides.
+int outwardVote(const PanelMesh& mesh, const std::vector<int>& group, double size) {
+  constexpr int kSamples = 9;
+  const std::size_t stride = std::max<std::size_t>(1, group.size() / kSamples);
+  int vote = 0;
+  int sample = 0;
+  for (std::size_t i = 0; i < group.size() && sample < kSamples; i += stride, ++sample) {
+    const int p = group[i];
+    if (!(mesh.areas()(p) > 0.0)) {
+      continue;
+    }
+    const double offset = std::min(0.05 * std::sqrt(mesh.areas()(p)), 1e-3 * size);
+    const Eigen::Vector3d origin =
+        mesh.centroids().row(p).transpose() + offset * mesh.normals().row(p).transpose();
+    // Irrational-looking tilts keep the ray off edges and vertices of regular meshes.
+    const Eigen::Vector3d direction =
+        Eigen::Vector3d(0.1234567 * (1 + sample % 3), -0.0765432 * (1 + sample % 2), -1.0).normalized();
+    vote += rayCrossings(mesh, origin, direction) % 2 == 0 ? 1 : -1;
+  }
+  return vote > 0 ? 1 : (vote < 0 ? -1 : 0);
+}
+
 }  // namespace
 
 EdgeTopology analyzeEdges(const PanelMesh& mesh) {
@@ -193,16 +269,25 @@ OrientationResult orientPanels(const PanelMesh& mesh) {
                    : mesh.bounds();
   const Eigen::Vector3d extent = high - low;
   const double volumeScale = std::max(extent(0) * extent(1) * extent(2), std::pow(extent.norm(), 3) * 1e-6);
+  const double onWaterline = 1e-6 * extent.norm();
   for (const auto& group : members) {
     double volume = 0.0;
     for (int p : group) {
       volume += consistent.centroids()(p, 2) * consistent.normals()(p, 2) * consistent.areas()(p);
     }
-    if (std::abs(volume) <= 1e-9 * volumeScale) {
+    // The volume test holds for a part that is closed or closed by the plane z = 0. A patch of a
+    // non-conforming mesh (open along its seams) is oriented by whether its normals point out of the whole.
+    int outward = 0;
+    if (openOffWaterline(consistent, edges, group, onWaterline)) {
+      outward = outwardVote(consistent, group, extent.norm());
+    } else if (std::abs(volume) > 1e-9 * volumeScale) {
+      outward = volume > 0.0 ? 1 : -1;
+    }
+    if (outward == 0) {
       ++result.undecidedComponents;
       continue;
     }
-    if (volume < 0.0) {
+    if (outward < 0) {
       for (int p : group) {
         const auto index = static_cast<std::size_t>(p);
         flip[index] = static_cast<char>(!flip[index]);

@@ -170,10 +170,18 @@ TEST(HullLoader, OpenWettedSurfaceCannotBeRefloated) {
   expectErrorMentioning<InputError>([&] { load("box.dat", options); }, {"box.dat", "cannot be re-floated"});
 }
 
-TEST(HullLoader, PanelsOptionIsIgnoredForFilesWithANote) {
+TEST(HullLoader, PanelsOptionRefinesAMeshFileKeepingItsHydrostatics) {
   HullLoadOptions options;
   options.targetPanels = 500;
-  EXPECT_TRUE(hasNote(load("box.obj", options), "--panels is ignored"));
+  const LoadedHull hull = load("box.obj", options);
+  EXPECT_TRUE(hasNote(hull, "refined by splitting the largest"));
+  EXPECT_EQ(hull.wetted.mesh.panelCount(), 500);
+  // Flat panels split on their edges: the polyhedron is unchanged.
+  const hydrostatics::Hydrostatics h = hydrostatics::computeHydrostatics(hull.wetted);
+  EXPECT_NEAR(h.volume, 1.0, 1e-12);
+  EXPECT_NEAR(h.waterplaneArea, 2.0, 1e-12);
+  EXPECT_NEAR(h.bmt, 1.0 / 6.0, 1e-12);
+  EXPECT_NEAR(hull.wetted.mesh.totalArea(), 5.0, 1e-12);
 }
 
 }  // namespace

@@ -30,29 +30,36 @@ constexpr double kMarkerSide = 0.2;
 /// Free margin around the hull, as a fraction of its largest projected half-extent.
 constexpr double kFramingMargin = 0.07;
 
-vtkSmartPointer<vtkActor> makeWaterlineActor(const mesh::VertexMatrix& loop, int figureHeight) {
+/// A line actor over polylines (each N by 3 [m]; closed ones end at their first point), drawn in front of the
+/// panels' edges that they lie on.
+vtkSmartPointer<vtkActor> makeLineActor(const std::vector<mesh::VertexMatrix>& polylines, bool closed,
+                                        const style::Color& color, float width) {
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();
-  auto line = vtkSmartPointer<vtkCellArray>::New();
-  const auto count = static_cast<vtkIdType>(loop.rows());
-  line->InsertNextCell(count + 1);
-  for (vtkIdType index = 0; index < count; ++index) {
-    points->InsertNextPoint(loop(index, 0), loop(index, 1), loop(index, 2));
-    line->InsertCellPoint(index);
+  auto lines = vtkSmartPointer<vtkCellArray>::New();
+  for (const mesh::VertexMatrix& polyline : polylines) {
+    const auto count = static_cast<vtkIdType>(polyline.rows());
+    const vtkIdType first = points->GetNumberOfPoints();
+    lines->InsertNextCell(closed ? count + 1 : count);
+    for (vtkIdType index = 0; index < count; ++index) {
+      points->InsertNextPoint(polyline(index, 0), polyline(index, 1), polyline(index, 2));
+      lines->InsertCellPoint(first + index);
+    }
+    if (closed) {
+      lines->InsertCellPoint(first);
+    }
   }
-  line->InsertCellPoint(0);  // closed loop
   auto data = vtkSmartPointer<vtkPolyData>::New();
   data->SetPoints(points);
-  data->SetLines(line);
+  data->SetLines(lines);
   auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
   mapper->SetInputData(data);
   mapper->ScalarVisibilityOff();
-  // The waterline lies on the panels' upper edges: draw it in front of them.
   mapper->SetRelativeCoincidentTopologyLineOffsetParameters(-2.0, -8.0);
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
-  actor->GetProperty()->SetColor(style::kWaterline[0], style::kWaterline[1], style::kWaterline[2]);
-  actor->GetProperty()->SetLineWidth(1.5F * style::lineWidth(figureHeight));
+  actor->GetProperty()->SetColor(color[0], color[1], color[2]);
+  actor->GetProperty()->SetLineWidth(width);
   actor->GetProperty()->LightingOff();
   return actor;
 }
@@ -148,9 +155,15 @@ HullScene::HullScene(const mesh::PanelMesh& mesh, const HullSceneOptions& option
 
   for (const auto& loop : options_.waterlines) {
     if (loop.rows() >= 2) {
-      waterlineActors_.push_back(makeWaterlineActor(loop, figureHeight));
+      waterlineActors_.push_back(
+          makeLineActor({loop}, true, style::kWaterline, 1.5F * style::lineWidth(figureHeight)));
       hullRenderer_->AddActor(waterlineActors_.back());
     }
+  }
+  if (!options_.markedLines.empty()) {
+    waterlineActors_.push_back(
+        makeLineActor(options_.markedLines, false, style::kDefect, 3.0F * style::lineWidth(figureHeight)));
+    hullRenderer_->AddActor(waterlineActors_.back());
   }
 
   if (!options_.title.empty()) {

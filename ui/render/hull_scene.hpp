@@ -51,6 +51,9 @@ struct HullSceneOptions {
   std::optional<PanelField> field;
   /// Waterline polylines to draw (closed, each N by 3 [m], body frame), e.g. WettedSurface::waterlines.
   std::vector<mesh::VertexMatrix> waterlines;
+  /// Polylines marked in a warning colour, thick (e.g. the holes and gaps of a defective mesh file), each
+  /// N by 3 [m], body frame, open.
+  std::vector<mesh::VertexMatrix> markedLines;
   /// Title drawn in the top-left corner (empty = none).
   std::string title;
   /// Small x/y/z axes in the lower-left corner showing the body-frame orientation (iso view; the other

@@ -34,6 +34,8 @@ inline constexpr Color kHullSurface{{0.78, 0.80, 0.84}};
 inline constexpr Color kPanelEdges{{0.18, 0.20, 0.26}};
 /// Calm waterline.
 inline constexpr Color kWaterline{{0.00, 0.35, 0.80}};
+/// Defects of a mesh file (holes, non-manifold edges, waterline gaps) marked on it.
+inline constexpr Color kDefect{{0.85, 0.05, 0.05}};
 
 /// Data series colours in order of use: the Okabe-Ito palette, distinguishable with colour-blindness and in
 /// grey-scale print. Index with seriesColor(i).

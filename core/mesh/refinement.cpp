@@ -1,0 +1,104 @@
+#include "core/mesh/refinement.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <map>
+#include <queue>
+#include <utility>
+#include <vector>
+
+namespace helmwave::mesh {
+namespace {
+
+double panelArea(const std::vector<Eigen::Vector3d>& points, const Panel& panel) {
+  const auto at = [&](int c) {
+    return points[static_cast<std::size_t>(panel.vertices[static_cast<std::size_t>(c)])];
+  };
+  if (panel.isTriangle()) {
+    return 0.5 * (at(1) - at(0)).cross(at(2) - at(0)).norm();
+  }
+  return 0.5 * (at(2) - at(0)).cross(at(3) - at(1)).norm();
+}
+
+}  // namespace
+
+PanelMesh refineToPanelCount(const PanelMesh& mesh, Eigen::Index targetPanels) {
+  if (targetPanels <= mesh.panelCount()) {
+    return mesh;
+  }
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(static_cast<std::size_t>(mesh.vertexCount() + 2 * (targetPanels - mesh.panelCount())));
+  for (Eigen::Index v = 0; v < mesh.vertexCount(); ++v) {
+    points.push_back(mesh.vertices().row(v).transpose());
+  }
+  std::vector<Panel> panels = mesh.panels();
+  // Largest area first; the index breaks ties so that the result does not depend on the queue.
+  using Entry = std::pair<double, Eigen::Index>;
+  auto before = [](const Entry& x, const Entry& y) {
+    return x.first != y.first ? x.first < y.first : x.second > y.second;
+  };
+  std::priority_queue<Entry, std::vector<Entry>, decltype(before)> largest(before);
+  for (std::size_t p = 0; p < panels.size(); ++p) {
+    largest.emplace(panelArea(points, panels[p]), static_cast<Eigen::Index>(p));
+  }
+  // An edge's midpoint is made once: a neighbour that splits the same edge later shares it.
+  std::map<std::pair<int, int>, int> midpoints;
+  auto midpoint = [&](int a, int b) {
+    const auto [found, added] = midpoints.emplace(std::make_pair(std::min(a, b), std::max(a, b)), 0);
+    if (added) {
+      points.push_back(0.5 * (points[static_cast<std::size_t>(a)] + points[static_cast<std::size_t>(b)]));
+      found->second = static_cast<int>(points.size()) - 1;
+    }
+    return found->second;
+  };
+  auto length = [&](int a, int b) {
+    return (points[static_cast<std::size_t>(a)] - points[static_cast<std::size_t>(b)]).norm();
+  };
+  while (static_cast<Eigen::Index>(panels.size()) < targetPanels) {
+    const Eigen::Index index = largest.top().second;
+    largest.pop();
+    const Panel panel = panels[static_cast<std::size_t>(index)];
+    const auto& v = panel.vertices;
+    Panel first;
+    Panel second;
+    if (panel.isTriangle()) {
+      int longest = 0;
+      for (int c = 1; c < 3; ++c) {
+        if (length(v[static_cast<std::size_t>(c)], v[static_cast<std::size_t>((c + 1) % 3)]) >
+            length(v[static_cast<std::size_t>(longest)], v[static_cast<std::size_t>((longest + 1) % 3)])) {
+          longest = c;
+        }
+      }
+      const int a = v[static_cast<std::size_t>(longest)];
+      const int b = v[static_cast<std::size_t>((longest + 1) % 3)];
+      const int c = v[static_cast<std::size_t>((longest + 2) % 3)];
+      const int m = midpoint(a, b);
+      first = Panel::triangle(a, m, c);
+      second = Panel::triangle(m, b, c);
+    } else {
+      // Split across the longer pair of opposite edges: (0-1, 2-3) or (1-2, 3-0).
+      const bool across01 =
+          length(v[0], v[1]) + length(v[2], v[3]) >= length(v[1], v[2]) + length(v[3], v[0]);
+      const int s = across01 ? 0 : 1;
+      const int a = v[static_cast<std::size_t>(s)];
+      const int b = v[static_cast<std::size_t>(s + 1)];
+      const int c = v[static_cast<std::size_t>((s + 2) % 4)];
+      const int d = v[static_cast<std::size_t>((s + 3) % 4)];
+      const int ab = midpoint(a, b);
+      const int cd = midpoint(c, d);
+      first = Panel::quad(a, ab, cd, d);
+      second = Panel::quad(ab, b, c, cd);
+    }
+    panels[static_cast<std::size_t>(index)] = first;
+    panels.push_back(second);
+    largest.emplace(panelArea(points, first), index);
+    largest.emplace(panelArea(points, second), static_cast<Eigen::Index>(panels.size()) - 1);
+  }
+  VertexMatrix vertices(static_cast<Eigen::Index>(points.size()), 3);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    vertices.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
+  }
+  return PanelMesh(std::move(vertices), std::move(panels));
+}
+
+}  // namespace helmwave::mesh

@@ -1,0 +1,231 @@
+/// Tests of patch-built meshes as real tools write them (issue 15): near-coincident vertices are welded,
+/// non-conforming seams (T-junctions, hanging nodes, small cracks) are accepted, patches are oriented
+/// outward, the waterline is closed across cracks, and what cannot be used (a hole, a higher-order GDF) is
+/// refused with a message naming it. `--panels` refines a mesh file keeping its surface.
+///
+/// References: the box of tests/data/meshes/make_seam_files.py (x in [-1, 1], y in [-0.5, 0.5], draught
+/// 0.5 m): V = 1 m^3, B = (0, 0, -0.25) m, waterplane 2 m^2, BMt = 1/6 m, BMl = 2/3 m, exact for the
+/// polyhedron; the seam files differ from it only by the vertex round-off (4e-7 m, so 1e-5 relative
+/// tolerances) or by a 2e-4 m crack along the bow patch (the hydrostatics integrate tetrahedra from the
+/// origin, so the crack's slot of 2e-4 x 1 x 0.5 m, 1e-4 m^3, is missing: tolerance 2e-4). And WAMIT's
+/// own hydrostatics of the MSS tanker mesh (resources/reference/tanker-wamit/, tanker.hst and the body
+/// parameters of tanker.out), within the issue's 0.5 %.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "core/common/conventions.hpp"
+#include "core/common/errors.hpp"
+#include "core/hydrostatics/hydrostatics.hpp"
+#include "core/io/hull_loader.hpp"
+#include "core/mesh/mesh_checks.hpp"
+#include "core/mesh/refinement.hpp"
+#include "core/mesh/seams.hpp"
+#include "tests/io/io_test_support.hpp"
+
+namespace helmwave::io {
+namespace {
+
+using testing::expectErrorMentioning;
+using testing::meshData;
+
+std::filesystem::path tankerFile(const std::string& name) {
+  return std::filesystem::path(HELMWAVE_RESOURCE_DIR) / "reference" / "tanker-wamit" / name;
+}
+
+bool hasNote(const LoadedHull& hull, const std::string& fragment) {
+  for (const std::string& note : hull.notes) {
+    if (note.find(fragment) != std::string::npos) {
+      return true;
+    }
+  }
+  return false;
+}
+
+void expectBoxHydrostatics(const LoadedHull& hull, double tolerance) {
+  const hydrostatics::Hydrostatics h = hydrostatics::computeHydrostatics(hull.wetted);
+  EXPECT_NEAR(h.volume, 1.0, tolerance);
+  EXPECT_LT((h.centerOfBuoyancy - Eigen::Vector3d(0.0, 0.0, -0.25)).norm(), tolerance);
+  EXPECT_NEAR(h.waterplaneArea, 2.0, tolerance);
+  EXPECT_NEAR(h.bmt, 1.0 / 6.0, tolerance);
+  EXPECT_NEAR(h.bml, 2.0 / 3.0, tolerance);
+  // The independent divergence-theorem integrals agree (io_test_support.hpp).
+  EXPECT_NEAR(testing::volumeIntegrals(hull.wetted.mesh).volume, 1.0, tolerance);
+  ASSERT_EQ(hull.wetted.waterlines.size(), 1u);
+  EXPECT_NEAR(testing::signedPlanArea(hull.wetted.waterlines.front()), 2.0, 1e-3);
+}
+
+TEST(PatchMeshes, TJunctionsAndRoundOffInAWamitFileAreAccepted) {
+  const LoadedHull hull = loadHull(meshData("seams/box_tjunctions.gdf").string(), {});
+  EXPECT_TRUE(hasNote(hull, "welded")) << "the 4e-7 m round-off must be welded and counted";
+  EXPECT_TRUE(hasNote(hull, "non-conforming seams"));
+  EXPECT_FALSE(hull.defects.seams.empty());
+  EXPECT_FALSE(hull.defects.refused());
+  expectBoxHydrostatics(hull, 1e-5);
+  // The waterline of the mesh itself is one closed loop of open edges on z = 0 (what the free-surface grid
+  // starts from): every vertex on it has exactly two waterline edges.
+  const mesh::EdgeTopology topology = mesh::analyzeEdges(hull.wetted.mesh);
+  std::map<int, int> degree;
+  for (const auto& edge : topology.boundaryEdges) {
+    if (hull.wetted.mesh.vertices()(edge[0], 2) == 0.0 && hull.wetted.mesh.vertices()(edge[1], 2) == 0.0) {
+      ++degree[edge[0]];
+      ++degree[edge[1]];
+    }
+  }
+  for (const auto& [vertex, count] : degree) {
+    EXPECT_EQ(count, 2) << "waterline vertex " << vertex;
+  }
+}
+
+TEST(PatchMeshes, CracksInANemohFileAreSeamsAndTheWaterlineIsClosedAcrossThem) {
+  const LoadedHull hull = loadHull(meshData("seams/box_cracks.dat").string(), {});
+  EXPECT_TRUE(hasNote(hull, "cracks up to 0.0002 m"));
+  EXPECT_TRUE(hasNote(hull, "waterline: 2 crack(s)"));
+  expectBoxHydrostatics(hull, 2e-4);
+}
+
+TEST(PatchMeshes, CadStlWithOwnVerticesPerTriangleIsAClosedHull) {
+  const LoadedHull hull = loadHull(meshData("seams/cad_box.stl").string(), {});
+  EXPECT_FALSE(hull.closedHull.empty()) << "a closed hull of patches is cut at z = 0";
+  EXPECT_TRUE(hasNote(hull, "non-conforming seams"));
+  expectBoxHydrostatics(hull, 1e-7);
+  // Re-floating works for a closed hull of patches: draught 0.3 m gives V = 2 * 1 * 0.3.
+  HullLoadOptions options;
+  options.draft = 0.3;
+  const LoadedHull deeper = loadHull(meshData("seams/cad_box.stl").string(), options);
+  EXPECT_NEAR(hydrostatics::computeHydrostatics(deeper.wetted).volume, 0.6, 1e-7);
+}
+
+TEST(PatchMeshes, AHoleIsRefusedNamingThePanelAndItsLine) {
+  expectErrorMentioning<MeshError>([] { loadHull(meshData("seams/box_hole.gdf").string(), {}); },
+                                   {"box_hole.gdf", "open edges below the waterline", "a hole, not a seam",
+                                    "line ", "of the file", "ISX/ISY", "render --hull"});
+  // inspectHull returns the surface with the hole's edges instead of throwing.
+  const HullInspection inspection = inspectHull(meshData("seams/box_hole.gdf").string(), {});
+  EXPECT_NE(inspection.problem.find("a hole, not a seam"), std::string::npos);
+  // Around the missing bottom quad, on each half: the three bottom neighbours' edges and the two edges of
+  // the side patch that faced it.
+  EXPECT_EQ(inspection.defects.holes.size(), 10u);
+  EXPECT_FALSE(inspection.surface.empty());
+}
+
+TEST(PatchMeshes, HigherOrderGdfIsNotSupportedWithAClearMessage) {
+  expectErrorMentioning<FileError>(
+      [] { loadHull(meshData("seams/higher_order.gdf").string(), {}); },
+      {"higher_order.gdf, line 4", "higher-order GDF", "IGDEF = -11", "not supported", "low-order"});
+}
+
+TEST(PatchMeshes, PatchesWithReversedNormalsAreTurnedOutward) {
+  const LoadedHull hull = loadHull(meshData("seams/box_tjunctions.gdf").string(), {});
+  const mesh::PanelMesh& wetted = hull.wetted.mesh;
+  // Reverse the port side patch (normal +y): it has no shared edge with the other patches, and its own
+  // enclosed-volume integral is zero, so only the whole-body test can turn it back.
+  std::vector<mesh::Panel> panels = wetted.panels();
+  int reversed = 0;
+  for (Eigen::Index p = 0; p < wetted.panelCount(); ++p) {
+    if (wetted.normals()(p, 1) > 0.99) {
+      std::swap(panels[static_cast<std::size_t>(p)].vertices[1],
+                panels[static_cast<std::size_t>(p)].vertices[3]);
+      ++reversed;
+    }
+  }
+  ASSERT_GT(reversed, 0);
+  const mesh::OrientationResult oriented = mesh::orientPanels(mesh::PanelMesh(wetted.vertices(), panels));
+  EXPECT_EQ(oriented.flippedPanels, reversed);
+  const Eigen::Vector3d centre(0.0, 0.0, -0.25);
+  for (Eigen::Index p = 0; p < wetted.panelCount(); ++p) {
+    EXPECT_GT(oriented.mesh.normals().row(p).dot(oriented.mesh.centroids().row(p) - centre.transpose()), 0.0)
+        << "panel " << p << " points into the box";
+  }
+}
+
+TEST(PatchMeshes, PanelsOptionRefinesAMeshFileToTheRequestedCount) {
+  HullLoadOptions options;
+  options.targetPanels = 500;
+  const LoadedHull hull = loadHull(meshData("seams/box_tjunctions.gdf").string(), options);
+  EXPECT_EQ(hull.wetted.mesh.panelCount(), 500);
+  EXPECT_TRUE(hasNote(hull, "refined by splitting"));
+  expectBoxHydrostatics(hull, 1e-5);
+  options.targetPanels = 3;
+  const LoadedHull kept = loadHull(meshData("box.obj").string(), options);
+  EXPECT_TRUE(hasNote(kept, "never coarsened"));
+  EXPECT_EQ(kept.wetted.mesh.panelCount(), 5);
+}
+
+/// WAMIT's hydrostatics of the tanker mesh: tanker.hst (C = Cbar rho g, ULEN = 1) and the volume and centre
+/// of buoyancy from the body parameters of tanker.out.
+struct WamitHydrostatics {
+  double volume = 0.0;
+  Eigen::Vector3d centreOfBuoyancy = Eigen::Vector3d::Zero();
+  Eigen::Matrix<double, 6, 6> restoring = Eigen::Matrix<double, 6, 6>::Zero();
+};
+
+WamitHydrostatics readWamitHydrostatics(double rhoG) {
+  WamitHydrostatics wamit;
+  std::ifstream hst(tankerFile("tanker.hst"));
+  int i = 0;
+  int j = 0;
+  double value = 0.0;
+  while (hst >> i >> j >> value) {
+    wamit.restoring(i - 1, j - 1) = value * rhoG;
+  }
+  std::ifstream out(tankerFile("tanker.out-body-parameters.txt"));
+  std::string line;
+  while (std::getline(out, line)) {
+    const auto colon = line.find(':');
+    std::istringstream numbers(colon == std::string::npos ? "" : line.substr(colon + 1));
+    if (line.find("Volumes (VOLX,VOLY,VOLZ)") != std::string::npos) {
+      double volx = 0.0;
+      double voly = 0.0;
+      numbers >> volx >> voly >> wamit.volume;  // VOLZ: the z-divergence volume, as Helmwave's
+    } else if (line.find("Center of Buoyancy") != std::string::npos) {
+      numbers >> wamit.centreOfBuoyancy.x() >> wamit.centreOfBuoyancy.y() >> wamit.centreOfBuoyancy.z();
+    }
+  }
+  return wamit;
+}
+
+TEST(PatchMeshes, WamitTankerLoadsUnmodifiedWithWamitsHydrostatics) {
+  const LoadedHull hull = loadHull(tankerFile("tanker.gdf").string(), {});
+  EXPECT_EQ(hull.wetted.mesh.panelCount(), 4750);
+  EXPECT_TRUE(hasNote(hull, "non-conforming seams"));
+  ASSERT_EQ(hull.wetted.waterlines.size(), 1u);
+  // WAMIT's run: rho 1025 kg/m^3, g 9.80665 m/s^2, centre of gravity 2.5 m above the waterline (tanker.frc),
+  // draught 10 m: KG = 12.5 m.
+  constexpr double rho = 1025.0;
+  hydrostatics::HydrostaticOptions settings;
+  settings.density = rho;
+  settings.gravity = kGravity;
+  settings.kg = 12.5;
+  const hydrostatics::Hydrostatics h = hydrostatics::computeHydrostatics(hull.wetted, settings);
+  const WamitHydrostatics wamit = readWamitHydrostatics(rho * kGravity);
+  ASSERT_GT(wamit.volume, 9e4) << "tanker.out excerpt not read";
+  constexpr double kTolerance = 0.005;  // the issue's acceptance: 0.5 %
+  EXPECT_NEAR(h.volume / wamit.volume - 1.0, 0.0, kTolerance);
+  EXPECT_NEAR(h.centerOfBuoyancy.x() / wamit.centreOfBuoyancy.x() - 1.0, 0.0, kTolerance);
+  EXPECT_NEAR(h.centerOfBuoyancy.z() / wamit.centreOfBuoyancy.z() - 1.0, 0.0, kTolerance);
+  EXPECT_NEAR(h.centerOfBuoyancy.y(), 0.0, 1e-9);
+  // WAMIT's C35 = -rho g int x dA has the sign of Helmwave's (docs/conventions.md); C44 and C55 include the
+  // weight term -m g z_G in both.
+  for (const auto& [i, j] : {std::pair{2, 2}, std::pair{2, 4}, std::pair{3, 3}, std::pair{4, 4}}) {
+    SCOPED_TRACE("C" + std::to_string(i + 1) + std::to_string(j + 1));
+    EXPECT_NEAR(h.restoringMatrix(i, j) / wamit.restoring(i, j) - 1.0, 0.0, kTolerance);
+  }
+}
+
+TEST(PatchMeshes, RefiningTheTankerKeepsVolumeAndWaterplaneWithinATenthOfAPercent) {
+  HullLoadOptions options;
+  options.targetPanels = 8000;
+  const LoadedHull coarse = loadHull(tankerFile("tanker.gdf").string(), {});
+  const LoadedHull fine = loadHull(tankerFile("tanker.gdf").string(), options);
+  EXPECT_EQ(fine.wetted.mesh.panelCount(), 8000);
+  const hydrostatics::Hydrostatics a = hydrostatics::computeHydrostatics(coarse.wetted);
+  const hydrostatics::Hydrostatics b = hydrostatics::computeHydrostatics(fine.wetted);
+  EXPECT_NEAR(b.volume / a.volume - 1.0, 0.0, 1e-3);
+  EXPECT_NEAR(b.waterplaneArea / a.waterplaneArea - 1.0, 0.0, 1e-3);
+  ASSERT_EQ(fine.wetted.waterlines.size(), 1u);
+}
+
+}  // namespace
+}  // namespace helmwave::io
