@@ -153,4 +153,36 @@ TEST(CliMeshImport, ReorientationIsReported) {
       << "stdout: " << run.out << "\nstderr: " << run.err;
 }
 
+TEST(CliMeshImport, PatchBuiltMeshesLoadAndWhatCannotBeUsedIsNamed) {
+  // tests/data/meshes/make_seam_files.py: the reference box (V = 1 m^3) with T-junctions and round-off (GDF),
+  // cracks (NEMOH), one vertex set per triangle (CAD STL); tests/io/test_patch_meshes.cpp checks the rest.
+  for (const auto& [name, tolerance] :
+       {std::pair{"seams/box_tjunctions.gdf", 1e-5}, std::pair{"seams/box_cracks.dat", 2e-4},
+        std::pair{"seams/cad_box.stl", 1e-7}}) {
+    SCOPED_TRACE(name);
+    const CliRun run = runCli("hydrostatics --hull " + mesh(name) + " --json");
+    ASSERT_EQ(run.exitCode, 0) << run.err;
+    EXPECT_NEAR(nlohmann::json::parse(run.out).at("volume_m3").get<double>(), 1.0, tolerance);
+  }
+  expectCliError("mesh --hull " + mesh("seams/box_hole.gdf"),
+                 {"box_hole.gdf", "a hole, not a seam", "line 9"});
+  expectCliError("mesh --hull " + mesh("seams/higher_order.gdf"),
+                 {"higher_order.gdf, line 4", "IGDEF = -11", "not supported"});
+}
+
+TEST(CliMeshImport, ImplausibleLoadingIsWarnedAboutButNotRefused) {
+  // The box (beam 1 m, draught 0.5 m, KB 0.25 m, BMt 1/6 m): --kg -1 is below the keel and gives
+  // GMt = 0.25 + 1/6 + 1 = 1.417 m, larger than the beam.
+  const CliRun run = runCli("hydrostatics --hull " + mesh("box.gdf") + " --kg -1 --json");
+  ASSERT_EQ(run.exitCode, 0) << run.err;
+  EXPECT_NEAR(nlohmann::json::parse(run.out).at("gmt_m").get<double>(), 0.25 + 1.0 / 6.0 + 1.0, 1e-12);
+  EXPECT_NE(run.err.find("helmwave-cli: warning: --kg -1 m is below the keel"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("GMt = 1.417 m with --kg -1 m is larger than the beam 1 m"), std::string::npos)
+      << run.err;
+  // A plausible KG (0.4 m: GMt = 0.0167 m) warns about nothing.
+  const CliRun fine = runCli("hydrostatics --hull " + mesh("box.gdf") + " --kg 0.4 --json");
+  ASSERT_EQ(fine.exitCode, 0) << fine.err;
+  EXPECT_TRUE(fine.err.empty()) << fine.err;
+}
+
 }  // namespace

@@ -79,3 +79,19 @@ TEST(CliRender, ManeuverFiguresWithoutDisplay) {
   EXPECT_EQ(pngSize(directory / "trajectory.png"), std::make_pair(std::uint32_t{1200}, std::uint32_t{900}));
   EXPECT_EQ(pngSize(directory / "timeseries.png"), std::make_pair(std::uint32_t{1400}, std::uint32_t{1100}));
 }
+
+TEST(CliRender, AMeshWithAHoleIsDrawnWithTheDefectsMarked) {
+  // The loader refuses the file (tests/cli/test_cli_mesh_import.cpp); render draws it so the user can see
+  // why.
+  const auto out = scratchDirectory() / "box_hole.png";
+  std::filesystem::remove(out);
+  const std::string file =
+      (std::filesystem::path(HELMWAVE_SOURCE_DIR) / "tests" / "data" / "meshes" / "seams" / "box_hole.gdf")
+          .string();
+  const CliRun run = runCli("render --hull " + file + " --size 320x240 --out " + out.string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_EQ(pngSize(out), std::make_pair(std::uint32_t{320}, std::uint32_t{240}));
+  EXPECT_NE(run.output.find("helmwave-cli: warning: "), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("a hole, not a seam"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("10 defective edges marked in red"), std::string::npos) << run.output;
+}

@@ -96,3 +96,16 @@ TEST(CliSeakeeping, RadiationShortWavesWithGradedHullMeetHulme) {
   EXPECT_NE(bad.exitCode, 0);
   EXPECT_NE(bad.output.find("--fs-first-spacing"), std::string::npos) << bad.output;
 }
+
+TEST(CliRadiation, AnUnsettledResultSaysSoOnStderr) {
+  // 5 periods with the 2-period start-up ramp leave too few steady periods to settle.
+  const CliRun r =
+      runCli("radiation --hull hemisphere:r=1 --panels 100 --dof heave --omega 2 --periods 5 --json", true);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("\"settled\": false"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("helmwave-cli: warning: the radiation force did not settle within the 5 simulated "
+                          "periods"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("try --periods 10"), std::string::npos) << r.output;
+}
