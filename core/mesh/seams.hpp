@@ -14,8 +14,10 @@
 namespace helmwave::mesh {
 
 /// Largest gap across a seam accepted as a crack, relative to the mesh's bounding-box diagonal [-]. The MSS
-/// tanker's widest crack is 0.016 m (6.4e-5 of its diagonal).
-inline constexpr double kSeamGapRelative = 1e-3;
+/// meshes: the tanker's widest crack is 0.015 m (6e-5 of its diagonal); the semi-submersible's low-order
+/// mesh (written by WAMIT from its higher-order geometry) has gaps of 0.153 m (1.1e-3 of its diagonal, 4 %
+/// of the 3.7 m edges) where the pontoon deck's polygonal opening meets the column's polygon.
+inline constexpr double kSeamGapRelative = 5e-3;
 /// Largest gap across a seam relative to the length of the open edge [-] (so that the open edges around a
 /// missing panel, which meet at corners, are never taken for a seam).
 inline constexpr double kSeamGapPerEdgeLength = 0.2;

@@ -12,6 +12,7 @@
 /// parameters of tanker.out), within the 0.5 %.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -225,6 +226,39 @@ TEST(PatchMeshes, RefiningTheTankerKeepsVolumeAndWaterplaneWithinATenthOfAPercen
   EXPECT_NEAR(b.volume / a.volume - 1.0, 0.0, 1e-3);
   EXPECT_NEAR(b.waterplaneArea / a.waterplaneArea - 1.0, 0.0, 1e-3);
   ASSERT_EQ(fine.wetted.waterlines.size(), 1u);
+}
+
+/// The MSS FPSO's and semi-submersible's low-order meshes (cybergalactic/MSS, HYDRO/vessels_wamit/, MIT
+/// licence), when they are in ../shared/reference/mss-wamit/ or $HELMWAVE_MSS_WAMIT_DIR (they are not in this
+/// repository).
+/// WAMIT computed its hydrostatics from the exact higher-order geometry (fpso.out, semisub.out: ILOWHI = 1),
+/// so the low-order panels differ by their discretisation: the semi-submersible's columns are polygons
+/// (-0.5 % volume, -0.7 % waterplane); tolerance 1 %, which a lost mirror copy or patch fails.
+TEST(PatchMeshes, MssFpsoAndSemisubmersibleLoadWhenPresent) {
+  const char* override = std::getenv("HELMWAVE_MSS_WAMIT_DIR");
+  const std::filesystem::path folder =
+      override != nullptr ? std::filesystem::path(override)
+                          : std::filesystem::path(HELMWAVE_SHARED_DIR) / "reference" / "mss-wamit";
+  struct Case {
+    const char* file;
+    double volume;          // VOLZ [m^3]
+    double waterplaneArea;  // C(3,3) / rho g [m^2]
+  };
+  int found = 0;
+  for (const Case& c : {Case{"fpso_low.gdf", 97960.8, 8316.7}, Case{"semisub_low.gdf", 50713.9, 973.14}}) {
+    if (!std::filesystem::exists(folder / c.file)) {
+      continue;
+    }
+    ++found;
+    SCOPED_TRACE(c.file);
+    const LoadedHull hull = loadHull((folder / c.file).string(), {});
+    const hydrostatics::Hydrostatics h = hydrostatics::computeHydrostatics(hull.wetted);
+    EXPECT_NEAR(h.volume / c.volume - 1.0, 0.0, 0.01);
+    EXPECT_NEAR(h.waterplaneArea / c.waterplaneArea - 1.0, 0.0, 0.01);
+  }
+  if (found == 0) {
+    GTEST_SKIP() << "no MSS meshes in " << folder.string();
+  }
 }
 
 }  // namespace
