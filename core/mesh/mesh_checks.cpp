@@ -1,6 +1,7 @@
 #include "core/mesh/mesh_checks.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <deque>
@@ -105,13 +106,12 @@ int rayCrossings(const PanelMesh& mesh, const Eigen::Vector3d& origin, const Eig
 /// +1 when the normals of group point out of the body that the whole mesh (closed, or closed by z = 0)
 /// bounds, -1 when into it, 0 when undecided: from points just off a few of its panels along their normals,
 /// a ray mostly downward (never reaching z = 0 from below) crosses the surface an even number of times
-/// outside and an odd number inside; the majority of the samples decides.
-int outwardVote(const PanelMesh& mesh, const std::vector<int>& group, double size) {
-  constexpr int kSamples = 9;
-  const std::size_t stride = std::max<std::size_t>(1, group.size() / kSamples);
+/// outside and an odd number inside; the majority of the `samples` rays (odd: no tie) decides.
+int outwardVote(const PanelMesh& mesh, const std::vector<int>& group, double size, int samples) {
+  const std::size_t stride = std::max<std::size_t>(1, group.size() / static_cast<std::size_t>(samples));
   int vote = 0;
   int sample = 0;
-  for (std::size_t i = 0; i < group.size() && sample < kSamples; i += stride, ++sample) {
+  for (std::size_t i = 0; i < group.size() && sample < samples; i += stride, ++sample) {
     const int p = group[i];
     if (!(mesh.areas()(p) > 0.0)) {
       continue;
@@ -279,7 +279,10 @@ OrientationResult orientPanels(const PanelMesh& mesh) {
     // non-conforming mesh (open along its seams) is oriented by whether its normals point out of the whole.
     int outward = 0;
     if (openOffWaterline(consistent, edges, group, onWaterline)) {
-      outward = outwardVote(consistent, group, extent.norm());
+      // 9 rays per patch; fewer (down to 1) when patches times panels is large, to bound the work.
+      const double work = static_cast<double>(members.size()) * static_cast<double>(mesh.panelCount());
+      const int samples = work > 0.0 ? 2 * std::clamp(static_cast<int>(1e7 / work), 0, 4) + 1 : 9;
+      outward = outwardVote(consistent, group, extent.norm(), samples);
     } else if (std::abs(volume) > 1e-9 * volumeScale) {
       outward = volume > 0.0 ? 1 : -1;
     }
