@@ -1,0 +1,72 @@
+// mesh::refineToPanelCount and the seam classification on shapes with exact answers: a unit cube (flat
+// faces, so splitting keeps every area, normal and the enclosed volume exactly) and a cube with one face
+// split into hanging nodes.
+#include <gtest/gtest.h>
+
+#include "core/mesh/mesh_checks.hpp"
+#include "core/mesh/panel_mesh.hpp"
+#include "core/mesh/refinement.hpp"
+#include "core/mesh/seams.hpp"
+
+using helmwave::mesh::Panel;
+using helmwave::mesh::PanelMesh;
+using helmwave::mesh::VertexMatrix;
+
+namespace {
+/// Unit cube [0,1]^3 with outward normals (6 quads).
+PanelMesh unitCube() {
+  VertexMatrix v(8, 3);
+  v << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1;
+  std::vector<Panel> p{Panel::quad(0, 3, 2, 1), Panel::quad(4, 5, 6, 7), Panel::quad(0, 1, 5, 4),
+                       Panel::quad(2, 3, 7, 6), Panel::quad(1, 2, 6, 5), Panel::quad(0, 4, 7, 3)};
+  return PanelMesh(v, p);
+}
+}  // namespace
+
+TEST(Refinement, ReachesTheRequestedCountAndKeepsTheSurface) {
+  const PanelMesh cube = unitCube();
+  for (const Eigen::Index target : {7, 13, 100, 601}) {
+    SCOPED_TRACE(target);
+    const PanelMesh fine = helmwave::mesh::refineToPanelCount(cube, target);
+    ASSERT_EQ(fine.panelCount(), target);
+    EXPECT_NEAR(fine.totalArea(), 6.0, 1e-12);
+    EXPECT_NEAR(helmwave::mesh::enclosedVolume(
+                    fine.transformed(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, -0.5))),
+                1.0, 1e-12);
+    // Largest first: no panel is more than twice the smallest (areas halve at each split).
+    EXPECT_LE(fine.areas().maxCoeff(), 2.0 * fine.areas().minCoeff() + 1e-12);
+    // Every new vertex lies on the cube's surface, and every normal is a face normal (out of the body).
+    for (Eigen::Index p = 0; p < fine.panelCount(); ++p) {
+      const Eigen::Vector3d outward = fine.centroids().row(p).transpose() - Eigen::Vector3d(0.5, 0.5, 0.5);
+      EXPECT_NEAR(fine.normals().row(p).dot(outward), 0.5, 1e-12);
+    }
+    // Split edges are shared once both neighbours are split: what stays open are hanging nodes (seams with
+    // no gap), never holes.
+    const auto topology = helmwave::mesh::analyzeEdges(fine);
+    const auto classes = helmwave::mesh::classifyOpenEdges(fine, topology, 1e-9, 0.0, false);
+    EXPECT_TRUE(classes.holes.empty());
+    EXPECT_TRUE(classes.waterline.empty());
+    EXPECT_EQ(classes.seams.size(), topology.boundaryEdges.size());
+    EXPECT_EQ(classes.largestSeamGap, 0.0);
+  }
+  EXPECT_EQ(helmwave::mesh::refineToPanelCount(cube, 3).panelCount(), 6) << "never coarsened";
+}
+
+TEST(Refinement, AMissingFaceIsAHoleNotASeam) {
+  const PanelMesh cube = helmwave::mesh::refineToPanelCount(unitCube(), 60);
+  std::vector<Panel> panels;
+  for (Eigen::Index p = 0; p < cube.panelCount(); ++p) {
+    if (cube.normals()(p, 0) < 0.5) {  // drop the face x = 1
+      panels.push_back(cube.panels()[static_cast<std::size_t>(p)]);
+    }
+  }
+  const PanelMesh open(cube.vertices(), panels);
+  const auto topology = helmwave::mesh::analyzeEdges(open);
+  const auto classes = helmwave::mesh::classifyOpenEdges(open, topology, 1e-3, 0.0, false);
+  EXPECT_FALSE(classes.holes.empty());
+  for (int e : classes.holes) {
+    const auto& edge = topology.boundaryEdges[static_cast<std::size_t>(e)];
+    EXPECT_NEAR(open.vertices()(edge[0], 0), 1.0, 1e-12) << "only the rim of the missing face is a hole";
+    EXPECT_NEAR(open.vertices()(edge[1], 0), 1.0, 1e-12);
+  }
+}
