@@ -60,8 +60,11 @@ struct OrientationResult {
 };
 
 /// Orients every edge-connected component consistently (breadth-first over shared edges), then outward:
-/// a component is flipped as a whole when its enclosedVolume is negative. Valid for closed components and
-/// for open wetted components bounded by the waterline z = 0. Throws MeshError when a component is not
+/// a component that is closed or bounded only by the waterline z = 0 is flipped as a whole when its
+/// enclosedVolume is negative; a component with open edges off z = 0 (a patch of a non-conforming mesh,
+/// core/mesh/seams.hpp) is flipped when rays from points just off its panels along their normals, heading
+/// down, mostly cross the whole mesh an odd number of times (the normals point into the body). Valid when the
+/// whole mesh is closed, or closed by z = 0, up to seams. Throws MeshError when a component is not
 /// orientable (e.g. a Moebius strip, or a non-manifold edge forcing a contradiction), naming the panel.
 OrientationResult orientPanels(const PanelMesh& mesh);
 
