@@ -7,21 +7,13 @@
 #include "core/mesh/panel_mesh.hpp"
 #include "core/mesh/refinement.hpp"
 #include "core/mesh/seams.hpp"
+#include "tests/mesh/unit_cube.hpp"
 
 using helmwave::mesh::Panel;
 using helmwave::mesh::PanelMesh;
 using helmwave::mesh::VertexMatrix;
 
-namespace {
-/// Unit cube [0,1]^3 with outward normals (6 quads).
-PanelMesh unitCube() {
-  VertexMatrix v(8, 3);
-  v << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1;
-  std::vector<Panel> p{Panel::quad(0, 3, 2, 1), Panel::quad(4, 5, 6, 7), Panel::quad(0, 1, 5, 4),
-                       Panel::quad(2, 3, 7, 6), Panel::quad(1, 2, 6, 5), Panel::quad(0, 4, 7, 3)};
-  return PanelMesh(v, p);
-}
-}  // namespace
+using helmwave::mesh::testing::unitCube;
 
 TEST(Refinement, ReachesTheRequestedCountAndKeepsTheSurface) {
   const PanelMesh cube = unitCube();
