@@ -13,6 +13,7 @@
 #include "app/cli/cli_support.hpp"
 #include "app/cli/command_registry.hpp"
 #include "app/cli/hull_options.hpp"
+#include "app/cli/seakeeping_body.hpp"
 #include "app/cli/time_domain_cli.hpp"
 #include "core/common/atomic_file.hpp"
 #include "core/common/conventions.hpp"
@@ -49,49 +50,6 @@ struct SeakeepingOptions {
   std::optional<std::string> figures;
   bool json = false;
 };
-
-seakeeping::MotionModes parseModes(const std::string& text) {
-  seakeeping::MotionModes modes;
-  if (text == "none")
-    return modes;
-  if (text == "all") {
-    modes.free.fill(true);
-    return modes;
-  }
-  std::stringstream stream(text);
-  std::string name;
-  while (std::getline(stream, name, ',')) {
-    if (name.empty())
-      continue;
-    try {
-      modes.free[static_cast<std::size_t>(seakeeping::modeIndex(name))] = true;
-    } catch (const InputError&) {
-      throw InputError("--dofs: unknown mode '" + name +
-                       "' (use surge,sway,heave,roll,pitch,yaw, all or none)");
-    }
-  }
-  return modes;
-}
-
-Eigen::Vector3d parseRadii(const std::string& text, double length, double beam) {
-  if (text.empty())
-    return Eigen::Vector3d(0.35 * beam, 0.25 * length, 0.25 * length);
-  std::stringstream stream(text);
-  std::string field;
-  Eigen::Vector3d radii;
-  int count = 0;
-  while (std::getline(stream, field, ',')) {
-    const auto value = parseFiniteDouble(field);
-    if (count >= 3 || !value || !(*value > 0.0)) {
-      throw InputError("--radii-of-gyration must be three positive lengths RXX,RYY,RZZ in m (got '" + text +
-                       "')");
-    }
-    radii(count++) = *value;
-  }
-  if (count != 3)
-    throw InputError("--radii-of-gyration must be three values RXX,RYY,RZZ (got '" + text + "')");
-  return radii;
-}
 
 /// First harmonic at frequency omega [rad/s] of per-panel fields sampled at times (the last-period
 /// snapshots): the complex amplitude Q per panel with q(t) = mean + Re{Q exp(i omega t)} (least squares over
@@ -346,22 +304,11 @@ void runSeakeepingCommand(const SeakeepingOptions& options) {
   }
   const io::LoadedHull hull = options.hull.load();
   const double length = hull.length > 0.0 ? hull.length : 1.0;
-  const double draft = floatingDraft(hull);
   const double speed =
       options.froude ? *options.froude * std::sqrt(kGravity * length) : options.speed.value_or(0.0);
 
-  seakeeping::SeakeepingBody body;
-  body.wetted = hull.wetted;
-  body.length = length;
-  const double kg = options.hull.kg.value_or(draft);
-  body.reference = seakeeping::floatingCentreOfGravity(hull.wetted.mesh, kg, draft);
-  const double mass = options.rho * seakeeping::computeHydrostatics(hull.wetted.mesh).volume;
-  const Eigen::Vector3d radii = parseRadii(options.radii, length, hull.beam > 0 ? hull.beam : length);
-  warnImplausibleLoading(hull, options.hull.kg, radii);
-  body.mass = seakeeping::rigidBodyMass(mass, radii);
-  body.restoring =
-      seakeeping::hydrostaticRestoring(hull.wetted.mesh, options.rho, body.reference, body.reference);
-  body.rollDampingFraction = options.rollDamping;
+  const seakeeping::SeakeepingBody body =
+      makeFloatingBody(hull, options.hull, options.radii, options.rho, options.rollDamping);
 
   waves::RegularWaveParameters wave;
   wave.amplitude = options.amplitude;

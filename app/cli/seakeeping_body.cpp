@@ -1,0 +1,71 @@
+#include "app/cli/seakeeping_body.hpp"
+
+#include <sstream>
+
+#include "app/cli/cli_support.hpp"
+#include "core/common/errors.hpp"
+#include "core/seakeeping/rigid_body.hpp"
+
+namespace helmwave::cli {
+
+seakeeping::MotionModes parseModes(const std::string& text) {
+  seakeeping::MotionModes modes;
+  if (text == "none")
+    return modes;
+  if (text == "all") {
+    modes.free.fill(true);
+    return modes;
+  }
+  std::stringstream stream(text);
+  std::string name;
+  while (std::getline(stream, name, ',')) {
+    if (name.empty())
+      continue;
+    try {
+      modes.free[static_cast<std::size_t>(seakeeping::modeIndex(name))] = true;
+    } catch (const InputError&) {
+      throw InputError("--dofs: unknown mode '" + name +
+                       "' (use surge,sway,heave,roll,pitch,yaw, all or none)");
+    }
+  }
+  return modes;
+}
+
+Eigen::Vector3d parseRadii(const std::string& text, double length, double beam) {
+  if (text.empty())
+    return Eigen::Vector3d(0.35 * beam, 0.25 * length, 0.25 * length);
+  std::stringstream stream(text);
+  std::string field;
+  Eigen::Vector3d radii;
+  int count = 0;
+  while (std::getline(stream, field, ',')) {
+    const auto value = parseFiniteDouble(field);
+    if (count >= 3 || !value || !(*value > 0.0)) {
+      throw InputError("--radii-of-gyration must be three positive lengths RXX,RYY,RZZ in m (got '" + text +
+                       "')");
+    }
+    radii(count++) = *value;
+  }
+  if (count != 3)
+    throw InputError("--radii-of-gyration must be three values RXX,RYY,RZZ (got '" + text + "')");
+  return radii;
+}
+
+seakeeping::SeakeepingBody makeFloatingBody(const io::LoadedHull& hull, const HullOptions& options,
+                                            const std::string& radiiText, double rho, double rollDamping) {
+  const double length = hull.length > 0.0 ? hull.length : 1.0;
+  const double draft = floatingDraft(hull);
+  seakeeping::SeakeepingBody body;
+  body.wetted = hull.wetted;
+  body.length = length;
+  body.reference = seakeeping::floatingCentreOfGravity(hull.wetted.mesh, options.kg.value_or(draft), draft);
+  const double mass = rho * seakeeping::computeHydrostatics(hull.wetted.mesh).volume;
+  const Eigen::Vector3d radii = parseRadii(radiiText, length, hull.beam > 0 ? hull.beam : length);
+  warnImplausibleLoading(hull, options.kg, radii);
+  body.mass = seakeeping::rigidBodyMass(mass, radii);
+  body.restoring = seakeeping::hydrostaticRestoring(hull.wetted.mesh, rho, body.reference, body.reference);
+  body.rollDampingFraction = rollDamping;
+  return body;
+}
+
+}  // namespace helmwave::cli
