@@ -166,7 +166,17 @@ std::optional<WaveRun> prepareWaves(const ManeuverOptions& options, const scenar
         "(format: docs/coupling.md)");
   }
   run.driftTable = *couplingFields.driftTable;
-  coupling::DriftTableInterpolator table(coupling::readDriftTable(run.driftTable), run.driftTable.string());
+  const coupling::DriftTable rows = coupling::readDriftTable(run.driftTable);
+  std::size_t unsettled = 0;
+  for (const auto& row : rows.rows)
+    unsettled += row.settled ? 0 : 1;
+  if (unsettled > 0) {
+    // A row whose wave run did not reach a periodic state carries a transient-biased mean (docs/drift.md).
+    warn(warnings, "warning: drift table " + run.driftTable.string() + ": " + std::to_string(unsettled) +
+                       " of " + std::to_string(rows.rows.size()) +
+                       " rows did not settle (settled = 0); their coefficients are approximate");
+  }
+  coupling::DriftTableInterpolator table(rows, run.driftTable.string());
   run.loads = std::make_unique<coupling::TableWaveLoads>(
       std::move(table), run.wave, coupling::LoadScales{ship.lpp, ship.beam, ship.density});
   run.loads->setWarningSink([&warnings](const std::string& text) { warn(warnings, "warning: " + text); });

@@ -127,9 +127,11 @@ TEST(CliManeuver, BadInputsGiveClearMessagesAndNonZeroExits) {
 }
 
 /// A drift table for the S-175 that pushes the ship down-wave (C_XW = 5 cos chi, C_YW = 5 sin chi) over two
-/// speeds and the full circle every 30 deg, written as the format says (docs/coupling.md).
-std::filesystem::path downWaveTable() {
-  const auto file = scratchDirectory() / "downwave.csv";
+/// speeds and the full circle every 30 deg, written as the format says (docs/coupling.md). With
+/// unsettledRow >= 0 that row is marked as not settled.
+std::filesystem::path downWaveTable(int unsettledRow = -1) {
+  const auto file = scratchDirectory() / (unsettledRow < 0 ? "downwave.csv" : "downwave_unsettled.csv");
+  int row = 0;
   std::ofstream out(file);
   out << "# format: helmwave-drift-table 1\n# hull: s175\n# length_m: 175\n# beam_m: 25.4\n# rho_kg_m3: "
          "1025\n"
@@ -141,7 +143,7 @@ std::filesystem::path downWaveTable() {
     for (int heading = 0; heading < 360; heading += 30) {
       const double chi = heading * 3.14159265358979323846 / 180.0;
       out << speed << ',' << heading << ",175,0.5934,0.6,0,0,1," << 5.0 * std::cos(chi) << ','
-          << 5.0 * std::sin(chi) << ",0,1,0\n";
+          << 5.0 * std::sin(chi) << ",0," << (row++ == unsettledRow ? 0 : 1) << ",0\n";
     }
   }
   return file;
@@ -299,3 +301,16 @@ TEST(CliManeuver, ScenarioWavesAndCouplingSectionsAndFlagOverrides) {
 }
 
 }  // namespace
+
+// A drift table with rows whose wave run did not settle is used, with a warning that says how many.
+TEST(CliManeuver, UnsettledDriftTableRowsAreWarned) {
+  const std::string run =
+      "--ship s175 --froude 0.15 --rudder 35 --duration 50 --wave-amplitude 1 --wave-length-ratio 1 "
+      "--drift-table ";
+  const CliRun settled = runManeuverCli(run + downWaveTable().string() + " --json", true);
+  ASSERT_EQ(settled.exitCode, 0) << settled.output;
+  EXPECT_EQ(settled.output.find("did not settle"), std::string::npos) << settled.output;
+  const CliRun unsettled = runManeuverCli(run + downWaveTable(3).string() + " --json", true);
+  ASSERT_EQ(unsettled.exitCode, 0) << unsettled.output;
+  EXPECT_NE(unsettled.output.find("1 of 24 rows did not settle"), std::string::npos) << unsettled.output;
+}
