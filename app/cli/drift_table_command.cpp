@@ -33,10 +33,10 @@ struct DriftTableOptions {
   std::string waveLengths;
   std::string waveLengthRatios;
   double amplitude = 0.0;
-  std::string dofs = "heave,roll,pitch";
-  std::string radii;
+  /// Maneuvering tables: heave, roll, pitch free (surge, sway, yaw are the maneuvering model's), roll damped
+  /// at 5 % of critical (potential flow alone leaves the roll resonance undamped).
+  FloatingBodyOptions body{"heave,roll,pitch", "", 0.05};
   double rho = kSeaWaterDensity;
-  double rollDamping = 0.05;
   seakeeping::TimeDomainOptions numerics = timeDomainCliDefaults();
   std::string out;
   bool resume = false;
@@ -98,9 +98,8 @@ void runDriftTableCommand(const DriftTableOptions& options) {
   const io::LoadedHull hull = options.hull.load();
   const double length = hull.length > 0.0 ? hull.length : 1.0;
   const double beam = hull.beam > 0.0 ? hull.beam : length;
-  const seakeeping::SeakeepingBody body =
-      makeFloatingBody(hull, options.hull, options.radii, options.rho, options.rollDamping);
-  const seakeeping::MotionModes modes = parseModes(options.dofs);
+  const seakeeping::SeakeepingBody body = makeFloatingBody(hull, options.hull, options.body, options.rho);
+  const seakeeping::MotionModes modes = parseModes(options.body.dofs);
 
   std::vector<double> speeds = parseList(options.speeds.empty() ? options.froudes : options.speeds,
                                          options.speeds.empty() ? "--froude" : "--speeds");
@@ -135,7 +134,7 @@ void runDriftTableCommand(const DriftTableOptions& options) {
     table.metadata.gravity = kGravity;
     table.metadata.other = {
         {"created_by", "helmwave-cli drift-table"},
-        {"dofs", options.dofs},
+        {"dofs", options.body.dofs},
         {"hull_panels", std::to_string(body.wetted.mesh.panelCount())},
         {"near_field", "Pinkster; forward speed: double body, not yet validated (docs/drift.md)"}};
     table.hasDriftAngle = false;
@@ -231,14 +230,7 @@ void registerDriftTableCommand(CLI::App& application) {
                                      "wave lengths as lambda / L: LIST or START:STOP:STEP");
   lengths->excludes(ratios);
   command->add_option("--amplitude", options->amplitude, "wave amplitude of the runs [m]")->required();
-  command
-      ->add_option("--dofs", options->dofs,
-                   "free modes: comma list of surge,sway,heave,roll,pitch,yaw | all | none")
-      ->capture_default_str();
-  command->add_option("--radii-of-gyration", options->radii,
-                      "RXX,RYY,RZZ [m] about the centre of gravity (default 0.35 B, 0.25 L, 0.25 L)");
-  command->add_option("--roll-damping", options->rollDamping, "linear roll damping, fraction of critical")
-      ->capture_default_str();
+  addFloatingBodyOptions(command, options->body);
   addWaterDensityOption(command, options->rho);
   addTimeDomainNumericsOptions(command, options->numerics, "simulated encounter periods per row");
   command->add_option("--out", options->out, "drift table CSV to write")->required();

@@ -51,8 +51,21 @@ Eigen::Vector3d parseRadii(const std::string& text, double length, double beam) 
   return radii;
 }
 
+void addFloatingBodyOptions(CLI::App* command, FloatingBodyOptions& body) {
+  command
+      ->add_option("--dofs", body.dofs,
+                   "free modes: comma list of surge,sway,heave,roll,pitch,yaw | all | none")
+      ->capture_default_str();
+  command->add_option("--radii-of-gyration", body.radii,
+                      "RXX,RYY,RZZ [m] about the centre of gravity (default 0.35 B, 0.25 L, 0.25 L)");
+  command->add_option("--roll-damping", body.rollDamping, "linear roll damping, fraction of critical")
+      ->capture_default_str();
+}
+
 seakeeping::SeakeepingBody makeFloatingBody(const io::LoadedHull& hull, const HullOptions& options,
-                                            const std::string& radiiText, double rho, double rollDamping) {
+                                            const FloatingBodyOptions& bodyOptions, double rho) {
+  if (bodyOptions.rollDamping < 0.0 || bodyOptions.rollDamping >= 1.0)
+    throw InputError("--roll-damping must be a fraction of critical in [0, 1)");
   const double length = hull.length > 0.0 ? hull.length : 1.0;
   const double draft = floatingDraft(hull);
   seakeeping::SeakeepingBody body;
@@ -60,11 +73,11 @@ seakeeping::SeakeepingBody makeFloatingBody(const io::LoadedHull& hull, const Hu
   body.length = length;
   body.reference = seakeeping::floatingCentreOfGravity(hull.wetted.mesh, options.kg.value_or(draft), draft);
   const double mass = rho * seakeeping::computeHydrostatics(hull.wetted.mesh).volume;
-  const Eigen::Vector3d radii = parseRadii(radiiText, length, hull.beam > 0 ? hull.beam : length);
+  const Eigen::Vector3d radii = parseRadii(bodyOptions.radii, length, hull.beam > 0 ? hull.beam : length);
   warnImplausibleLoading(hull, options.kg, radii);
   body.mass = seakeeping::rigidBodyMass(mass, radii);
   body.restoring = seakeeping::hydrostaticRestoring(hull.wetted.mesh, rho, body.reference, body.reference);
-  body.rollDampingFraction = rollDamping;
+  body.rollDampingFraction = bodyOptions.rollDamping;
   return body;
 }
 

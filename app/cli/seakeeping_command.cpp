@@ -41,10 +41,8 @@ struct SeakeepingOptions {
   std::optional<double> waveLength;
   std::optional<double> omega;
   double amplitude = 0.0;
-  std::string dofs = "heave,pitch";
-  std::string radii;
+  FloatingBodyOptions body;
   double rho = kSeaWaterDensity;
-  double rollDamping = 0.0;
   seakeeping::TimeDomainOptions numerics = timeDomainCliDefaults();
   std::string out;
   std::optional<std::string> figures;
@@ -299,22 +297,18 @@ void runSeakeepingCommand(const SeakeepingOptions& options) {
   }
   if (!(options.amplitude > 0.0))
     throw InputError("--amplitude must be a positive wave amplitude in m");
-  if (options.rollDamping < 0.0 || options.rollDamping >= 1.0) {
-    throw InputError("--roll-damping must be a fraction of critical in [0, 1)");
-  }
   const io::LoadedHull hull = options.hull.load();
   const double length = hull.length > 0.0 ? hull.length : 1.0;
   const double speed =
       options.froude ? *options.froude * std::sqrt(kGravity * length) : options.speed.value_or(0.0);
 
-  const seakeeping::SeakeepingBody body =
-      makeFloatingBody(hull, options.hull, options.radii, options.rho, options.rollDamping);
+  const seakeeping::SeakeepingBody body = makeFloatingBody(hull, options.hull, options.body, options.rho);
 
   waves::RegularWaveParameters wave;
   wave.amplitude = options.amplitude;
   wave.omega = options.omega ? *options.omega : waves::frequencyFromWaveLength(*options.waveLength);
   wave.heading = degreesToRadians(options.headingDegrees);
-  const seakeeping::MotionModes modes = parseModes(options.dofs);
+  const seakeeping::MotionModes modes = parseModes(options.body.dofs);
 
   seakeeping::TimeDomainOptions settings = options.numerics;
   settings.rho = options.rho;
@@ -401,14 +395,7 @@ void registerSeakeepingCommand(CLI::App& application) {
   auto* omega = command->add_option("--omega", options->omega, "wave frequency [rad/s]");
   length->excludes(omega);
   command->add_option("--amplitude", options->amplitude, "wave amplitude [m]")->required();
-  command
-      ->add_option("--dofs", options->dofs,
-                   "free modes: comma list of surge,sway,heave,roll,pitch,yaw | all | none")
-      ->capture_default_str();
-  command->add_option("--radii-of-gyration", options->radii,
-                      "RXX,RYY,RZZ [m] about the centre of gravity (default 0.35 B, 0.25 L, 0.25 L)");
-  command->add_option("--roll-damping", options->rollDamping, "linear roll damping, fraction of critical")
-      ->capture_default_str();
+  addFloatingBodyOptions(command, options->body);
   addWaterDensityOption(command, options->rho);
   addTimeDomainNumericsOptions(command, options->numerics, "simulated encounter periods");
   command->add_option(

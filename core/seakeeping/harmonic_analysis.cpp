@@ -198,8 +198,9 @@ void PeriodHarmonics::add(int n, const Eigen::Ref<const Eigen::VectorXd>& base,
   const int block = n / stepsPerPeriod_;
   if (block >= blocks_.cols() || n < 0)
     return;
-  const Eigen::VectorXd values = base + columns * weights;
-  add(n, values);
+  combined_.noalias() = columns * weights;  // the buffer is reused: no allocation in the time loop
+  combined_ += base;
+  add(n, combined_);
 }
 
 Eigen::VectorXcd PeriodHarmonics::amplitude(int first, int last) const {

@@ -102,6 +102,8 @@ class PeriodHarmonics {
   double dt_ = 0.0;
   int stepsPerPeriod_ = 0;
   int completed_ = 0;
+  /// Work buffer of the two-part add (size values).
+  Eigen::VectorXd combined_;
 };
 
 }  // namespace helmwave::seakeeping
