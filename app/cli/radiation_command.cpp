@@ -1,19 +1,27 @@
 /// helmwave-cli radiation: added mass and damping of one mode by forced oscillation in the time-domain
 /// Rankine panel solver (docs/seakeeping.md).
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
+#include <vector>
 #include <string>
 
 #include "app/cli/cli_support.hpp"
 #include "app/cli/command_registry.hpp"
 #include "app/cli/hull_options.hpp"
 #include "app/cli/time_domain_cli.hpp"
+#include "core/common/atomic_file.hpp"
 #include "core/common/conventions.hpp"
 #include "core/common/errors.hpp"
 #include "core/io/hull_loader.hpp"
+#include "core/io/wamit_numeric.hpp"
+#include "core/seakeeping/frequency_response.hpp"
 #include "core/seakeeping/rigid_body.hpp"
 #include "core/seakeeping/time_domain_solver.hpp"
 
@@ -24,6 +32,14 @@ struct RadiationOptions {
   HullOptions hull;
   std::string dof = "heave";
   double omega = 0.0;
+  std::string omegaRange;
+  std::string outDirectory;
+  std::string format = "csv";
+  seakeeping::RadiationCurveOptions curve;
+  /// Whether --fs-domain, --fs-beach, --fs-first-spacing were given (the curve mode has its own defaults).
+  bool givenDomain = false;
+  bool givenBeach = false;
+  bool givenFirstSpacing = false;
   double speed = 0.0;
   double amplitude = 0.0;
   double rho = kSeaWaterDensity;
@@ -31,13 +47,38 @@ struct RadiationOptions {
   bool json = false;
 };
 
-void runRadiationCommand(const RadiationOptions& options) {
-  requirePositiveDensity(options.rho);
-  if (!(options.omega > 0.0))
-    throw InputError("--omega must be a positive frequency in rad/s");
-  const int mode = seakeeping::modeIndex(options.dof);
-  const io::LoadedHull hull = options.hull.load();
-  warnImplausibleLoading(hull, options.hull.kg);
+/// MIN:MAX:N of --omega-range.
+seakeeping::RadiationCurveOptions parseOmegaRange(const std::string& text) {
+  seakeeping::RadiationCurveOptions band;
+  const auto fail = [&text]() {
+    throw InputError("--omega-range '" + text + "': expected MIN:MAX:N (rad/s, 0 < MIN < MAX, N >= 2)");
+  };
+  const std::size_t first = text.find(':');
+  const std::size_t second = first == std::string::npos ? first : text.find(':', first + 1);
+  if (second == std::string::npos)
+    fail();
+  try {
+    std::size_t used = 0;
+    band.omegaMin = std::stod(text.substr(0, first), &used);
+    if (used != first)
+      fail();
+    const std::string maxText = text.substr(first + 1, second - first - 1);
+    band.omegaMax = std::stod(maxText, &used);
+    if (used != maxText.size())
+      fail();
+    const std::string countText = text.substr(second + 1);
+    band.count = std::stoi(countText, &used);
+    if (used != countText.size())
+      fail();
+  } catch (const std::logic_error&) {
+    fail();
+  }
+  if (!(band.omegaMin > 0.0 && band.omegaMax > band.omegaMin && band.count >= 2))
+    fail();
+  return band;
+}
+
+seakeeping::SeakeepingBody radiationBody(const io::LoadedHull& hull, const RadiationOptions& options) {
   seakeeping::SeakeepingBody body;
   body.wetted = hull.wetted;
   body.length = hull.length > 0.0 ? hull.length : 1.0;
@@ -46,6 +87,286 @@ void runRadiationCommand(const RadiationOptions& options) {
     body.reference =
         seakeeping::floatingCentreOfGravity(hull.wetted.mesh, *options.hull.kg, floatingDraft(hull));
   }
+  return body;
+}
+
+/// --omega-range: one broadband run per forced mode, curves over the band (docs/radiation-curves.md).
+void runRadiationCurveCommand(const RadiationOptions& options) {
+  seakeeping::RadiationCurveOptions band = options.curve;
+  {
+    const seakeeping::RadiationCurveOptions range = parseOmegaRange(options.omegaRange);
+    band.omegaMin = range.omegaMin;
+    band.omegaMax = range.omegaMax;
+    band.count = range.count;
+  }
+  if (options.format != "csv" && options.format != "wamit")
+    throw InputError("--format must be csv or wamit, got '" + options.format + "'");
+  if (options.format == "wamit" && options.outDirectory.empty())
+    throw InputError("--format wamit writes files: give --out DIR");
+  std::vector<int> modes;
+  if (options.dof == "all") {
+    for (int j = 0; j < 6; ++j)
+      modes.push_back(j);
+  } else {
+    std::stringstream list(options.dof);
+    std::string name;
+    while (std::getline(list, name, ',')) {
+      const int mode = seakeeping::modeIndex(name);
+      if (std::find(modes.begin(), modes.end(), mode) != modes.end())
+        throw InputError("--dof '" + options.dof + "' names " + name + " twice");
+      modes.push_back(mode);
+    }
+  }
+  const bool several = modes.size() > 1;
+  const io::LoadedHull hull = options.hull.load();
+  warnImplausibleLoading(hull, options.hull.kg);
+  const seakeeping::SeakeepingBody body = radiationBody(hull, options);
+  seakeeping::TimeDomainOptions settings = options.numerics;
+  settings.rho = options.rho;
+  settings.speed = options.speed;
+  // Curve defaults (docs/radiation-curves.md): the record ends before waves come back from far away, so a
+  // domain of 2 and a beach of 1 wave length of MIN suffice; the grid starts at the hull's waterline row
+  // (first-order junction error, docs/seakeeping-hemisphere.md).
+  if (!options.givenDomain)
+    settings.grid.domainWavelengths = 2.0;
+  if (!options.givenBeach)
+    settings.grid.beachWavelengths = 1.0;
+  if (!options.givenFirstSpacing)
+    settings.firstSpacingFromHullRow = true;
+  printEstimateOnStderr(settings);
+  const double amplitude = options.amplitude > 0.0 ? options.amplitude : 0.01 * body.length;
+  TerminalProgress progress;
+  std::vector<double> amplitudes;
+  for (int mode : modes)
+    amplitudes.push_back(mode >= 3 && options.amplitude <= 0.0 ? 0.01 : amplitude);
+  const std::vector<seakeeping::RadiationCurveResult> results =
+      seakeeping::runRadiationCurves(body, modes, band, amplitudes, settings, &progress);
+  for (const seakeeping::RadiationCurveResult& result : results) {
+    const int mode = result.mode;
+    if (!result.settled) {
+      std::cerr << "warning: the " << seakeeping::modeNames()[static_cast<std::size_t>(mode)]
+                << " pulse response had not decayed when the record ended (tail " << result.tailRatio
+                << " of its peak after " << result.times.back()
+                << " s); the lowest frequencies are approximate: raise --periods (the record cap in periods of "
+                   "MIN)\n";
+    }
+  }
+  double usableMin = 0.0, usableMax = 1e300;
+  for (const auto& result : results) {
+    usableMin = std::max(usableMin, result.usableMin);
+    usableMax = std::min(usableMax, result.usableMax);
+  }
+  if (usableMin > band.omegaMin * (1.0 + 1e-9) || usableMax < band.omegaMax * (1.0 - 1e-9)) {
+    std::cerr << "warning: usable range " << usableMin << " to " << usableMax << " rad/s of the requested "
+              << band.omegaMin << " to " << band.omegaMax << " (limits: " << results.front().usableMinLimit
+              << ", " << results.front().usableMaxLimit << ")\n";
+  }
+  const bool all = several;
+  const std::size_t count = results.front().omegas.size();
+  // Matrices per frequency (columns of the forced modes).
+  std::vector<Eigen::Matrix<double, 6, 6>> addedMass(count, Eigen::Matrix<double, 6, 6>::Zero());
+  std::vector<Eigen::Matrix<double, 6, 6>> damping(count, Eigen::Matrix<double, 6, 6>::Zero());
+  Eigen::Matrix<double, 6, 6> infinite = Eigen::Matrix<double, 6, 6>::Zero();
+  for (std::size_t r = 0; r < results.size(); ++r) {
+    const int j = results[r].mode;
+    infinite.col(j) = results[r].infiniteFrequencyAddedMass;
+    for (std::size_t k = 0; k < count; ++k) {
+      addedMass[k].col(j) = results[r].addedMass[k];
+      damping[k].col(j) = results[r].damping[k];
+    }
+  }
+  nlohmann::json out;
+  out["hull"] = hull.description;
+  out["dof"] = options.dof;
+  out["rho_kg_m3"] = options.rho;
+  out["speed_m_s"] = options.speed;
+  out["omega_range"] = {band.omegaMin, band.omegaMax, band.count};
+  out["usable_range"] = {usableMin, usableMax};
+  out["usable_range_limits"] = {results.front().usableMinLimit, results.front().usableMaxLimit};
+  out["reference_point_m"] = {body.reference.x(), body.reference.y(), body.reference.z()};
+  nlohmann::json curve = nlohmann::json::array();
+  for (std::size_t k = 0; k < count; ++k) {
+    nlohmann::json point;
+    point["omega"] = results.front().omegas[k];
+    point["omega_e"] = results.front().omegas[k];
+    if (all) {
+      point["added_mass"] = matrixToJson(addedMass[k]);
+      point["damping"] = matrixToJson(damping[k]);
+    } else {
+      const int j = results.front().mode;
+      point["added_mass"] = addedMass[k](j, j);
+      point["damping"] = damping[k](j, j);
+      point["added_mass_column"] = vectorToJson(addedMass[k].col(j));
+      point["damping_column"] = vectorToJson(damping[k].col(j));
+    }
+    point["usable"] = results.front().omegas[k] >= usableMin * (1.0 - 1e-12) &&
+                      results.front().omegas[k] <= usableMax * (1.0 + 1e-12);
+    curve.push_back(point);
+  }
+  out["curve"] = curve;
+  if (all)
+    out["infinite_frequency_added_mass"] = matrixToJson(infinite);
+  else
+    out["infinite_frequency_added_mass_column"] = vectorToJson(infinite.col(results.front().mode));
+  nlohmann::json runs = nlohmann::json::array();
+  for (const auto& result : results) {
+    const auto& d = result.discretisation;
+    nlohmann::json run;
+    run["dof"] = seakeeping::modeNames()[static_cast<std::size_t>(result.mode)];
+    run["settled"] = result.settled;
+    run["tail_ratio"] = result.tailRatio;
+    run["record_s"] = result.times.back();
+    run["pulse_width_s"] = result.pulseWidth;
+    run["hull_panels"] = d.hullPanels;
+    run["free_surface_panels"] = d.freeSurfacePanels;
+    run["time_step_s"] = d.timeStep;
+    run["steps"] = d.steps;
+    run["setup_seconds"] = d.setupSeconds;
+    run["seconds_per_step"] = d.stepSeconds;
+    run["linearisation"] = d.linearisation;
+    addEstimateToJson(d, run);
+    runs.push_back(run);
+  }
+  out["runs"] = runs;
+  out["settled"] = std::all_of(results.begin(), results.end(), [](const auto& r) { return r.settled; });
+
+  if (!options.outDirectory.empty()) {
+    const std::filesystem::path directory(options.outDirectory);
+    std::error_code error;
+    std::filesystem::create_directories(directory, error);
+    if (error)
+      throw FileError(directory.string() + ": cannot create the output directory (" + error.message() + ")");
+    writeFileAtomically(directory / "radiation-curve.csv", [&](std::ostream& stream) {
+      stream << "omega_rad_s,i,j,added_mass,damping,usable\n" << std::setprecision(10);
+      for (std::size_t k = 0; k < count; ++k) {
+        for (const auto& result : results) {
+          for (int i = 0; i < 6; ++i) {
+            stream << result.omegas[k] << "," << i + 1 << "," << result.mode + 1 << ","
+                   << addedMass[k](i, result.mode) << "," << damping[k](i, result.mode) << ","
+                   << (curve[k]["usable"].get<bool>() ? 1 : 0) << "\n";
+          }
+        }
+      }
+    });
+    for (const auto& result : results) {
+      const std::string name = seakeeping::modeNames()[static_cast<std::size_t>(result.mode)];
+      writeFileAtomically(directory / ("pulse-record-" + name + ".csv"), [&](std::ostream& stream) {
+        stream << "t_s,xi,F_surge,F_sway,F_heave,F_roll,F_pitch,F_yaw\n" << std::setprecision(10);
+        for (std::size_t s = 0; s < result.times.size(); ++s) {
+          stream << result.times[s] << "," << result.motion[s];
+          for (int i = 0; i < 6; ++i)
+            stream << "," << result.forces[s](i);
+          stream << "\n";
+        }
+      });
+    }
+    writeFileAtomically(directory / "radiation-curve.json",
+                        [&](std::ostream& stream) { stream << out.dump(2) << "\n"; });
+    // Retardation functions K_ij(t) from the damping over the usable band (Cummins: F = -A_inf xi'' -
+    // int K(t - tau) xi'(tau) dtau).
+    std::vector<double> usableOmegas;
+    std::vector<std::size_t> usableIndex;
+    for (std::size_t k = 0; k < count; ++k) {
+      if (curve[k]["usable"].get<bool>()) {
+        usableOmegas.push_back(results.front().omegas[k]);
+        usableIndex.push_back(k);
+      }
+    }
+    const double kernelLength = 2.0 * results.front().times.back();
+    const double kernelStep = kPi / (8.0 * band.omegaMax);
+    std::vector<double> kernelTimes;
+    for (double t = 0.0; t <= kernelLength; t += kernelStep)
+      kernelTimes.push_back(t);
+    writeFileAtomically(directory / "retardation.csv", [&](std::ostream& stream) {
+      stream << "# retardation functions K_ij(t) = (2/pi) int B_ij(omega) cos(omega t) domega over the usable band "
+             << usableMin << "-" << usableMax << " rad/s (B linear to 0 at omega = 0, zero above); SI\n"
+             << "t_s,i,j,K\n"
+             << std::setprecision(10);
+      for (const auto& result : results) {
+        for (int i = 0; i < 6; ++i) {
+          std::vector<double> values;
+          for (std::size_t k : usableIndex)
+            values.push_back(damping[k](i, result.mode));
+          const std::vector<double> kernel = seakeeping::retardationFunction(usableOmegas, values, kernelTimes);
+          for (std::size_t m = 0; m < kernelTimes.size(); ++m)
+            stream << kernelTimes[m] << "," << i + 1 << "," << result.mode + 1 << "," << kernel[m] << "\n";
+        }
+      }
+    });
+    if (options.format == "wamit") {
+      std::vector<io::WamitRadiationPeriod> periods;
+      io::WamitRadiationPeriod limit;
+      limit.period = 0.0;  // infinite frequency
+      for (const auto& result : results) {
+        limit.addedMass.col(result.mode) = infinite.col(result.mode);
+        limit.present.col(result.mode).setConstant(true);
+      }
+      periods.push_back(limit);
+      // WAMIT lists periods in its input order; Helmwave from the longest period (lowest frequency) on.
+      for (std::size_t k : usableIndex) {
+        io::WamitRadiationPeriod entry;
+        entry.period = 2.0 * kPi / results.front().omegas[k];
+        entry.addedMass = addedMass[k];
+        entry.damping = damping[k];
+        for (const auto& result : results)
+          entry.present.col(result.mode).setConstant(true);
+        periods.push_back(entry);
+      }
+      writeFileAtomically(directory / "helmwave.1",
+                          [&](std::ostream& stream) { io::writeWamitRadiation(stream, periods, options.rho); });
+    }
+  }
+  if (options.json) {
+    printJson(out);
+    return;
+  }
+  std::cout << hull.description << "\n"
+            << "  broadband forced " << options.dof << ", omega_e " << band.omegaMin << " to " << band.omegaMax
+            << " rad/s (" << band.count << " frequencies), usable " << usableMin << " to " << usableMax
+            << " rad/s; U = " << options.speed << " m/s, rho = " << options.rho << " kg/m^3\n";
+  for (const auto& result : results) {
+    const auto& d = result.discretisation;
+    std::cout << "  " << seakeeping::modeNames()[static_cast<std::size_t>(result.mode)] << ": panels hull "
+              << d.hullPanels << ", free surface " << d.freeSurfacePanels << "; dt " << d.timeStep << " s, "
+              << d.steps << " steps (record " << result.times.back() << " s"
+              << (result.settled ? ", decayed" : ", NOT decayed") << "); set-up " << d.setupSeconds << " s, "
+              << d.stepSeconds * 1e3 << " ms per step\n";
+  }
+  std::cout << "  " << std::left << std::setw(14) << "omega [rad/s]" << std::right;
+  for (const auto& result : results) {
+    const std::string name = seakeeping::modeNames()[static_cast<std::size_t>(result.mode)];
+    std::cout << std::setw(15) << ("A_" + name) << std::setw(15) << ("B_" + name);
+  }
+  std::cout << "\n";
+  for (std::size_t k = 0; k < count; ++k) {
+    std::cout << "  " << std::left << std::setw(14) << std::setprecision(6) << results.front().omegas[k]
+              << std::right;
+    for (const auto& result : results) {
+      std::cout << std::setw(15) << addedMass[k](result.mode, result.mode) << std::setw(15)
+                << damping[k](result.mode, result.mode);
+    }
+    std::cout << (curve[k]["usable"].get<bool>() ? "" : "   (outside the usable range)") << "\n";
+  }
+}
+
+void runRadiationCommand(const RadiationOptions& options) {
+  requirePositiveDensity(options.rho);
+  if (!options.omegaRange.empty()) {
+    if (options.omega > 0.0)
+      throw InputError("give either --omega or --omega-range, not both");
+    runRadiationCurveCommand(options);
+    return;
+  }
+  if (options.dof == "all" || options.dof.find(',') != std::string::npos)
+    throw InputError("--dof all or a list of modes needs --omega-range (one broadband run for all of them)");
+  if (!options.outDirectory.empty())
+    throw InputError("--out needs --omega-range (the single-frequency result is printed, not written)");
+  if (!(options.omega > 0.0))
+    throw InputError("--omega must be a positive frequency in rad/s (or give --omega-range MIN:MAX:N)");
+  const int mode = seakeeping::modeIndex(options.dof);
+  const io::LoadedHull hull = options.hull.load();
+  warnImplausibleLoading(hull, options.hull.kg);
+  const seakeeping::SeakeepingBody body = radiationBody(hull, options);
   seakeeping::TimeDomainOptions settings = options.numerics;
   settings.rho = options.rho;
   settings.speed = options.speed;
@@ -111,13 +432,49 @@ void registerRadiationCommand(CLI::App& application) {
   HullOptionChoice hullChoice;
   hullChoice.kgUse = " (rotation centre)";
   addHullOptions(command, options->hull, hullChoice);
-  command->add_option("--dof", options->dof, "mode: surge|sway|heave|roll|pitch|yaw")
-      ->check(CLI::IsMember({"surge", "sway", "heave", "roll", "pitch", "yaw"}))
+  command
+      ->add_option("--dof", options->dof,
+                   "mode: surge|sway|heave|roll|pitch|yaw; with --omega-range also a list (heave,pitch) or all, "
+                   "forced side by side in one run (one matrix factorisation)")
+      ->check([](const std::string& text) {
+        std::stringstream list(text);
+        std::string name;
+        const std::vector<std::string> names{"surge", "sway", "heave", "roll", "pitch", "yaw"};
+        if (text == "all")
+          return std::string();
+        while (std::getline(list, name, ',')) {
+          if (std::find(names.begin(), names.end(), name) == names.end())
+            return "unknown mode '" + name + "' (surge|sway|heave|roll|pitch|yaw|all)";
+        }
+        return std::string();
+      })
+      ->capture_default_str();
+  command->add_option("--omega", options->omega,
+                      "frequency of the forced oscillation [rad/s] (the encounter frequency when U > 0)");
+  command->add_option("--omega-range", options->omegaRange,
+                      "MIN:MAX:N: whole curves from one broadband (pulse) run per mode, N equally spaced "
+                      "frequencies [rad/s]; the grid resolves MAX and absorbs MIN; --periods caps the record in "
+                      "periods of MIN (docs/radiation-curves.md)");
+  command->add_option("--out", options->outDirectory,
+                      "with --omega-range: write radiation-curve.csv, radiation-curve.json and retardation.csv "
+                      "(K_ij(t)) into this directory");
+  command->add_option("--format", options->format,
+                      "with --out: csv (default) or wamit (also helmwave.1, WAMIT .1 layout, ULEN = 1)")
+      ->check(CLI::IsMember({"csv", "wamit"}));
+  command
+      ->add_option("--curve-fine-zone", options->curve.fineZoneWavelengths,
+                   "with --omega-range: distance from the waterline, in wave lengths of MAX, over which the "
+                   "free-surface panels keep the size that resolves MAX")
       ->capture_default_str();
   command
-      ->add_option("--omega", options->omega,
-                   "frequency of the forced oscillation [rad/s] (the encounter frequency when U > 0)")
-      ->required();
+      ->add_option("--curve-pulse-width", options->curve.pulseWidthFactor,
+                   "with --omega-range: Gaussian pulse width sigma times MAX [-]")
+      ->capture_default_str();
+  command
+      ->add_option("--curve-tail-tolerance", options->curve.tailTolerance,
+                   "with --omega-range: the record ends when the forced mode's force stays below this fraction "
+                   "of its peak for one period of MIN")
+      ->capture_default_str();
   command->add_option("--speed", options->speed, "forward speed U [m/s]")->capture_default_str();
   command->add_option("--amplitude", options->amplitude, "oscillation amplitude [m or rad] (default 0.01 L)");
   addWaterDensityOption(command, options->rho);
@@ -126,7 +483,12 @@ void registerRadiationCommand(CLI::App& application) {
       "--json", options->json,
       "print one JSON object: added_mass, damping (SI), rho_kg_m3, omega_e, periods_used, ..., "
       "estimated_memory_bytes, estimated_seconds (the estimate printed on stderr before assembly)");
-  command->callback([options]() { runRadiationCommand(*options); });
+  command->callback([options, command]() {
+    options->givenDomain = command->count("--fs-domain") > 0;
+    options->givenBeach = command->count("--fs-beach") > 0;
+    options->givenFirstSpacing = command->count("--fs-first-spacing") > 0;
+    runRadiationCommand(*options);
+  });
 }
 
 }  // namespace

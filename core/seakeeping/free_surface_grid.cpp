@@ -124,6 +124,8 @@ FreeSurfaceGrid::FreeSurfaceGrid(const mesh::VertexMatrix& waterline, double rad
   requirePositive(options.panelsPerWavelength, "panels per wave length");
   requirePositive(options.domainWavelengths, "domain size [wave lengths]");
   requirePositive(options.beachWavelengths, "beach width [wave lengths]");
+  if (!(options.fineZoneDistance >= 0.0 && std::isfinite(options.fineZoneDistance)))
+    throw InputError("free-surface grid: the fine-zone distance must be >= 0");
   if (!(options.growthRatio >= 1.0 && options.growthRatio < 2.0)) {
     throw InputError("free-surface grid: growth ratio must be in [1, 2)");
   }
@@ -201,7 +203,11 @@ FreeSurfaceGrid::FreeSurfaceGrid(const mesh::VertexMatrix& waterline, double rad
   beachStart_ = std::max(0.0, domainSize_ - options.beachWavelengths * radiatedWaveLength);
   std::vector<double> stations{0.0};
   double spacing = std::min(firstSpacing, maximumRadialSpacing_);
-  const double estimatedRings = domainSize_ / maximumRadialSpacing_ + 200.0;
+  const double estimatedRings =
+      options.fineZoneDistance > 0.0
+          ? std::min(options.fineZoneDistance, domainSize_) / maximumRadialSpacing_ +
+                domainSize_ * options.panelsPerWavelength / radiatedWaveLength + 200.0
+          : domainSize_ / maximumRadialSpacing_ + 200.0;
   if (estimatedRings * around_ > 200000.0) {
     std::ostringstream message;
     message << "free-surface grid: about " << static_cast<long>(estimatedRings * around_)
@@ -209,9 +215,13 @@ FreeSurfaceGrid::FreeSurfaceGrid(const mesh::VertexMatrix& waterline, double rad
             << maximumRadialSpacing_ << " m); reduce the panels per wave length or the domain size";
     throw InputError(message.str());
   }
+  const double outerSpacing = options.fineZoneDistance > 0.0
+                                  ? std::max(maximumRadialSpacing_, radiatedWaveLength / options.panelsPerWavelength)
+                                  : maximumRadialSpacing_;
   while (stations.back() < domainSize_ - 0.5 * spacing) {
     stations.push_back(stations.back() + spacing);
-    spacing = std::min(spacing * options.growthRatio, maximumRadialSpacing_);
+    const double cap = stations.back() < options.fineZoneDistance ? maximumRadialSpacing_ : outerSpacing;
+    spacing = std::min(spacing * options.growthRatio, cap);
   }
   stations.back() = std::max(stations.back(), domainSize_);
   const double stretch = domainSize_ / stations.back();

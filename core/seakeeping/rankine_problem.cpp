@@ -119,6 +119,36 @@ void RankineProblem::solve(const Eigen::VectorXd& hullNormalVelocity,
   }
 }
 
+void RankineProblem::solveMany(const Eigen::MatrixXd& hullNormalVelocities,
+                               const Eigen::MatrixXd& freeSurfacePotentials,
+                               std::vector<RankineSolution>& solutions) const {
+  const Eigen::Index n = hullCount_ + freeSurfaceCount_;
+  const Eigen::Index k = hullNormalVelocities.cols();
+  if (hullNormalVelocities.rows() != hullCount_ || freeSurfacePotentials.rows() != freeSurfaceCount_ ||
+      freeSurfacePotentials.cols() != k) {
+    throw InputError("Rankine problem: right-hand sides of the wrong size");
+  }
+  Eigen::MatrixXd rightHandSides(n, k);
+  rightHandSides.topRows(hullCount_) = hullNormalVelocities;
+  rightHandSides.bottomRows(freeSurfaceCount_) = freeSurfacePotentials;
+  const Eigen::MatrixXd strengths = solver_.solve(rightHandSides);
+  Eigen::MatrixXd outputs(outputs_.rows(), k);
+  cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, static_cast<int>(outputs_.rows()), static_cast<int>(k),
+              static_cast<int>(n), 1.0, outputs_.data(), static_cast<int>(outputs_.rows()), strengths.data(),
+              static_cast<int>(n), 0.0, outputs.data(), static_cast<int>(outputs_.rows()));
+  solutions.resize(static_cast<std::size_t>(k));
+  for (Eigen::Index c = 0; c < k; ++c) {
+    RankineSolution& solution = solutions[static_cast<std::size_t>(c)];
+    solution.freeSurfaceVerticalVelocity = outputs.col(c).head(freeSurfaceCount_);
+    solution.hullPotential = outputs.col(c).segment(freeSurfaceCount_, hullCount_);
+    if (withX_)
+      solution.hullPotentialX = outputs.col(c).tail(hullCount_);
+    else
+      solution.hullPotentialX.resize(0);
+    solution.sourceStrengths.resize(0);
+  }
+}
+
 std::size_t RankineProblem::memoryBytes() const {
   return solver_.memoryBytes() + sizeof(double) * static_cast<std::size_t>(outputs_.size());
 }

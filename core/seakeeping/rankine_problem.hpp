@@ -56,6 +56,13 @@ class RankineProblem {
   void solve(const Eigen::VectorXd& hullNormalVelocity, const Eigen::VectorXd& freeSurfacePotential,
              RankineSolution& solution) const;
 
+  /// The same for several independent problems at once (one column each: hull normal velocities #hull x k,
+  /// free-surface potentials #free surface x k): one LAPACK back-substitution and one matrix product for all
+  /// k, so the factors and the output matrix are read once per step instead of k times. solutions gets k
+  /// entries (sourceStrengths left empty).
+  void solveMany(const Eigen::MatrixXd& hullNormalVelocities, const Eigen::MatrixXd& freeSurfacePotentials,
+                 std::vector<RankineSolution>& solutions) const;
+
   /// Memory held by the matrices [bytes].
   std::size_t memoryBytes() const;
 

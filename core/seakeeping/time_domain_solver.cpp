@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -10,6 +11,7 @@
 #include "core/basic_flow/basic_flow.hpp"
 #include "core/common/conventions.hpp"
 #include "core/common/errors.hpp"
+#include "core/seakeeping/frequency_response.hpp"
 #include "core/seakeeping/harmonic_analysis.hpp"
 #include "core/seakeeping/rankine_problem.hpp"
 
@@ -82,11 +84,20 @@ void validateOptions(const TimeDomainOptions& options, double omega) {
   }
 }
 
-/// Everything set up once per run: grid, factored problem, operators, time step.
+/// The band of a broadband (curve) run: the grid resolves the waves of omegaMax within fineZoneDistance of
+/// the waterline, and its domain and beach are sized for the waves of omegaMin.
+struct FrequencyBand {
+  double omegaMin = 0.0;
+  double omegaMax = 0.0;
+  double fineZoneDistance = 0.0;
+};
+
+/// Everything set up once per run: grid, factored problem, operators, time step. omegaE sets the time step
+/// (steps per period of omegaE); without a band it also sets the domain, beach and resolved wave length.
 class Engine {
  public:
   Engine(const SeakeepingBody& body, double omegaE, double shortestWaveLength,
-         const TimeDomainOptions& options, ProgressSink* progress)
+         const TimeDomainOptions& options, ProgressSink* progress, const FrequencyBand* band = nullptr)
       : options_(options), omega_(omegaE) {
     const Clock::time_point start = Clock::now();
     validateOptions(options, omegaE);
@@ -97,8 +108,9 @@ class Engine {
     }
     if (progress != nullptr)
       progress->report(0.0, "building the free-surface grid");
-    const double radiatedWaveLength = 2.0 * kPi * kGravity / (omegaE * omegaE);
-    double resolved = std::min(radiatedWaveLength, shortestWaveLength);
+    const double beachOmega = band != nullptr ? band->omegaMin : omegaE;
+    const double radiatedWaveLength = 2.0 * kPi * kGravity / (beachOmega * beachOmega);
+    double resolved = std::min(2.0 * kPi * kGravity / (omegaE * omegaE), shortestWaveLength);
     // At forward speed the transverse Kelvin wave length 2 pi U^2 / g (= 2 pi Fn^2 L) is resolved too when it
     // is at least a quarter of the body length (Fn >= 0.2); shorter steady-like waves carry little energy.
     if (options.speed != 0.0) {
@@ -114,6 +126,8 @@ class Engine {
     FreeSurfaceGridOptions gridOptions = options.grid;
     if (options.firstSpacingFromHullRow && gridOptions.firstSpacing == 0.0)
       gridOptions.firstSpacing = waterlinePanelHeight(body.wetted.mesh);
+    if (band != nullptr)
+      gridOptions.fineZoneDistance = band->fineZoneDistance;
     grid_ = std::make_unique<FreeSurfaceGrid>(waterline, radiatedWaveLength, resolved, gridOptions);
     hull_ = &body.wetted.mesh;
     nH_ = hull_->panelCount();
@@ -132,7 +146,7 @@ class Engine {
     convective_ = grid_->convectiveOperator(surfaceRelativeVelocity_);
     weightedNormals_ = normals_.array().colwise() * hull_->areas().array();
     weightedMTerms_ = mTerms_.array().colwise() * hull_->areas().array();
-    nu_ = grid_->beachProfile() * omegaE;
+    nu_ = grid_->beachProfile() * beachOmega;
 
     // Stability: largest eigenvalue of the discrete Dirichlet-to-Neumann map phi -> d phi/dz (power
     // iteration).
@@ -439,6 +453,241 @@ RadiationResult runRadiation(const SeakeepingBody& body, int mode, double omega,
   result.steadyStartTime = window.startTime;
   result.discretisation = engine.report_;
   return result;
+}
+
+std::vector<RadiationCurveResult> runRadiationCurves(const SeakeepingBody& body, const std::vector<int>& modes,
+                                                     const RadiationCurveOptions& band,
+                                                     const std::vector<double>& amplitudes,
+                                                     const TimeDomainOptions& options, ProgressSink* progress) {
+  if (modes.empty() || modes.size() != amplitudes.size())
+    throw InputError("radiation: give one amplitude per forced mode");
+  for (std::size_t m = 0; m < modes.size(); ++m) {
+    if (modes[m] < 0 || modes[m] > 5)
+      throw InputError("radiation: mode must be 0..5 (surge..yaw)");
+    if (!(amplitudes[m] > 0.0) || !std::isfinite(amplitudes[m]))
+      throw InputError("radiation: amplitude must be positive");
+  }
+  if (!(std::isfinite(band.omegaMin) && std::isfinite(band.omegaMax) && band.omegaMin > 0.0 &&
+        band.omegaMax > band.omegaMin)) {
+    std::ostringstream message;
+    message << "radiation: the frequency range needs 0 < MIN < MAX, got " << band.omegaMin << ":"
+            << band.omegaMax << " rad/s";
+    throw InputError(message.str());
+  }
+  if (band.outputOmegas.empty() && (band.count < 2 || band.count > 10000))
+    throw InputError("radiation: the frequency range needs 2..10000 frequencies");
+  for (const double omega : band.outputOmegas) {
+    if (!(omega >= band.omegaMin * (1.0 - 1e-12) && omega <= band.omegaMax * (1.0 + 1e-12)))
+      throw InputError("radiation: an output frequency lies outside the band");
+  }
+  if (!(band.pulseWidthFactor > 0.0) || !(band.fineZoneWavelengths >= 0.0) || !(band.tailTolerance > 0.0) ||
+      !(band.tailPeriods > 0.0))
+    throw InputError("radiation: pulse width, fine zone, tail tolerance and tail periods must be positive");
+  const double shortestWave = 2.0 * kPi * kGravity / (band.omegaMax * band.omegaMax);
+  const FrequencyBand grid{band.omegaMin, band.omegaMax, band.fineZoneWavelengths * shortestWave};
+  // Steps per period of omegaMax (the time estimate counts `periods` periods of omegaMax).
+  Engine engine(body, band.omegaMax, shortestWave, options, progress, &grid);
+  const double largestAmplitude = *std::max_element(amplitudes.begin(), amplitudes.end());
+  engine.divergenceLimit_ = 1e3 * largestAmplitude * std::max(1.0, body.length);
+  const double dt = engine.dt_;
+  const Eigen::Index nH = engine.nH_;
+  const Eigen::Index nF = engine.nF_;
+  const double rho = options.rho;
+  const bool atSpeed = options.speed != 0.0;
+  const std::size_t modeCount = modes.size();
+  const Eigen::Index columns = static_cast<Eigen::Index>(modeCount);
+
+  std::vector<RadiationCurveResult> results(modeCount);
+  std::vector<GaussianPulse> pulses(modeCount);
+  {
+    RankineSolution solution;
+    for (std::size_t m = 0; m < modeCount; ++m) {
+      RadiationCurveResult& result = results[m];
+      result.mode = modes[m];
+      engine.problem_->solve(engine.normals_.col(modes[m]), Eigen::VectorXd::Zero(nF), solution);
+      for (int i = 0; i < 6; ++i) {
+        result.infiniteFrequencyAddedMass(i) =
+            -rho * engine.weightedNormals_.col(i).dot(solution.hullPotential);
+      }
+      GaussianPulse& pulse = pulses[m];
+      pulse.amplitude = amplitudes[m];
+      pulse.carrier = 0.5 * (band.omegaMin + band.omegaMax);
+      pulse.width = band.pulseWidthFactor / (0.5 * (band.omegaMax - band.omegaMin));
+      pulse.centre = 3.5 * pulse.width;  // starts at exp(-12) of the peak
+      result.pulseWidth = pulse.width;
+    }
+  }
+  const GaussianPulse& shape = pulses.front();
+  const double pulseEnd = 2.0 * shape.centre;
+  const double longestPeriod = 2.0 * kPi / band.omegaMin;
+  const double tailWindow = band.tailPeriods * longestPeriod;
+  const double recordCap = pulseEnd + options.periods * longestPeriod;
+  const int maximumSteps = static_cast<int>(std::ceil(recordCap / dt));
+  const int tailSteps = std::max(1, static_cast<int>(std::ceil(tailWindow / dt)));
+  // Free-surface state per forced mode (swapped into the engine for its update).
+  std::vector<Eigen::VectorXd> elevations(modeCount, Eigen::VectorXd::Zero(nF));
+  std::vector<Eigen::VectorXd> potentials(modeCount, Eigen::VectorXd::Zero(nF));
+
+  // rhoQ[m][i], rhoX[m][i]: records of rho int phi n_i dS and rho int (W.grad phi) n_i dS of mode m.
+  std::vector<std::vector<std::vector<double>>> rhoQ(modeCount, std::vector<std::vector<double>>(6));
+  std::vector<std::vector<std::vector<double>>> rhoX(modeCount, std::vector<std::vector<double>>(6));
+  std::vector<double> velocityRecord;  // of the unit-shape pulse; mode m's is amplitudes[m] times it
+  std::vector<RankineSolution> solutions;
+  Eigen::MatrixXd hullConditions(nH, columns);
+  Eigen::MatrixXd surfacePotentials(nF, columns);
+  std::vector<double> largestForce(modeCount, 0.0), tailLargest(modeCount, 0.0);
+  std::vector<bool> decayed(modeCount, false);
+  const Clock::time_point loopStart = Clock::now();
+  int n = 0;
+  for (;; ++n) {
+    const double t = n * dt;
+    for (std::size_t m = 0; m < modeCount; ++m) {
+      const int mode = modes[m];
+      hullConditions.col(static_cast<Eigen::Index>(m)) = pulses[m].velocity(t) * engine.normals_.col(mode);
+      if (atSpeed)
+        hullConditions.col(static_cast<Eigen::Index>(m)) += pulses[m].displacement(t) * engine.mTerms_.col(mode);
+      surfacePotentials.col(static_cast<Eigen::Index>(m)) = potentials[m];
+    }
+    engine.problem_->solveMany(hullConditions, surfacePotentials, solutions);
+    velocityRecord.push_back(shape.velocity(t) / shape.amplitude);
+    bool allDecayed = true;
+    for (std::size_t m = 0; m < modeCount; ++m) {
+      RadiationCurveResult& result = results[m];
+      const RankineSolution& solution = solutions[m];
+      const Vector6d convective =
+          atSpeed ? Vector6d(engine.convectiveIntegral(solution.hullPotential, solution.hullPotentialX))
+                  : Vector6d::Zero();
+      for (int i = 0; i < 6; ++i) {
+        rhoQ[m][static_cast<std::size_t>(i)].push_back(rho *
+                                                       engine.weightedNormals_.col(i).dot(solution.hullPotential));
+        rhoX[m][static_cast<std::size_t>(i)].push_back(rho * convective(i));
+      }
+      result.times.push_back(t);
+      result.motion.push_back(pulses[m].displacement(t));
+      Vector6d force = Vector6d::Zero();
+      if (n >= 2) {
+        for (int i = 0; i < 6; ++i) {
+          const auto& q = rhoQ[m][static_cast<std::size_t>(i)];
+          force(i) = (3.0 * q[static_cast<std::size_t>(n)] - 4.0 * q[static_cast<std::size_t>(n - 1)] +
+                      q[static_cast<std::size_t>(n - 2)]) /
+                         (2.0 * dt) +
+                     rhoX[m][static_cast<std::size_t>(i)][static_cast<std::size_t>(n)];
+        }
+      }
+      result.forces.push_back(force);
+      const int mode = modes[m];
+      largestForce[m] = std::max(largestForce[m], std::abs(force(mode)));
+      // Tail: the largest |F_jj| over the last tail window, once the pulse is over.
+      if (!decayed[m] && t > pulseEnd + tailWindow && n >= tailSteps) {
+        tailLargest[m] = 0.0;
+        for (int s = n - tailSteps + 1; s <= n; ++s)
+          tailLargest[m] = std::max(tailLargest[m], std::abs(result.forces[static_cast<std::size_t>(s)](mode)));
+        decayed[m] = tailLargest[m] <= band.tailTolerance * largestForce[m];
+      }
+      allDecayed = allDecayed && decayed[m];
+    }
+    if (allDecayed || n >= maximumSteps)
+      break;
+    for (std::size_t m = 0; m < modeCount; ++m) {
+      std::swap(engine.elevation_, elevations[m]);
+      std::swap(engine.potential_, potentials[m]);
+      engine.advanceFreeSurface(solutions[m].freeSurfaceVerticalVelocity, t);
+      std::swap(engine.elevation_, elevations[m]);
+      std::swap(engine.potential_, potentials[m]);
+    }
+    if (progress != nullptr && n % 20 == 0) {
+      progress->report(0.1 + 0.9 * n / static_cast<double>(maximumSteps), "time stepping (pulse)");
+      throwIfCancelled(progress);
+    }
+  }
+  engine.report_.steps = n;
+  engine.report_.stepSeconds = secondsSince(loopStart) / std::max(1, n);
+  const double recordLength = n * dt;
+
+  std::vector<double> outputOmegas = band.outputOmegas;
+  if (outputOmegas.empty()) {
+    for (int k = 0; k < band.count; ++k)
+      outputOmegas.push_back(band.omegaMin + (band.omegaMax - band.omegaMin) * k / (band.count - 1.0));
+  }
+  const auto waveFrequency = [](double waveLength) { return std::sqrt(2.0 * kPi * kGravity / waveLength); };
+  for (std::size_t m = 0; m < modeCount; ++m) {
+    RadiationCurveResult& result = results[m];
+    result.settled = decayed[m];
+    result.tailRatio = largestForce[m] > 0.0 ? tailLargest[m] / largestForce[m] : 0.0;
+    for (const double omega : outputOmegas) {
+      const std::complex<double> velocityTransform =
+          amplitudes[m] * fourierTransform(velocityRecord, dt, omega);
+      Vector6d addedMass, damping;
+      for (int i = 0; i < 6; ++i) {
+        // F = d(rho Q)/dt + rho X: F(omega) = i omega Q(omega) + X(omega).
+        const std::complex<double> forceTransform =
+            std::complex<double>(0.0, omega) * fourierTransform(rhoQ[m][static_cast<std::size_t>(i)], dt, omega) +
+            fourierTransform(rhoX[m][static_cast<std::size_t>(i)], dt, omega);
+        const AddedMassDamping value = addedMassDampingFromTransforms(forceTransform, velocityTransform, omega);
+        addedMass(i) = value.addedMass;
+        damping(i) = value.damping;
+      }
+      result.omegas.push_back(omega);
+      result.addedMass.push_back(addedMass);
+      result.damping.push_back(damping);
+    }
+
+    // Usable range: each end is the tightest of the limits that apply to it.
+    result.usableMin = band.omegaMin;
+    result.usableMinLimit = "requested";
+    result.usableMax = band.omegaMax;
+    result.usableMaxLimit = "requested";
+    const auto raiseMin = [&result](double omega, const char* why) {
+      if (omega > result.usableMin) {
+        result.usableMin = omega;
+        result.usableMinLimit = why;
+      }
+    };
+    const auto lowerMax = [&result](double omega, const char* why) {
+      if (omega < result.usableMax) {
+        result.usableMax = omega;
+        result.usableMaxLimit = why;
+      }
+    };
+    // At least 8 panels per wave length in the fine zone, at least 20 steps per period.
+    lowerMax(waveFrequency(8.0 * engine.grid_->maximumRadialSpacing()), "free-surface resolution");
+    lowerMax(2.0 * kPi / (20.0 * dt), "time step");
+    // The beach at least one wave length wide.
+    const double beachWidth = engine.grid_->domainSize() - engine.grid_->beachStart();
+    raiseMin(waveFrequency(beachWidth), "beach width");
+    // When the force decayed within the record its transform is complete; otherwise the truncated tail
+    // biases the low frequencies, taken as usable from two periods of record after the pulse on.
+    if (!result.settled)
+      raiseMin(2.0 * 2.0 * kPi / std::max(recordLength - pulseEnd, 1e-12), "record length");
+    // The pulse spectrum above 1 % of its peak.
+    const GaussianPulse& pulse = pulses[m];
+    const double peakOmega = pulse.peakFrequency();
+    const double peak = pulse.velocitySpectrum(peakOmega);
+    for (int side = 0; side < 2; ++side) {
+      double low = side == 0 ? 0.0 : peakOmega;
+      double high = side == 0 ? peakOmega : peakOmega + 20.0 / pulse.width;
+      for (int iteration = 0; iteration < 60; ++iteration) {
+        const double middle = 0.5 * (low + high);
+        const bool above = pulse.velocitySpectrum(middle) >= 0.01 * peak;
+        if ((side == 0) == above)
+          high = middle;
+        else
+          low = middle;
+      }
+      if (side == 0)
+        raiseMin(0.5 * (low + high), "pulse spectrum");
+      else
+        lowerMax(0.5 * (low + high), "pulse spectrum");
+    }
+    result.discretisation = engine.report_;
+  }
+  return results;
+}
+
+RadiationCurveResult runRadiationCurve(const SeakeepingBody& body, int mode, const RadiationCurveOptions& band,
+                                       double amplitude, const TimeDomainOptions& options,
+                                       ProgressSink* progress) {
+  return runRadiationCurves(body, {mode}, band, {amplitude}, options, progress).front();
 }
 
 WaveResult runWave(const SeakeepingBody& body, const waves::RegularWaveParameters& waveParameters,

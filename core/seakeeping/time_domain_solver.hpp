@@ -167,6 +167,75 @@ struct RadiationResult {
   std::vector<Vector6d> forces;
 };
 
+/// Band and pulse of a broadband radiation run (runRadiationCurve).
+struct RadiationCurveOptions {
+  /// Requested band of (encounter) frequencies [rad/s], 0 < omegaMin < omegaMax, and the number of equally
+  /// spaced output frequencies (>= 2).
+  double omegaMin = 0.0;
+  double omegaMax = 0.0;
+  int count = 30;
+  /// Output frequencies [rad/s] instead of the equal spacing (each within [omegaMin, omegaMax]); empty: the
+  /// count equally spaced ones.
+  std::vector<double> outputOmegas;
+  /// The displacement pulse is a Gaussian wave packet (GaussianPulse, frequency_response.hpp) with its carrier
+  /// at the band centre and width sigma = pulseWidthFactor / half-band [s]: 2 puts the ends of the band at
+  /// exp(-1) of the envelope's peak and keeps the energy radiated below the band small.
+  double pulseWidthFactor = 2.0;
+  /// The grid keeps the panel size of the shortest wave (panelsPerWavelength per lambda(omegaMax)) out to
+  /// this many of those wave lengths from the waterline, then grows to lambda(omegaMin) / panelsPerWavelength;
+  /// domain and beach follow lambda(omegaMin) (FreeSurfaceGridOptions). [-]
+  double fineZoneWavelengths = 3.0;
+  /// The record ends once the force of the forced mode has stayed below tailTolerance of its largest value
+  /// for tailPeriods periods of omegaMin after the pulse [-]; at the latest after TimeDomainOptions::periods
+  /// periods of omegaMin (the result is then flagged as not settled).
+  double tailTolerance = 2e-3;
+  double tailPeriods = 0.5;
+};
+
+/// Added mass and damping curves of one forced mode j from one broadband run.
+struct RadiationCurveResult {
+  int mode = 2;
+  /// Output frequencies [rad/s] and, per frequency, A_ij and B_ij for i = 0..5 [SI].
+  std::vector<double> omegas;
+  std::vector<Vector6d> addedMass;
+  std::vector<Vector6d> damping;
+  /// A_ij(infinity) (the psi_j potential of the motion equation) [SI].
+  Vector6d infiniteFrequencyAddedMass = Vector6d::Zero();
+  /// Frequencies [rad/s] within which the curve is trustworthy (free-surface resolution, beach width, pulse
+  /// spectrum, steps per period, record length) and the limit that set each end.
+  double usableMin = 0.0;
+  double usableMax = 0.0;
+  std::string usableMinLimit;
+  std::string usableMaxLimit;
+  /// Whether the forced-mode force had decayed (tail criterion) before the record ended, and the ratio of
+  /// its largest value over the last tail window to its overall largest value [-].
+  bool settled = false;
+  double tailRatio = 0.0;
+  double pulseWidth = 0.0;
+  DiscretisationReport discretisation;
+  /// Time series: t [s], xi_j [m or rad], hydrodynamic force on each mode [N, N m].
+  std::vector<double> times;
+  std::vector<double> motion;
+  std::vector<Vector6d> forces;
+};
+
+/// Broadband forced motion of mode j (0..5): a Gaussian displacement pulse of the given peak amplitude; the
+/// force records are Fourier transformed at options.count frequencies of [omegaMin, omegaMax] (encounter
+/// frequencies at forward speed), F_i(omega) = -(i omega A_ij + B_ij) V_j(omega). One grid, one matrix
+/// factorisation, one record for the whole band. Throws InputError, SolverDivergenceError, CancelledError.
+RadiationCurveResult runRadiationCurve(const SeakeepingBody& body, int mode, const RadiationCurveOptions& band,
+                                       double amplitude, const TimeDomainOptions& options,
+                                       ProgressSink* progress = nullptr);
+
+/// The same for several forced modes at once: one grid, one factorisation and one time loop, the modes'
+/// free surfaces stepped side by side with one multi-right-hand-side back-substitution per step (a run of
+/// six modes costs far less than six runs). amplitudes[m] is the pulse amplitude of modes[m] [m or rad].
+std::vector<RadiationCurveResult> runRadiationCurves(const SeakeepingBody& body, const std::vector<int>& modes,
+                                                     const RadiationCurveOptions& band,
+                                                     const std::vector<double>& amplitudes,
+                                                     const TimeDomainOptions& options,
+                                                     ProgressSink* progress = nullptr);
+
 /// Which modes move in a wave run.
 struct MotionModes {
   std::array<bool, 6> free{{false, false, false, false, false, false}};

@@ -1,0 +1,87 @@
+// helmwave-cli radiation --omega-range: the curve JSON keys of the issue, several modes in one run, the
+// files --out writes (CSV, JSON, retardation functions, WAMIT .1 with --format wamit), and the refusals.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "tests/cli/cli_runner.hpp"
+
+namespace {
+
+using helmwave::testing::CliRun;
+using helmwave::testing::runCli;
+
+}  // namespace
+
+TEST(CliRadiationCurve, CurveKeysFilesAndWamitOutput) {
+  const auto directory = std::filesystem::path(HELMWAVE_BINARY_DIR) / "test_scratch" / "cli_radiation_curve";
+  std::filesystem::remove_all(directory);
+  const CliRun run = runCli("radiation --hull hemisphere:r=1 --panels 150 --rho 1000 --dof heave,surge "
+                            "--omega-range 2:4:5 --json --format wamit --out " +
+                            directory.string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const nlohmann::json out = nlohmann::json::parse(run.output);
+  ASSERT_EQ(out["curve"].size(), 5u);
+  const auto& point = out["curve"][2];
+  EXPECT_NEAR(point["omega"].get<double>(), 3.0, 1e-12);
+  // Several modes: 6 x 6 matrices with the forced columns filled (heave column 2, surge column 0).
+  const double heave = point["added_mass"][2][2].get<double>();
+  const double volume = 2.0 / 3.0 * 3.141592653589793 * 1000.0;
+  EXPECT_GT(heave / volume, 0.3);  // Hulme a33 at K a 0.92: 0.44
+  EXPECT_LT(heave / volume, 0.6);
+  EXPECT_GT(point["damping"][0][0].get<double>(), 0.0);
+  EXPECT_EQ(point["added_mass"][2][4].get<double>(), 0.0) << "pitch was not forced";
+  ASSERT_EQ(out["usable_range"].size(), 2u);
+  EXPECT_LE(out["usable_range"][0].get<double>(), out["usable_range"][1].get<double>());
+  EXPECT_EQ(out["runs"].size(), 2u);
+  for (const char* file : {"radiation-curve.csv", "radiation-curve.json", "retardation.csv", "helmwave.1",
+                           "pulse-record-heave.csv", "pulse-record-surge.csv"})
+    EXPECT_TRUE(std::filesystem::exists(directory / file)) << file;
+  // helmwave.1: PER I J Abar Bbar; first the infinite-frequency block (PER = 0, Abar only).
+  std::ifstream wamit(directory / "helmwave.1");
+  std::string line;
+  int finite = 0, limit = 0;
+  while (std::getline(wamit, line)) {
+    std::istringstream fields(line);
+    double period = 0.0, abar = 0.0, bbar = 0.0;
+    int i = 0, j = 0;
+    ASSERT_TRUE(fields >> period >> i >> j >> abar) << line;
+    EXPECT_TRUE(j == 1 || j == 3) << line;
+    if (period == 0.0) {
+      ++limit;
+      continue;
+    }
+    ASSERT_TRUE(fields >> bbar) << line;
+    ++finite;
+    if (i == 3 && j == 3 && std::abs(period - 2.0 * 3.141592653589793 / 3.0) < 1e-4) {
+      // Abar = A33 / (rho L^3) with ULEN = 1.
+      EXPECT_NEAR(abar, heave / 1000.0, 1e-5 * heave / 1000.0);
+    }
+  }
+  EXPECT_EQ(limit, 12);
+  EXPECT_EQ(finite % 12, 0);
+  EXPECT_GE(finite, 12);
+
+  const CliRun single = runCli("radiation --hull hemisphere:r=1 --panels 150 --rho 1000 --dof heave "
+                               "--omega-range 2:4:3 --json");
+  ASSERT_EQ(single.exitCode, 0) << single.output;
+  const nlohmann::json one = nlohmann::json::parse(single.output);
+  for (const char* key : {"omega", "added_mass", "damping", "added_mass_column", "damping_column"})
+    EXPECT_TRUE(one["curve"][0].contains(key)) << key;
+  EXPECT_TRUE(one["curve"][0]["added_mass"].is_number());
+}
+
+TEST(CliRadiationCurve, RefusesBadRangesAndCombinations) {
+  for (const char* arguments :
+       {"--omega-range 4:2:5", "--omega-range 2:4", "--omega-range 2:4:1", "--omega-range a:4:5",
+        "--omega 3 --omega-range 2:4:5", "--dof all --omega 3", "--dof heave,heave --omega-range 2:4:3",
+        "--omega-range 2:4:3 --format wamit"}) {
+    const CliRun run = runCli(std::string("radiation --hull hemisphere:r=1 --panels 100 ") + arguments, true);
+    EXPECT_NE(run.exitCode, 0) << arguments;
+    EXPECT_EQ(run.output.find("terminate"), std::string::npos) << run.output;
+  }
+}

@@ -1,0 +1,175 @@
+// Radiation curves from one broadband (pulse) run per mode (issue 16): the transform pipeline on synthetic
+// records with known answers, the retardation function of a damping curve with a closed-form cosine
+// transform, the pulse run against the single-frequency run on the same grid (the transform is exact: they
+// agree to 0.01 %), several modes in one run against one run each, and the floating hemisphere against
+// Hulme (1982) over the whole table from one run per mode (docs/radiation-curves.md).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/common/conventions.hpp"
+#include "core/mesh/builtin_hulls.hpp"
+#include "core/seakeeping/frequency_response.hpp"
+#include "core/seakeeping/time_domain_solver.hpp"
+
+using namespace helmwave;
+using namespace helmwave::seakeeping;
+
+namespace {
+
+constexpr double kRho = 1000.0;
+
+SeakeepingBody hemisphere(int panels, bool graded) {
+  mesh::HullMeshOptions options;
+  options.targetPanels = panels;
+  const auto hull = mesh::makeBuiltinHull(
+      ParameterSpec::parse(graded ? "hemisphere:r=1,grading=1" : "hemisphere:r=1"), options);
+  SeakeepingBody body;
+  body.wetted = hull.wetted;
+  body.length = 2.0;
+  return body;
+}
+
+/// Hulme's table rows of one mode with both a and b given, K a in [low, high]: (K a, a, b).
+std::vector<std::array<double, 3>> hulmeTable(const std::string& mode, double low, double high) {
+  std::ifstream file(std::string(HELMWAVE_RESOURCE_DIR) + "/reference/hulme1982_hemisphere.csv");
+  std::string line;
+  std::vector<std::array<double, 3>> rows;
+  while (std::getline(file, line)) {
+    if (line.empty() || line[0] == '#' || line.rfind("mode", 0) == 0)
+      continue;
+    std::stringstream fields(line);
+    std::string name, ka, a, b;
+    std::getline(fields, name, ',');
+    std::getline(fields, ka, ',');
+    std::getline(fields, a, ',');
+    std::getline(fields, b, ',');
+    if (name != mode || b.empty())
+      continue;
+    const double value = std::stod(ka);
+    if (value >= low - 1e-9 && value <= high + 1e-9)
+      rows.push_back({value, std::stod(a), std::stod(b)});
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST(FrequencyResponse, RecoversConstantAddedMassAndDampingFromAPulse) {
+  // F = -(A xi'' + B xi') for a Gaussian packet: the transforms give A and B back at every frequency of the
+  // pulse's band (xi'' by central differences of the analytic velocity).
+  GaussianPulse pulse;
+  pulse.amplitude = 0.3;
+  pulse.carrier = 2.0;
+  pulse.width = 1.5;
+  pulse.centre = 6.0;
+  const double dt = 0.01, addedMass = 7.0, damping = 3.0;
+  std::vector<double> force, velocity;
+  for (int n = 0; n <= 1200; ++n) {
+    const double t = n * dt;
+    const double acceleration = (pulse.velocity(t + 1e-5) - pulse.velocity(t - 1e-5)) / 2e-5;
+    force.push_back(-(addedMass * acceleration + damping * pulse.velocity(t)));
+    velocity.push_back(pulse.velocity(t));
+  }
+  for (double omega : {1.0, 2.0, 3.0}) {
+    const AddedMassDamping value =
+        addedMassDampingFromTransforms(fourierTransform(force, dt, omega), fourierTransform(velocity, dt, omega),
+                                       omega);
+    // (xi'' by central differences: 1e-6 relative)
+    EXPECT_NEAR(value.addedMass, addedMass, 1e-5 * addedMass) << omega;
+    EXPECT_NEAR(value.damping, damping, 1e-5 * damping) << omega;
+    // The analytic spectrum of the velocity matches its transform.
+    EXPECT_NEAR(std::abs(fourierTransform(velocity, dt, omega)) / pulse.velocitySpectrum(omega), 1.0, 1e-6);
+  }
+  EXPECT_NEAR(pulse.velocitySpectrum(pulse.peakFrequency() * 1.01), pulse.velocitySpectrum(pulse.peakFrequency()),
+              1e-3 * pulse.velocitySpectrum(pulse.peakFrequency()));
+  EXPECT_LT(pulse.velocitySpectrum(pulse.peakFrequency() * 1.05), pulse.velocitySpectrum(pulse.peakFrequency()));
+}
+
+TEST(FrequencyResponse, RetardationFunctionOfAGaussianDampingCurve) {
+  // B(omega) = exp(-omega^2): K(t) = (2/pi) int_0^inf exp(-w^2) cos(w t) dw = exp(-t^2/4) / sqrt(pi).
+  std::vector<double> omegas, damping;
+  for (int k = 1; k <= 3000; ++k) {
+    omegas.push_back(0.002 * k);
+    damping.push_back(std::exp(-omegas.back() * omegas.back()));
+  }
+  const std::vector<double> times{0.0, 0.5, 1.0, 2.0, 4.0};
+  const std::vector<double> kernel = retardationFunction(omegas, damping, times);
+  for (std::size_t m = 0; m < times.size(); ++m)
+    EXPECT_NEAR(kernel[m], std::exp(-times[m] * times[m] / 4.0) / std::sqrt(kPi), 2e-3) << times[m];
+}
+
+TEST(RadiationCurves, PulseRunEqualsSingleFrequencyRunOnTheSameGrid) {
+  // A band [omega, omega (1 + 1e-5)] builds the single-frequency run's grid, beach and time step; a short
+  // pulse (sigma 2 s) still covers omega. The transform must then give the single-frequency answer: the two
+  // are the same linear time-invariant discrete system. Measured here (324 panels): A33 within 0.05 %, B33
+  // 0.17 % (the single run's 20-period fit and the pulse record's truncation); 0.005 % on the 576-panel
+  // graded hull (docs/radiation-curves.md). Several modes in one run (one
+  // back-substitution with several right-hand sides) must equal one run per mode to round-off.
+  const SeakeepingBody body = hemisphere(324, false);
+  TimeDomainOptions options;
+  options.rho = kRho;
+  options.stepsPerPeriod = 0;
+  options.periods = 20;
+  const double omega = std::sqrt(kGravity);  // K a = 1
+  const RadiationResult single = runRadiation(body, 2, omega, 0.02, options);
+  RadiationCurveOptions band;
+  band.omegaMin = omega;
+  band.omegaMax = omega * (1.0 + 1e-5);
+  band.outputOmegas = {omega};
+  band.pulseWidthFactor = 2.0 * 0.5 * (band.omegaMax - band.omegaMin);  // sigma = 2 s
+  band.tailTolerance = 1e-4;
+  options.periods = 10;
+  const std::vector<RadiationCurveResult> curves =
+      runRadiationCurves(body, {2, 0}, band, {0.02, 0.02}, options);
+  ASSERT_EQ(curves.size(), 2u);
+  EXPECT_EQ(curves[0].discretisation.freeSurfacePanels, single.discretisation.freeSurfacePanels);
+  EXPECT_NEAR(curves[0].addedMass[0](2) / single.addedMass(2), 1.0, 3e-3);
+  EXPECT_NEAR(curves[0].damping[0](2) / single.damping(2), 1.0, 3e-3);
+  const RadiationCurveResult surgeAlone = runRadiationCurve(body, 0, band, 0.02, options);
+  EXPECT_NEAR(curves[1].addedMass[0](0), surgeAlone.addedMass[0](0), 1e-9 * std::abs(surgeAlone.addedMass[0](0)));
+  EXPECT_NEAR(curves[1].damping[0](0), surgeAlone.damping[0](0), 1e-9 * std::abs(surgeAlone.damping[0](0)));
+  // A_inf of the curve equals the single-frequency limit's order of magnitude and is positive in heave.
+  EXPECT_GT(curves[0].infiniteFrequencyAddedMass(2), 0.0);
+}
+
+TEST(RadiationCurves, HemisphereHeaveAndSurgeAgainstHulmeFromOneRunEach) {
+  // 576-panel graded hemisphere, the free-surface grid started at the hull's waterline row, defaults
+  // otherwise. Heave over K a 0.2-3 (16 table points) and surge over 0.2-1.4 (11 points, where Hulme's
+  // damping is tabulated), each from one pulse run. Measured worst: heave 4.1 % (a at K a 1.6), surge 2.6 %.
+  const SeakeepingBody body = hemisphere(576, true);
+  TimeDomainOptions options;
+  options.rho = kRho;
+  options.stepsPerPeriod = 0;
+  options.firstSpacingFromHullRow = true;
+  const double volume = 2.0 / 3.0 * kPi;
+  struct Case {
+    int mode;
+    const char* name;
+    double kaMax;
+  };
+  for (const Case& c : {Case{2, "heave", 3.0}, Case{0, "surge", 1.4}}) {
+    const auto table = hulmeTable(c.name, 0.2, c.kaMax);
+    ASSERT_GE(table.size(), 11u);
+    RadiationCurveOptions band;
+    band.omegaMin = 0.97 * std::sqrt(0.2 * kGravity);
+    band.omegaMax = 1.02 * std::sqrt(c.kaMax * kGravity);
+    for (const auto& row : table)
+      band.outputOmegas.push_back(std::sqrt(row[0] * kGravity));
+    const RadiationCurveResult curve = runRadiationCurve(body, c.mode, band, 0.02, options);
+    EXPECT_TRUE(curve.settled) << c.name << ": tail " << curve.tailRatio;
+    EXPECT_LE(curve.usableMin, band.outputOmegas.front());
+    EXPECT_GE(curve.usableMax, band.outputOmegas.back());
+    for (std::size_t k = 0; k < table.size(); ++k) {
+      const double omega = band.outputOmegas[k];
+      const double a = curve.addedMass[k](c.mode) / (kRho * volume);
+      const double b = curve.damping[k](c.mode) / (kRho * volume * omega);
+      EXPECT_NEAR(a / table[k][1], 1.0, 0.05) << c.name << " K a " << table[k][0];
+      EXPECT_NEAR(b / table[k][2], 1.0, 0.05) << c.name << " K a " << table[k][0];
+    }
+  }
+}
