@@ -9,8 +9,8 @@
 #include <memory>
 #include <optional>
 #include <sstream>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "app/cli/cli_support.hpp"
 #include "app/cli/command_registry.hpp"
@@ -46,37 +46,6 @@ struct RadiationOptions {
   seakeeping::TimeDomainOptions numerics = timeDomainCliDefaults();
   bool json = false;
 };
-
-/// MIN:MAX:N of --omega-range.
-seakeeping::RadiationCurveOptions parseOmegaRange(const std::string& text) {
-  seakeeping::RadiationCurveOptions band;
-  const auto fail = [&text]() {
-    throw InputError("--omega-range '" + text + "': expected MIN:MAX:N (rad/s, 0 < MIN < MAX, N >= 2)");
-  };
-  const std::size_t first = text.find(':');
-  const std::size_t second = first == std::string::npos ? first : text.find(':', first + 1);
-  if (second == std::string::npos)
-    fail();
-  try {
-    std::size_t used = 0;
-    band.omegaMin = std::stod(text.substr(0, first), &used);
-    if (used != first)
-      fail();
-    const std::string maxText = text.substr(first + 1, second - first - 1);
-    band.omegaMax = std::stod(maxText, &used);
-    if (used != maxText.size())
-      fail();
-    const std::string countText = text.substr(second + 1);
-    band.count = std::stoi(countText, &used);
-    if (used != countText.size())
-      fail();
-  } catch (const std::logic_error&) {
-    fail();
-  }
-  if (!(band.omegaMin > 0.0 && band.omegaMax > band.omegaMin && band.count >= 2))
-    fail();
-  return band;
-}
 
 seakeeping::SeakeepingBody radiationBody(const io::LoadedHull& hull, const RadiationOptions& options) {
   seakeeping::SeakeepingBody body;
@@ -144,11 +113,12 @@ void runRadiationCurveCommand(const RadiationOptions& options) {
   for (const seakeeping::RadiationCurveResult& result : results) {
     const int mode = result.mode;
     if (!result.settled) {
-      std::cerr << "warning: the " << seakeeping::modeNames()[static_cast<std::size_t>(mode)]
-                << " pulse response had not decayed when the record ended (tail " << result.tailRatio
-                << " of its peak after " << result.times.back()
-                << " s); the lowest frequencies are approximate: raise --periods (the record cap in periods of "
-                   "MIN)\n";
+      std::cerr
+          << "warning: the " << seakeeping::modeNames()[static_cast<std::size_t>(mode)]
+          << " pulse response had not decayed when the record ended (tail " << result.tailRatio
+          << " of its peak after " << result.times.back()
+          << " s); the lowest frequencies are approximate: raise --periods (the record cap in periods of "
+             "MIN)\n";
     }
   }
   double usableMin = 0.0, usableMax = 1e300;
@@ -278,7 +248,8 @@ void runRadiationCurveCommand(const RadiationOptions& options) {
     for (double t = 0.0; t <= kernelLength; t += kernelStep)
       kernelTimes.push_back(t);
     writeFileAtomically(directory / "retardation.csv", [&](std::ostream& stream) {
-      stream << "# retardation functions K_ij(t) = (2/pi) int B_ij(omega) cos(omega t) domega over the usable band "
+      stream << "# retardation functions K_ij(t) = (2/pi) int B_ij(omega) cos(omega t) domega over the "
+                "usable band "
              << usableMin << "-" << usableMax << " rad/s (B linear to 0 at omega = 0, zero above); SI\n"
              << "t_s,i,j,K\n"
              << std::setprecision(10);
@@ -287,7 +258,8 @@ void runRadiationCurveCommand(const RadiationOptions& options) {
           std::vector<double> values;
           for (std::size_t k : usableIndex)
             values.push_back(damping[k](i, result.mode));
-          const std::vector<double> kernel = seakeeping::retardationFunction(usableOmegas, values, kernelTimes);
+          const std::vector<double> kernel =
+              seakeeping::retardationFunction(usableOmegas, values, kernelTimes);
           for (std::size_t m = 0; m < kernelTimes.size(); ++m)
             stream << kernelTimes[m] << "," << i + 1 << "," << result.mode + 1 << "," << kernel[m] << "\n";
         }
@@ -312,8 +284,9 @@ void runRadiationCurveCommand(const RadiationOptions& options) {
           entry.present.col(result.mode).setConstant(true);
         periods.push_back(entry);
       }
-      writeFileAtomically(directory / "helmwave.1",
-                          [&](std::ostream& stream) { io::writeWamitRadiation(stream, periods, options.rho); });
+      writeFileAtomically(directory / "helmwave.1", [&](std::ostream& stream) {
+        io::writeWamitRadiation(stream, periods, options.rho);
+      });
     }
   }
   if (options.json) {
@@ -321,9 +294,9 @@ void runRadiationCurveCommand(const RadiationOptions& options) {
     return;
   }
   std::cout << hull.description << "\n"
-            << "  broadband forced " << options.dof << ", omega_e " << band.omegaMin << " to " << band.omegaMax
-            << " rad/s (" << band.count << " frequencies), usable " << usableMin << " to " << usableMax
-            << " rad/s; U = " << options.speed << " m/s, rho = " << options.rho << " kg/m^3\n";
+            << "  broadband forced " << options.dof << ", omega_e " << band.omegaMin << " to "
+            << band.omegaMax << " rad/s (" << band.count << " frequencies), usable " << usableMin << " to "
+            << usableMax << " rad/s; U = " << options.speed << " m/s, rho = " << options.rho << " kg/m^3\n";
   for (const auto& result : results) {
     const auto& d = result.discretisation;
     std::cout << "  " << seakeeping::modeNames()[static_cast<std::size_t>(result.mode)] << ": panels hull "
@@ -433,9 +406,10 @@ void registerRadiationCommand(CLI::App& application) {
   hullChoice.kgUse = " (rotation centre)";
   addHullOptions(command, options->hull, hullChoice);
   command
-      ->add_option("--dof", options->dof,
-                   "mode: surge|sway|heave|roll|pitch|yaw; with --omega-range also a list (heave,pitch) or all, "
-                   "forced side by side in one run (one matrix factorisation)")
+      ->add_option(
+          "--dof", options->dof,
+          "mode: surge|sway|heave|roll|pitch|yaw; with --omega-range also a list (heave,pitch) or all, "
+          "forced side by side in one run (one matrix factorisation)")
       ->check([](const std::string& text) {
         std::stringstream list(text);
         std::string name;
@@ -451,15 +425,18 @@ void registerRadiationCommand(CLI::App& application) {
       ->capture_default_str();
   command->add_option("--omega", options->omega,
                       "frequency of the forced oscillation [rad/s] (the encounter frequency when U > 0)");
-  command->add_option("--omega-range", options->omegaRange,
-                      "MIN:MAX:N: whole curves from one broadband (pulse) run per mode, N equally spaced "
-                      "frequencies [rad/s]; the grid resolves MAX and absorbs MIN; --periods caps the record in "
-                      "periods of MIN (docs/radiation-curves.md)");
-  command->add_option("--out", options->outDirectory,
-                      "with --omega-range: write radiation-curve.csv, radiation-curve.json and retardation.csv "
-                      "(K_ij(t)) into this directory");
-  command->add_option("--format", options->format,
-                      "with --out: csv (default) or wamit (also helmwave.1, WAMIT .1 layout, ULEN = 1)")
+  command->add_option(
+      "--omega-range", options->omegaRange,
+      "MIN:MAX:N: whole curves from one broadband (pulse) run per mode, N equally spaced "
+      "frequencies [rad/s]; the grid resolves MAX and absorbs MIN; --periods caps the record in "
+      "periods of MIN (docs/radiation-curves.md)");
+  command->add_option(
+      "--out", options->outDirectory,
+      "with --omega-range: write radiation-curve.csv, radiation-curve.json and retardation.csv "
+      "(K_ij(t)) into this directory");
+  command
+      ->add_option("--format", options->format,
+                   "with --out: csv (default) or wamit (also helmwave.1, WAMIT .1 layout, ULEN = 1)")
       ->check(CLI::IsMember({"csv", "wamit"}));
   command
       ->add_option("--curve-fine-zone", options->curve.fineZoneWavelengths,
@@ -471,9 +448,10 @@ void registerRadiationCommand(CLI::App& application) {
                    "with --omega-range: Gaussian pulse width sigma times MAX [-]")
       ->capture_default_str();
   command
-      ->add_option("--curve-tail-tolerance", options->curve.tailTolerance,
-                   "with --omega-range: the record ends when the forced mode's force stays below this fraction "
-                   "of its peak for one period of MIN")
+      ->add_option(
+          "--curve-tail-tolerance", options->curve.tailTolerance,
+          "with --omega-range: the record ends when the forced mode's force stays below this fraction "
+          "of its peak for one period of MIN")
       ->capture_default_str();
   command->add_option("--speed", options->speed, "forward speed U [m/s]")->capture_default_str();
   command->add_option("--amplitude", options->amplitude, "oscillation amplitude [m or rad] (default 0.01 L)");

@@ -1,7 +1,10 @@
 /// helmwave-cli seakeeping: motion RAOs of a hull in a regular wave at zero or forward speed (time-domain
 /// Rankine panel method, docs/seakeeping.md).
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <complex>
+#include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -9,6 +12,9 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
+
+#include <Eigen/Dense>
 
 #include "app/cli/cli_support.hpp"
 #include "app/cli/command_registry.hpp"
@@ -46,6 +52,11 @@ struct SeakeepingOptions {
   seakeeping::TimeDomainOptions numerics = timeDomainCliDefaults();
   std::string out;
   std::optional<std::string> figures;
+  std::string omegaRange;
+  std::string format = "csv";
+  bool givenDomain = false;
+  bool givenBeach = false;
+  bool givenFirstSpacing = false;
   bool json = false;
 };
 
@@ -278,8 +289,237 @@ void writeFigures(const std::filesystem::path& directory, const seakeeping::Wave
 }
 #endif
 
+/// WAMIT .3 / .4 layout: PER BETA I |X| phase Re Im, normalised with rho g A (forces, ULEN = 1) or A
+/// (motions), phases in degrees (leads on the incident crest at the origin, Re{X exp(i omega t)}).
+void writeWamitComplexTable(std::ostream& stream, const std::vector<double>& omegas,
+                            const std::vector<std::array<std::complex<double>, 6>>& values,
+                            const std::vector<bool>& usable, const std::array<bool, 6>& present,
+                            double headingDegrees, double scale) {
+  char line[200];
+  for (std::size_t k = 0; k < omegas.size(); ++k) {
+    if (!usable[k])
+      continue;
+    for (int i = 0; i < 6; ++i) {
+      if (!present[static_cast<std::size_t>(i)])
+        continue;
+      const std::complex<double> value = values[k][static_cast<std::size_t>(i)] / scale;
+      std::snprintf(line, sizeof line, " %13.6E %13.6E %5d %13.6E %13.6E %13.6E %13.6E\n",
+                    2.0 * kPi / omegas[k], headingDegrees, i + 1, std::abs(value),
+                    radiansToDegrees(std::arg(value)), value.real(), value.imag());
+      stream << line;
+    }
+  }
+}
+
+/// --omega-range: exciting forces from one wave-packet run with the body fixed, and for the free modes the
+/// added mass and damping from one pulse run on the same encounter band; RAOs from the frequency-domain
+/// equation of motion (docs/radiation-curves.md).
+void runSeakeepingCurveCommand(const SeakeepingOptions& options) {
+  if (options.waveLength || options.omega)
+    throw InputError("give either --omega-range or --omega / --wave-length, not both");
+  if (options.figures)
+    throw InputError("--figures is for single-frequency runs; --omega-range writes curves (--out)");
+  if (options.format == "wamit" && options.out.empty())
+    throw InputError("--format wamit writes files: give --out DIR");
+  const seakeeping::RadiationCurveOptions range = parseOmegaRange(options.omegaRange);
+  const io::LoadedHull hull = options.hull.load();
+  const double length = hull.length > 0.0 ? hull.length : 1.0;
+  const double speed =
+      options.froude ? *options.froude * std::sqrt(kGravity * length) : options.speed.value_or(0.0);
+  const seakeeping::SeakeepingBody body = makeFloatingBody(hull, options.hull, options.body, options.rho);
+  const seakeeping::MotionModes modes = parseModes(options.body.dofs);
+  seakeeping::TimeDomainOptions settings = options.numerics;
+  settings.rho = options.rho;
+  settings.speed = speed;
+  if (!options.givenDomain)
+    settings.grid.domainWavelengths = 2.0;
+  if (!options.givenBeach)
+    settings.grid.beachWavelengths = 1.0;
+  if (!options.givenFirstSpacing)
+    settings.firstSpacingFromHullRow = true;
+  printEstimateOnStderr(settings);
+  TerminalProgress progress;
+  seakeeping::WaveCurveOptions band;
+  band.omegaMin = range.omegaMin;
+  band.omegaMax = range.omegaMax;
+  band.count = range.count;
+  band.heading = degreesToRadians(options.headingDegrees);
+  const seakeeping::WaveCurveResult waves = seakeeping::runWaveCurve(body, band, settings, &progress);
+  if (!waves.settled) {
+    std::cerr << "warning: the wave-packet force had not decayed when the record ended (tail "
+              << waves.tailRatio << " of its peak); the lowest frequencies are approximate\n";
+  }
+  std::vector<int> free;
+  for (int j = 0; j < 6; ++j) {
+    if (modes.free[static_cast<std::size_t>(j)])
+      free.push_back(j);
+  }
+  const std::size_t count = waves.omegas.size();
+  std::vector<std::array<std::complex<double>, 6>> raos(count);
+  double usableMin = waves.usableMin, usableMax = waves.usableMax;
+  std::vector<seakeeping::RadiationCurveResult> radiation;
+  if (!free.empty()) {
+    seakeeping::RadiationCurveOptions radiationBand;
+    radiationBand.omegaMin = *std::min_element(waves.omegasE.begin(), waves.omegasE.end());
+    radiationBand.omegaMax = *std::max_element(waves.omegasE.begin(), waves.omegasE.end());
+    radiationBand.outputOmegas = waves.omegasE;
+    std::vector<double> amplitudes;
+    for (int j : free)
+      amplitudes.push_back(j < 3 ? 0.01 * length : 0.01);
+    radiation = seakeeping::runRadiationCurves(body, free, radiationBand, amplitudes, settings, &progress);
+    for (std::size_t k = 0; k < count; ++k) {
+      const double omegaE = waves.omegasE[k];
+      const Eigen::Index n = static_cast<Eigen::Index>(free.size());
+      Eigen::MatrixXcd system(n, n);
+      Eigen::VectorXcd forcing(n);
+      for (Eigen::Index a = 0; a < n; ++a) {
+        const int i = free[static_cast<std::size_t>(a)];
+        forcing(a) = waves.force[k][static_cast<std::size_t>(i)];
+        for (Eigen::Index b = 0; b < n; ++b) {
+          const int j = free[static_cast<std::size_t>(b)];
+          const seakeeping::RadiationCurveResult& column = radiation[static_cast<std::size_t>(b)];
+          double damping = column.damping[k](i);
+          if (i == 3 && j == 3 && body.rollDampingFraction > 0.0 && body.restoring(3, 3) > 0.0) {
+            damping +=
+                2.0 * body.rollDampingFraction *
+                std::sqrt((body.mass(3, 3) + column.infiniteFrequencyAddedMass(3)) * body.restoring(3, 3));
+          }
+          system(a, b) = -omegaE * omegaE * (body.mass(i, j) + column.addedMass[k](i)) +
+                         std::complex<double>(0.0, omegaE) * damping + body.restoring(i, j);
+        }
+      }
+      const Eigen::VectorXcd motion = system.fullPivLu().solve(forcing);
+      for (Eigen::Index a = 0; a < n; ++a)
+        raos[k][static_cast<std::size_t>(free[static_cast<std::size_t>(a)])] = motion(a);
+    }
+    // The radiation usable band is in encounter frequencies: keep the output points inside both.
+    for (const auto& column : radiation) {
+      for (std::size_t k = 0; k < count; ++k) {
+        const bool inside = waves.omegasE[k] >= column.usableMin * (1.0 - 1e-12) &&
+                            waves.omegasE[k] <= column.usableMax * (1.0 + 1e-12);
+        if (!inside && waves.omegas[k] >= usableMin && waves.omegas[k] <= usableMax) {
+          if (k < count / 2)
+            usableMin = std::max(usableMin, k + 1 < count ? waves.omegas[k + 1] : waves.omegas[k]);
+          else
+            usableMax = std::min(usableMax, k > 0 ? waves.omegas[k - 1] : waves.omegas[k]);
+        }
+      }
+    }
+  }
+  std::vector<bool> usable(count);
+  nlohmann::json curve = nlohmann::json::array();
+  for (std::size_t k = 0; k < count; ++k) {
+    usable[k] = waves.omegas[k] >= usableMin * (1.0 - 1e-12) && waves.omegas[k] <= usableMax * (1.0 + 1e-12);
+    nlohmann::json point;
+    point["omega"] = waves.omegas[k];
+    point["omega_e"] = waves.omegasE[k];
+    nlohmann::json force = nlohmann::json::object(), rao = nlohmann::json::object();
+    for (int j = 0; j < 6; ++j) {
+      const std::string& name = seakeeping::modeNames()[static_cast<std::size_t>(j)];
+      const std::complex<double> f = waves.force[k][static_cast<std::size_t>(j)];
+      force[name] = {{"amplitude", std::abs(f)}, {"phase_deg", radiansToDegrees(std::arg(f))}};
+      if (!modes.free[static_cast<std::size_t>(j)])
+        continue;
+      const std::complex<double> x = raos[k][static_cast<std::size_t>(j)];
+      rao[name] = {{"amplitude", std::abs(x)}, {"phase_deg", radiansToDegrees(std::arg(x))}};
+    }
+    point["force_per_amplitude"] = force;
+    point["rao"] = rao;
+    point["usable"] = static_cast<bool>(usable[k]);
+    curve.push_back(point);
+  }
+  nlohmann::json out;
+  out["hull"] = hull.description;
+  out["heading_deg"] = options.headingDegrees;
+  out["speed_m_s"] = speed;
+  out["froude_number"] = froudeNumber(speed, length);
+  out["rho_kg_m3"] = options.rho;
+  out["omega_range"] = {range.omegaMin, range.omegaMax, range.count};
+  out["usable_range"] = {usableMin, usableMax};
+  out["usable_range_limits"] = {waves.usableMinLimit, waves.usableMaxLimit};
+  out["center_of_gravity_m"] = {body.reference.x(), body.reference.y(), body.reference.z()};
+  out["curve"] = curve;
+  out["settled"] = waves.settled &&
+                   std::all_of(radiation.begin(), radiation.end(), [](const auto& r) { return r.settled; });
+  out["wave_packet"] = {{"components", waves.components},
+                        {"record_s", waves.times.back()},
+                        {"hull_panels", waves.discretisation.hullPanels},
+                        {"free_surface_panels", waves.discretisation.freeSurfacePanels},
+                        {"steps", waves.discretisation.steps},
+                        {"time_step_s", waves.discretisation.timeStep},
+                        {"settled", waves.settled}};
+  if (!options.out.empty()) {
+    const std::filesystem::path directory(options.out);
+    std::error_code error;
+    std::filesystem::create_directories(directory, error);
+    if (error)
+      throw FileError(directory.string() + ": cannot create the output directory (" + error.message() + ")");
+    writeFileAtomically(directory / "seakeeping-curve.json",
+                        [&](std::ostream& stream) { stream << out.dump(2) << "\n"; });
+    writeFileAtomically(directory / "seakeeping-curve.csv", [&](std::ostream& stream) {
+      stream << "omega_rad_s,omega_e_rad_s,mode,force_amplitude,force_phase_deg,rao_amplitude,rao_phase_deg,"
+                "usable\n"
+             << std::setprecision(10);
+      for (std::size_t k = 0; k < count; ++k) {
+        for (int j = 0; j < 6; ++j) {
+          const std::complex<double> f = waves.force[k][static_cast<std::size_t>(j)];
+          const std::complex<double> x = raos[k][static_cast<std::size_t>(j)];
+          stream << waves.omegas[k] << "," << waves.omegasE[k] << ","
+                 << seakeeping::modeNames()[static_cast<std::size_t>(j)] << "," << std::abs(f) << ","
+                 << radiansToDegrees(std::arg(f)) << ",";
+          if (modes.free[static_cast<std::size_t>(j)])
+            stream << std::abs(x) << "," << radiansToDegrees(std::arg(x));
+          else
+            stream << ",";
+          stream << "," << (usable[k] ? 1 : 0) << "\n";
+        }
+      }
+    });
+    if (options.format == "wamit") {
+      const std::array<bool, 6> all{{true, true, true, true, true, true}};
+      writeFileAtomically(directory / "helmwave.3", [&](std::ostream& stream) {
+        writeWamitComplexTable(stream, waves.omegas, waves.force, usable, all, options.headingDegrees,
+                               options.rho * kGravity);
+      });
+      if (!free.empty()) {
+        writeFileAtomically(directory / "helmwave.4", [&](std::ostream& stream) {
+          writeWamitComplexTable(stream, waves.omegas, raos, usable, modes.free, options.headingDegrees, 1.0);
+        });
+      }
+    }
+  }
+  if (options.json) {
+    printJson(out);
+    return;
+  }
+  std::cout << hull.description << "\n  wave packet, omega " << range.omegaMin << " to " << range.omegaMax
+            << " rad/s (" << count << " frequencies), usable " << usableMin << " to " << usableMax
+            << " rad/s, heading " << options.headingDegrees << " deg, U " << speed << " m/s\n";
+  std::cout << "  " << std::left << std::setw(12) << "omega" << std::setw(12) << "omega_e" << std::right;
+  for (int j : free)
+    std::cout << std::setw(14) << ("|" + seakeeping::modeNames()[static_cast<std::size_t>(j)] + "|");
+  std::cout << std::setw(14) << "|F heave|"
+            << "\n";
+  for (std::size_t k = 0; k < count; ++k) {
+    std::cout << "  " << std::left << std::setw(12) << waves.omegas[k] << std::setw(12) << waves.omegasE[k]
+              << std::right;
+    for (int j : free)
+      std::cout << std::setw(14) << std::abs(raos[k][static_cast<std::size_t>(j)]);
+    std::cout << std::setw(14) << std::abs(waves.force[k][2])
+              << (usable[k] ? "" : "   (outside the usable range)") << "\n";
+  }
+}
+
 void runSeakeepingCommand(const SeakeepingOptions& options) {
   requirePositiveDensity(options.rho);
+  if (!options.omegaRange.empty()) {
+    if (options.speed && options.froude)
+      throw InputError("give either --speed or --froude, not both");
+    runSeakeepingCurveCommand(options);
+    return;
+  }
+  if (!options.out.empty() && options.format != "csv")
+    throw InputError("--format wamit needs --omega-range (the WAMIT files hold curves)");
 #ifdef HELMWAVE_HAVE_RENDER
   if (options.figures)
     render::createFigureDirectory(*options.figures);  // a bad path fails now, not after the run
@@ -394,7 +634,18 @@ void registerSeakeepingCommand(CLI::App& application) {
   auto* length = command->add_option("--wave-length", options->waveLength, "wave length [m] (deep water)");
   auto* omega = command->add_option("--omega", options->omega, "wave frequency [rad/s]");
   length->excludes(omega);
-  command->add_option("--amplitude", options->amplitude, "wave amplitude [m]")->required();
+  command->add_option("--amplitude", options->amplitude,
+                      "wave amplitude [m] (required for one frequency; --omega-range results are per unit "
+                      "amplitude)");
+  command->add_option("--omega-range", options->omegaRange,
+                      "MIN:MAX:N wave frequencies [rad/s]: exciting forces from one wave-packet run with the "
+                      "body fixed, and for the free --dofs the added mass and damping from one pulse run, "
+                      "RAOs from the frequency-domain equation (docs/radiation-curves.md)");
+  command
+      ->add_option("--format", options->format,
+                   "with --omega-range and --out: csv (default) or wamit (also helmwave.3 exciting forces "
+                   "and helmwave.4 RAOs, WAMIT layout, ULEN = 1)")
+      ->check(CLI::IsMember({"csv", "wamit"}));
   addFloatingBodyOptions(command, options->body);
   addWaterDensityOption(command, options->rho);
   addTimeDomainNumericsOptions(command, options->numerics, "simulated encounter periods");
@@ -414,7 +665,12 @@ void registerSeakeepingCommand(CLI::App& application) {
       "--json", options->json,
       "print one JSON object: omega_e, rao {mode: {amplitude, phase_deg}}, ..., "
       "estimated_memory_bytes, estimated_seconds (the estimate printed on stderr before assembly)");
-  command->callback([options]() { runSeakeepingCommand(*options); });
+  command->callback([options, command]() {
+    options->givenDomain = command->count("--fs-domain") > 0;
+    options->givenBeach = command->count("--fs-beach") > 0;
+    options->givenFirstSpacing = command->count("--fs-first-spacing") > 0;
+    runSeakeepingCommand(*options);
+  });
 }
 
 }  // namespace

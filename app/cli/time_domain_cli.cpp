@@ -7,6 +7,8 @@
 #include <exception>
 #include <string>
 
+#include "core/common/errors.hpp"
+
 namespace helmwave::cli {
 
 seakeeping::TimeDomainOptions timeDomainCliDefaults() {
@@ -107,6 +109,36 @@ void printEstimateOnStderr(seakeeping::TimeDomainOptions& numerics) {
 void addEstimateToJson(const seakeeping::DiscretisationReport& report, nlohmann::json& json) {
   json["estimated_memory_bytes"] = report.estimate.memoryBytes;
   json["estimated_seconds"] = report.estimate.seconds;
+}
+
+seakeeping::RadiationCurveOptions parseOmegaRange(const std::string& text) {
+  seakeeping::RadiationCurveOptions band;
+  const auto fail = [&text]() {
+    throw InputError("--omega-range '" + text + "': expected MIN:MAX:N (rad/s, 0 < MIN < MAX, N >= 2)");
+  };
+  const std::size_t first = text.find(':');
+  const std::size_t second = first == std::string::npos ? first : text.find(':', first + 1);
+  if (second == std::string::npos)
+    fail();
+  try {
+    std::size_t used = 0;
+    band.omegaMin = std::stod(text.substr(0, first), &used);
+    if (used != first)
+      fail();
+    const std::string maxText = text.substr(first + 1, second - first - 1);
+    band.omegaMax = std::stod(maxText, &used);
+    if (used != maxText.size())
+      fail();
+    const std::string countText = text.substr(second + 1);
+    band.count = std::stoi(countText, &used);
+    if (used != countText.size())
+      fail();
+  } catch (const std::logic_error&) {
+    fail();
+  }
+  if (!(band.omegaMin > 0.0 && band.omegaMax > band.omegaMin && band.count >= 2))
+    fail();
+  return band;
 }
 
 }  // namespace helmwave::cli

@@ -24,6 +24,10 @@ void addTimeDomainNumericsOptions(CLI::App* command, seakeeping::TimeDomainOptio
 /// matrix is assembled, whatever --json says (stdout stays one JSON object).
 void printEstimateOnStderr(seakeeping::TimeDomainOptions& numerics);
 
+/// MIN:MAX:N of --omega-range [rad/s, rad/s, -]: 0 < MIN < MAX, N >= 2; InputError naming the text
+/// otherwise. The result carries only omegaMin, omegaMax and count.
+seakeeping::RadiationCurveOptions parseOmegaRange(const std::string& text);
+
 /// The estimate's --json keys: estimated_memory_bytes [bytes] and estimated_seconds [s].
 void addEstimateToJson(const seakeeping::DiscretisationReport& report, nlohmann::json& json);
 

@@ -14,9 +14,13 @@
 namespace helmwave::io {
 namespace {
 
-int lengthPower(int i, int j) { return 3 + (i >= 3 ? 1 : 0) + (j >= 3 ? 1 : 0); }
+int lengthPower(int i, int j) {
+  return 3 + (i >= 3 ? 1 : 0) + (j >= 3 ? 1 : 0);
+}
 
-bool isLimit(double period) { return period <= 0.0; }
+bool isLimit(double period) {
+  return period <= 0.0;
+}
 
 }  // namespace
 

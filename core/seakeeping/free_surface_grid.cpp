@@ -215,9 +215,10 @@ FreeSurfaceGrid::FreeSurfaceGrid(const mesh::VertexMatrix& waterline, double rad
             << maximumRadialSpacing_ << " m); reduce the panels per wave length or the domain size";
     throw InputError(message.str());
   }
-  const double outerSpacing = options.fineZoneDistance > 0.0
-                                  ? std::max(maximumRadialSpacing_, radiatedWaveLength / options.panelsPerWavelength)
-                                  : maximumRadialSpacing_;
+  const double outerSpacing =
+      options.fineZoneDistance > 0.0
+          ? std::max(maximumRadialSpacing_, radiatedWaveLength / options.panelsPerWavelength)
+          : maximumRadialSpacing_;
   while (stations.back() < domainSize_ - 0.5 * spacing) {
     stations.push_back(stations.back() + spacing);
     const double cap = stations.back() < options.fineZoneDistance ? maximumRadialSpacing_ : outerSpacing;

@@ -44,9 +44,9 @@ struct FreeSurfaceGridOptions {
   /// docs/seakeeping-hemisphere.md).
   double firstSpacing = 0.0;
   /// Broadband grids (radiation curves): distance from the waterline [m] out to which the radial spacing is
-  /// capped at resolvedWaveLength / panelsPerWavelength; beyond it the spacing keeps growing by growthRatio up
-  /// to radiatedWaveLength / panelsPerWavelength, so that the long waves of the band are resolved out to the
-  /// beach while the short ones are resolved only where they can still travel back to the hull within the
+  /// capped at resolvedWaveLength / panelsPerWavelength; beyond it the spacing keeps growing by growthRatio
+  /// up to radiatedWaveLength / panelsPerWavelength, so that the long waves of the band are resolved out to
+  /// the beach while the short ones are resolved only where they can still travel back to the hull within the
   /// record. 0 (default): the cap holds over the whole domain.
   double fineZoneDistance = 0.0;
 };

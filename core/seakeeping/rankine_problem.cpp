@@ -133,9 +133,10 @@ void RankineProblem::solveMany(const Eigen::MatrixXd& hullNormalVelocities,
   rightHandSides.bottomRows(freeSurfaceCount_) = freeSurfacePotentials;
   const Eigen::MatrixXd strengths = solver_.solve(rightHandSides);
   Eigen::MatrixXd outputs(outputs_.rows(), k);
-  cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, static_cast<int>(outputs_.rows()), static_cast<int>(k),
-              static_cast<int>(n), 1.0, outputs_.data(), static_cast<int>(outputs_.rows()), strengths.data(),
-              static_cast<int>(n), 0.0, outputs.data(), static_cast<int>(outputs_.rows()));
+  cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, static_cast<int>(outputs_.rows()),
+              static_cast<int>(k), static_cast<int>(n), 1.0, outputs_.data(),
+              static_cast<int>(outputs_.rows()), strengths.data(), static_cast<int>(n), 0.0, outputs.data(),
+              static_cast<int>(outputs_.rows()));
   solutions.resize(static_cast<std::size_t>(k));
   for (Eigen::Index c = 0; c < k; ++c) {
     RankineSolution& solution = solutions[static_cast<std::size_t>(c)];

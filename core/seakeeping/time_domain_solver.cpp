@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <sstream>
 
@@ -455,10 +456,9 @@ RadiationResult runRadiation(const SeakeepingBody& body, int mode, double omega,
   return result;
 }
 
-std::vector<RadiationCurveResult> runRadiationCurves(const SeakeepingBody& body, const std::vector<int>& modes,
-                                                     const RadiationCurveOptions& band,
-                                                     const std::vector<double>& amplitudes,
-                                                     const TimeDomainOptions& options, ProgressSink* progress) {
+std::vector<RadiationCurveResult> runRadiationCurves(
+    const SeakeepingBody& body, const std::vector<int>& modes, const RadiationCurveOptions& band,
+    const std::vector<double>& amplitudes, const TimeDomainOptions& options, ProgressSink* progress) {
   if (modes.empty() || modes.size() != amplitudes.size())
     throw InputError("radiation: give one amplitude per forced mode");
   for (std::size_t m = 0; m < modes.size(); ++m) {
@@ -545,7 +545,8 @@ std::vector<RadiationCurveResult> runRadiationCurves(const SeakeepingBody& body,
       const int mode = modes[m];
       hullConditions.col(static_cast<Eigen::Index>(m)) = pulses[m].velocity(t) * engine.normals_.col(mode);
       if (atSpeed)
-        hullConditions.col(static_cast<Eigen::Index>(m)) += pulses[m].displacement(t) * engine.mTerms_.col(mode);
+        hullConditions.col(static_cast<Eigen::Index>(m)) +=
+            pulses[m].displacement(t) * engine.mTerms_.col(mode);
       surfacePotentials.col(static_cast<Eigen::Index>(m)) = potentials[m];
     }
     engine.problem_->solveMany(hullConditions, surfacePotentials, solutions);
@@ -558,8 +559,8 @@ std::vector<RadiationCurveResult> runRadiationCurves(const SeakeepingBody& body,
           atSpeed ? Vector6d(engine.convectiveIntegral(solution.hullPotential, solution.hullPotentialX))
                   : Vector6d::Zero();
       for (int i = 0; i < 6; ++i) {
-        rhoQ[m][static_cast<std::size_t>(i)].push_back(rho *
-                                                       engine.weightedNormals_.col(i).dot(solution.hullPotential));
+        rhoQ[m][static_cast<std::size_t>(i)].push_back(
+            rho * engine.weightedNormals_.col(i).dot(solution.hullPotential));
         rhoX[m][static_cast<std::size_t>(i)].push_back(rho * convective(i));
       }
       result.times.push_back(t);
@@ -581,7 +582,8 @@ std::vector<RadiationCurveResult> runRadiationCurves(const SeakeepingBody& body,
       if (!decayed[m] && t > pulseEnd + tailWindow && n >= tailSteps) {
         tailLargest[m] = 0.0;
         for (int s = n - tailSteps + 1; s <= n; ++s)
-          tailLargest[m] = std::max(tailLargest[m], std::abs(result.forces[static_cast<std::size_t>(s)](mode)));
+          tailLargest[m] =
+              std::max(tailLargest[m], std::abs(result.forces[static_cast<std::size_t>(s)](mode)));
         decayed[m] = tailLargest[m] <= band.tailTolerance * largestForce[m];
       }
       allDecayed = allDecayed && decayed[m];
@@ -621,9 +623,11 @@ std::vector<RadiationCurveResult> runRadiationCurves(const SeakeepingBody& body,
       for (int i = 0; i < 6; ++i) {
         // F = d(rho Q)/dt + rho X: F(omega) = i omega Q(omega) + X(omega).
         const std::complex<double> forceTransform =
-            std::complex<double>(0.0, omega) * fourierTransform(rhoQ[m][static_cast<std::size_t>(i)], dt, omega) +
+            std::complex<double>(0.0, omega) *
+                fourierTransform(rhoQ[m][static_cast<std::size_t>(i)], dt, omega) +
             fourierTransform(rhoX[m][static_cast<std::size_t>(i)], dt, omega);
-        const AddedMassDamping value = addedMassDampingFromTransforms(forceTransform, velocityTransform, omega);
+        const AddedMassDamping value =
+            addedMassDampingFromTransforms(forceTransform, velocityTransform, omega);
         addedMass(i) = value.addedMass;
         damping(i) = value.damping;
       }
@@ -684,10 +688,292 @@ std::vector<RadiationCurveResult> runRadiationCurves(const SeakeepingBody& body,
   return results;
 }
 
-RadiationCurveResult runRadiationCurve(const SeakeepingBody& body, int mode, const RadiationCurveOptions& band,
-                                       double amplitude, const TimeDomainOptions& options,
-                                       ProgressSink* progress) {
+RadiationCurveResult runRadiationCurve(const SeakeepingBody& body, int mode,
+                                       const RadiationCurveOptions& band, double amplitude,
+                                       const TimeDomainOptions& options, ProgressSink* progress) {
   return runRadiationCurves(body, {mode}, band, {amplitude}, options, progress).front();
+}
+
+namespace {
+
+/// Encounter frequency of a deep-water wave of frequency omega at speed U and heading chi [rad/s].
+double deepWaterEncounter(double omega, double speed, double heading) {
+  return omega - omega * omega / kGravity * speed * std::cos(heading);
+}
+
+/// Wave frequency of an encounter frequency (the branch on which omega_e rises with omega); NaN when none.
+double waveFrequencyOfEncounter(double omegaE, double speed, double heading) {
+  const double c = speed * std::cos(heading) / kGravity;  // omega_e = omega - c omega^2
+  if (std::abs(c) < 1e-14)
+    return omegaE;
+  if (c < 0.0)
+    return (-1.0 + std::sqrt(1.0 - 4.0 * c * omegaE)) / (-2.0 * c);
+  const double discriminant = 1.0 - 4.0 * c * omegaE;
+  if (discriminant < 0.0)
+    return std::numeric_limits<double>::quiet_NaN();
+  return (1.0 - std::sqrt(discriminant)) / (2.0 * c);
+}
+
+}  // namespace
+
+WaveCurveResult runWaveCurve(const SeakeepingBody& body, const WaveCurveOptions& band,
+                             const TimeDomainOptions& options, ProgressSink* progress) {
+  if (!(std::isfinite(band.omegaMin) && std::isfinite(band.omegaMax) && band.omegaMin > 0.0 &&
+        band.omegaMax > band.omegaMin)) {
+    std::ostringstream message;
+    message << "seakeeping: the frequency range needs 0 < MIN < MAX, got " << band.omegaMin << ":"
+            << band.omegaMax << " rad/s";
+    throw InputError(message.str());
+  }
+  if (band.outputOmegas.empty() && (band.count < 2 || band.count > 10000))
+    throw InputError("seakeeping: the frequency range needs 2..10000 frequencies");
+  if (!(band.pulseWidthFactor > 0.0) || !(band.tailTolerance > 0.0) || !(band.tailPeriods > 0.0) ||
+      !(band.fineZoneWavelengths >= 0.0))
+    throw InputError("seakeeping: packet width, fine zone, tail tolerance and tail periods must be positive");
+  const double speed = options.speed;
+  const double heading = band.heading;
+  const double following = speed * std::cos(heading);
+  if (following > 0.0 && band.omegaMax >= 0.5 * kGravity / following) {
+    std::ostringstream message;
+    message << "seakeeping: in following seas at " << speed << " m/s the encounter frequency stops rising at "
+            << 0.5 * kGravity / following << " rad/s; the frequency range must end below it";
+    throw InputError(message.str());
+  }
+  const double omegaEMin = deepWaterEncounter(band.omegaMin, speed, heading);
+  const double omegaEMax = deepWaterEncounter(band.omegaMax, speed, heading);
+  if (!(omegaEMin > 0.0)) {
+    throw InputError(
+        "seakeeping: the encounter frequency of MIN is not positive (following seas faster than "
+        "the waves); not supported");
+  }
+  const double shortestWave = std::min(2.0 * kPi * kGravity / (omegaEMax * omegaEMax),
+                                       2.0 * kPi * kGravity / (band.omegaMax * band.omegaMax));
+  const FrequencyBand grid{omegaEMin, omegaEMax, band.fineZoneWavelengths * shortestWave};
+  Engine engine(body, omegaEMax, shortestWave, options, progress, &grid);
+  const double dt = engine.dt_;
+  const Eigen::Index nH = engine.nH_;
+  const Eigen::Index nF = engine.nF_;
+  const double rho = options.rho;
+  engine.divergenceLimit_ = 1e3 * std::max(1.0, body.length);
+
+  // The packet: components equally spaced in encounter frequency, Gaussian amplitudes around the band
+  // centre, phased so that the envelope peaks at the origin at t0. Their spacing makes the sum repeat only
+  // after 2.5 record caps.
+  const double carrier = 0.5 * (omegaEMin + omegaEMax);
+  const double width = band.pulseWidthFactor / (0.5 * (omegaEMax - omegaEMin));
+  const double t0 = 3.5 * width;
+  const double pulseEnd = 2.0 * t0;
+  const double longestPeriod = 2.0 * kPi / omegaEMin;
+  const double tailWindow = band.tailPeriods * longestPeriod;
+  const double recordCap = pulseEnd + std::min(options.periods, 4) * longestPeriod;
+  const double spacing = 2.0 * kPi / (2.5 * recordCap);
+  double encounterCap = std::numeric_limits<double>::infinity();
+  if (following > 0.0)
+    encounterCap = 0.999 * 0.25 * kGravity / following;
+  std::vector<waves::RegularWave> components;
+  std::vector<double> componentAmplitudes;
+  for (double omegaE = std::max(spacing, carrier - 6.0 / width); omegaE <= carrier + 6.0 / width;
+       omegaE += spacing) {
+    if (omegaE >= encounterCap)
+      break;
+    const double omega = waveFrequencyOfEncounter(omegaE, speed, heading);
+    if (!(omega > 0.0))
+      continue;
+    const double envelope = std::exp(-std::pow(0.5 * (omegaE - carrier) * width, 2));
+    waves::RegularWaveParameters parameters;
+    parameters.amplitude = envelope * spacing * width / (2.0 * std::sqrt(kPi));  // peak elevation about 1 m
+    parameters.omega = omega;
+    parameters.heading = heading;
+    parameters.speed = speed;
+    if (!(parameters.amplitude > 1e-12))
+      continue;
+    components.emplace_back(parameters);
+    componentAmplitudes.push_back(parameters.amplitude);
+  }
+  const Eigen::Index count = static_cast<Eigen::Index>(components.size());
+  if (count < 2)
+    throw InputError("seakeeping: the wave packet has fewer than two components; widen the frequency range");
+
+  // Complex coefficients C with q(t) = Re{C exp(i omega_e (t - t0))} of every incident quantity the run
+  // needs, from each component at its local times 0 and a quarter period.
+  const auto coefficient = [](double atZero, double atQuarter) {
+    return std::complex<double>(atZero, -atQuarter);
+  };
+  const Eigen::MatrixX3d& centroids = engine.hull_->centroids();
+  const Eigen::MatrixX3d& surfaceCentroids = engine.grid_->mesh().centroids();
+  const bool doubleBody = engine.doubleBody_;
+  Eigen::MatrixXcd hullCondition(nH, count), hullPressure(nH, count);
+  Eigen::MatrixXcd kinematic(doubleBody ? nF : 0, count), dynamic(doubleBody ? nF : 0, count);
+  Eigen::VectorXcd originElevation(count);
+  for (Eigen::Index k = 0; k < count; ++k) {
+    const waves::RegularWave& wave = components[static_cast<std::size_t>(k)];
+    const double quarter = 0.5 * kPi / wave.encounterFrequency();
+    originElevation(k) = coefficient(wave.elevation(0.0, 0.0, 0.0), wave.elevation(0.0, 0.0, quarter));
+    for (Eigen::Index p = 0; p < nH; ++p) {
+      const Eigen::Vector3d x = centroids.row(p).transpose();
+      Eigen::Vector3d basicVelocity = engine.hullRelativeVelocity_.row(p).transpose();
+      basicVelocity.x() += speed;
+      double value[2][2];
+      for (int q = 0; q < 2; ++q) {
+        const double t = q == 0 ? 0.0 : quarter;
+        const Eigen::Vector3d incidentVelocity = wave.velocity(x, t);
+        value[0][q] = -engine.hull_->normals().row(p).dot(incidentVelocity.transpose());
+        value[1][q] = wave.dynamicPressure(x, t, rho);
+        if (doubleBody)
+          value[1][q] -= rho * basicVelocity.dot(incidentVelocity);
+      }
+      hullCondition(p, k) = coefficient(value[0][0], value[0][1]);
+      hullPressure(p, k) = coefficient(value[1][0], value[1][1]);
+    }
+    if (doubleBody) {
+      const double step = 1e-4 * wave.waveLength();
+      for (Eigen::Index p = 0; p < nF; ++p) {
+        const double x = surfaceCentroids(p, 0), y = surfaceCentroids(p, 1);
+        const Eigen::Vector2d basicVelocity = engine.basicFlowSurfaceVelocity_.row(p).transpose();
+        double value[2][2];
+        for (int q = 0; q < 2; ++q) {
+          const double t = q == 0 ? 0.0 : quarter;
+          const Eigen::Vector2d gradient(
+              (wave.elevation(x + step, y, t) - wave.elevation(x - step, y, t)) / (2.0 * step),
+              (wave.elevation(x, y + step, t) - wave.elevation(x, y - step, t)) / (2.0 * step));
+          value[0][q] = engine.surfaceStrain_(p) * wave.elevation(x, y, t) - basicVelocity.dot(gradient);
+          value[1][q] = -basicVelocity.dot(wave.velocity(Eigen::Vector3d(x, y, 0.0), t).head<2>());
+        }
+        kinematic(p, k) = coefficient(value[0][0], value[0][1]);
+        dynamic(p, k) = coefficient(value[1][0], value[1][1]);
+      }
+    }
+  }
+  Eigen::VectorXd encounter(count);
+  for (Eigen::Index k = 0; k < count; ++k)
+    encounter(k) = components[static_cast<std::size_t>(k)].encounterFrequency();
+
+  WaveCurveResult result;
+  result.components = static_cast<int>(count);
+  const int maximumSteps = static_cast<int>(std::ceil(recordCap / dt));
+  const int tailSteps = std::max(1, static_cast<int>(std::ceil(tailWindow / dt)));
+  engine.elevation_ = Eigen::VectorXd::Zero(nF);
+  engine.potential_ = Eigen::VectorXd::Zero(nF);
+  std::vector<std::vector<double>> rhoQ(6), rhoX(6), froudeKrylov(6);
+  Eigen::VectorXcd phasor(count);
+  Eigen::VectorXd bc(nH), pressure(nH), kinematicForcing, dynamicForcing;
+  RankineSolution solution;
+  double largestForce = 0.0, tailLargest = 0.0;
+  const Clock::time_point loopStart = Clock::now();
+  int n = 0;
+  for (;; ++n) {
+    const double t = n * dt;
+    for (Eigen::Index k = 0; k < count; ++k)
+      phasor(k) = std::polar(1.0, encounter(k) * (t - t0));
+    bc = (hullCondition * phasor).real();
+    pressure = (hullPressure * phasor).real();
+    engine.problem_->solve(bc, engine.potential_, solution);
+    const Vector6d convective =
+        speed != 0.0 ? Vector6d(engine.convectiveIntegral(solution.hullPotential, solution.hullPotentialX))
+                     : Vector6d::Zero();
+    const Vector6d froude = -(engine.weightedNormals_.transpose() * pressure);
+    for (int i = 0; i < 6; ++i) {
+      rhoQ[static_cast<std::size_t>(i)].push_back(rho *
+                                                  engine.weightedNormals_.col(i).dot(solution.hullPotential));
+      rhoX[static_cast<std::size_t>(i)].push_back(rho * convective(i));
+      froudeKrylov[static_cast<std::size_t>(i)].push_back(froude(i));
+    }
+    result.times.push_back(t);
+    result.incidentElevation.push_back((originElevation.transpose() * phasor).real()(0));
+    Vector6d force = froude + rho * convective;
+    if (n >= 2) {
+      for (int i = 0; i < 6; ++i) {
+        const auto& q = rhoQ[static_cast<std::size_t>(i)];
+        force(i) += (3.0 * q[static_cast<std::size_t>(n)] - 4.0 * q[static_cast<std::size_t>(n - 1)] +
+                     q[static_cast<std::size_t>(n - 2)]) /
+                    (2.0 * dt);
+      }
+    }
+    result.forces.push_back(force);
+    const double size = force.head<3>().norm() + force.tail<3>().norm() / std::max(body.length, 1e-12);
+    largestForce = std::max(largestForce, size);
+    if (t > pulseEnd + tailWindow && n >= tailSteps) {
+      tailLargest = 0.0;
+      for (int s = n - tailSteps + 1; s <= n; ++s) {
+        const Vector6d& f = result.forces[static_cast<std::size_t>(s)];
+        tailLargest =
+            std::max(tailLargest, f.head<3>().norm() + f.tail<3>().norm() / std::max(body.length, 1e-12));
+      }
+      if (tailLargest <= band.tailTolerance * largestForce) {
+        result.settled = true;
+        break;
+      }
+    }
+    if (n >= maximumSteps)
+      break;
+    if (doubleBody) {
+      kinematicForcing = (kinematic * phasor).real();
+      dynamicForcing = (dynamic * phasor).real();
+    }
+    engine.advanceFreeSurface(solution.freeSurfaceVerticalVelocity, t, kinematicForcing, dynamicForcing);
+    if (progress != nullptr && n % 20 == 0) {
+      progress->report(0.1 + 0.9 * n / static_cast<double>(maximumSteps), "time stepping (wave packet)");
+      throwIfCancelled(progress);
+    }
+  }
+  result.tailRatio = largestForce > 0.0 ? tailLargest / largestForce : 0.0;
+  engine.report_.steps = n;
+  engine.report_.stepSeconds = secondsSince(loopStart) / std::max(1, n);
+  const double recordLength = n * dt;
+
+  std::vector<double> outputOmegas = band.outputOmegas;
+  if (outputOmegas.empty()) {
+    for (int k = 0; k < band.count; ++k)
+      outputOmegas.push_back(band.omegaMin + (band.omegaMax - band.omegaMin) * k / (band.count - 1.0));
+  }
+  for (const double omega : outputOmegas) {
+    const double omegaE = deepWaterEncounter(omega, speed, heading);
+    const std::complex<double> elevation = fourierTransform(result.incidentElevation, dt, omegaE);
+    std::array<std::complex<double>, 6> force{};
+    for (int i = 0; i < 6; ++i) {
+      const std::complex<double> transform =
+          fourierTransform(froudeKrylov[static_cast<std::size_t>(i)], dt, omegaE) +
+          std::complex<double>(0.0, omegaE) *
+              fourierTransform(rhoQ[static_cast<std::size_t>(i)], dt, omegaE) +
+          fourierTransform(rhoX[static_cast<std::size_t>(i)], dt, omegaE);
+      force[static_cast<std::size_t>(i)] = transform / elevation;
+    }
+    result.omegas.push_back(omega);
+    result.omegasE.push_back(omegaE);
+    result.force.push_back(force);
+  }
+  // Usable band (wave frequencies): resolution and time step at the high end, beach and record at the low
+  // end, the packet spectrum at both (above 1 % of its peak).
+  result.usableMin = band.omegaMin;
+  result.usableMinLimit = "requested";
+  result.usableMax = band.omegaMax;
+  result.usableMaxLimit = "requested";
+  const auto toWave = [&](double omegaE) { return waveFrequencyOfEncounter(omegaE, speed, heading); };
+  const auto raiseMin = [&result](double omega, const char* why) {
+    if (std::isfinite(omega) && omega > result.usableMin) {
+      result.usableMin = omega;
+      result.usableMinLimit = why;
+    }
+  };
+  const auto lowerMax = [&result](double omega, const char* why) {
+    if (std::isfinite(omega) && omega < result.usableMax) {
+      result.usableMax = omega;
+      result.usableMaxLimit = why;
+    }
+  };
+  const double resolvedOmega = std::sqrt(2.0 * kPi * kGravity / (8.0 * engine.grid_->maximumRadialSpacing()));
+  lowerMax(resolvedOmega, "free-surface resolution");          // the incident wave itself
+  lowerMax(toWave(resolvedOmega), "free-surface resolution");  // the radiated (encounter) wave
+  lowerMax(toWave(2.0 * kPi / (20.0 * dt)), "time step");
+  const double beachWidth = engine.grid_->domainSize() - engine.grid_->beachStart();
+  raiseMin(toWave(std::sqrt(2.0 * kPi * kGravity / beachWidth)), "beach width");
+  if (!result.settled)
+    raiseMin(toWave(2.0 * 2.0 * kPi / std::max(recordLength - pulseEnd, 1e-12)), "record length");
+  const double halfWidth = std::sqrt(std::log(100.0)) * 2.0 / width;  // envelope at 1 % of its peak
+  raiseMin(toWave(std::max(1e-9, carrier - halfWidth)), "packet spectrum");
+  lowerMax(toWave(carrier + halfWidth), "packet spectrum");
+  result.discretisation = engine.report_;
+  return result;
 }
 
 WaveResult runWave(const SeakeepingBody& body, const waves::RegularWaveParameters& waveParameters,

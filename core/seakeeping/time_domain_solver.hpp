@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/conventions.hpp"
 #include "core/common/progress.hpp"
 #include "core/mesh/panel_mesh.hpp"
 #include "core/seakeeping/free_surface_grid.hpp"
@@ -177,13 +178,13 @@ struct RadiationCurveOptions {
   /// Output frequencies [rad/s] instead of the equal spacing (each within [omegaMin, omegaMax]); empty: the
   /// count equally spaced ones.
   std::vector<double> outputOmegas;
-  /// The displacement pulse is a Gaussian wave packet (GaussianPulse, frequency_response.hpp) with its carrier
-  /// at the band centre and width sigma = pulseWidthFactor / half-band [s]: 2 puts the ends of the band at
-  /// exp(-1) of the envelope's peak and keeps the energy radiated below the band small.
+  /// The displacement pulse is a Gaussian wave packet (GaussianPulse, frequency_response.hpp) with its
+  /// carrier at the band centre and width sigma = pulseWidthFactor / half-band [s]: 2 puts the ends of the
+  /// band at exp(-1) of the envelope's peak and keeps the energy radiated below the band small.
   double pulseWidthFactor = 2.0;
   /// The grid keeps the panel size of the shortest wave (panelsPerWavelength per lambda(omegaMax)) out to
-  /// this many of those wave lengths from the waterline, then grows to lambda(omegaMin) / panelsPerWavelength;
-  /// domain and beach follow lambda(omegaMin) (FreeSurfaceGridOptions). [-]
+  /// this many of those wave lengths from the waterline, then grows to lambda(omegaMin) /
+  /// panelsPerWavelength; domain and beach follow lambda(omegaMin) (FreeSurfaceGridOptions). [-]
   double fineZoneWavelengths = 3.0;
   /// The record ends once the force of the forced mode has stayed below tailTolerance of its largest value
   /// for tailPeriods periods of omegaMin after the pulse [-]; at the latest after TimeDomainOptions::periods
@@ -223,18 +224,67 @@ struct RadiationCurveResult {
 /// force records are Fourier transformed at options.count frequencies of [omegaMin, omegaMax] (encounter
 /// frequencies at forward speed), F_i(omega) = -(i omega A_ij + B_ij) V_j(omega). One grid, one matrix
 /// factorisation, one record for the whole band. Throws InputError, SolverDivergenceError, CancelledError.
-RadiationCurveResult runRadiationCurve(const SeakeepingBody& body, int mode, const RadiationCurveOptions& band,
-                                       double amplitude, const TimeDomainOptions& options,
-                                       ProgressSink* progress = nullptr);
+RadiationCurveResult runRadiationCurve(const SeakeepingBody& body, int mode,
+                                       const RadiationCurveOptions& band, double amplitude,
+                                       const TimeDomainOptions& options, ProgressSink* progress = nullptr);
 
 /// The same for several forced modes at once: one grid, one factorisation and one time loop, the modes'
 /// free surfaces stepped side by side with one multi-right-hand-side back-substitution per step (a run of
 /// six modes costs far less than six runs). amplitudes[m] is the pulse amplitude of modes[m] [m or rad].
-std::vector<RadiationCurveResult> runRadiationCurves(const SeakeepingBody& body, const std::vector<int>& modes,
+std::vector<RadiationCurveResult> runRadiationCurves(const SeakeepingBody& body,
+                                                     const std::vector<int>& modes,
                                                      const RadiationCurveOptions& band,
                                                      const std::vector<double>& amplitudes,
                                                      const TimeDomainOptions& options,
                                                      ProgressSink* progress = nullptr);
+
+/// Band and packet of a broadband diffraction run (runWaveCurve): the body is held fixed in an incident
+/// wave packet, a sum of regular waves whose amplitudes follow a Gaussian in encounter frequency.
+struct WaveCurveOptions {
+  /// Requested band of wave (absolute) frequencies [rad/s] and the number of equally spaced output
+  /// frequencies (>= 2), or explicit output frequencies within the band.
+  double omegaMin = 0.0;
+  double omegaMax = 0.0;
+  int count = 30;
+  std::vector<double> outputOmegas;
+  /// Heading of the waves chi [rad] (pi = head seas, regular_wave.hpp).
+  double heading = kPi;
+  /// Packet width in time, sigma = pulseWidthFactor / half-band of encounter frequencies [s].
+  double pulseWidthFactor = 2.0;
+  double fineZoneWavelengths = 3.0;
+  double tailTolerance = 2e-3;
+  double tailPeriods = 0.5;
+};
+
+/// Exciting-force curves (Froude-Krylov + diffraction, body fixed) from one packet run.
+struct WaveCurveResult {
+  /// Output wave frequencies and their encounter frequencies [rad/s].
+  std::vector<double> omegas;
+  std::vector<double> omegasE;
+  /// Complex exciting force and moment per unit wave amplitude [N/m, N m/m], phase relative to the incident
+  /// crest at the origin (as WaveResult::force of a fixed body).
+  std::vector<std::array<std::complex<double>, 6>> force;
+  /// Usable band of wave frequencies [rad/s] and the limits that set its ends.
+  double usableMin = 0.0;
+  double usableMax = 0.0;
+  std::string usableMinLimit;
+  std::string usableMaxLimit;
+  bool settled = false;
+  double tailRatio = 0.0;
+  /// Regular components of the packet.
+  int components = 0;
+  DiscretisationReport discretisation;
+  /// Time series: t [s], incident elevation at the origin [m], force on each mode [N, N m].
+  std::vector<double> times;
+  std::vector<double> incidentElevation;
+  std::vector<Vector6d> forces;
+};
+
+/// The exciting forces over a band of wave frequencies from one run with the body fixed in a wave packet
+/// (encounter frequencies at forward speed; following seas only below the encounter-frequency maximum
+/// g / (4 U cos chi)). Throws InputError, SolverDivergenceError, CancelledError.
+WaveCurveResult runWaveCurve(const SeakeepingBody& body, const WaveCurveOptions& band,
+                             const TimeDomainOptions& options, ProgressSink* progress = nullptr);
 
 /// Which modes move in a wave run.
 struct MotionModes {

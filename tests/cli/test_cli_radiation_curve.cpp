@@ -20,9 +20,10 @@ using helmwave::testing::runCli;
 TEST(CliRadiationCurve, CurveKeysFilesAndWamitOutput) {
   const auto directory = std::filesystem::path(HELMWAVE_BINARY_DIR) / "test_scratch" / "cli_radiation_curve";
   std::filesystem::remove_all(directory);
-  const CliRun run = runCli("radiation --hull hemisphere:r=1 --panels 150 --rho 1000 --dof heave,surge "
-                            "--omega-range 2:4:5 --json --format wamit --out " +
-                            directory.string());
+  const CliRun run = runCli(
+      "radiation --hull hemisphere:r=1 --panels 150 --rho 1000 --dof heave,surge "
+      "--omega-range 2:4:5 --json --format wamit --out " +
+      directory.string());
   ASSERT_EQ(run.exitCode, 0) << run.output;
   const nlohmann::json out = nlohmann::json::parse(run.output);
   ASSERT_EQ(out["curve"].size(), 5u);
@@ -66,8 +67,9 @@ TEST(CliRadiationCurve, CurveKeysFilesAndWamitOutput) {
   EXPECT_EQ(finite % 12, 0);
   EXPECT_GE(finite, 12);
 
-  const CliRun single = runCli("radiation --hull hemisphere:r=1 --panels 150 --rho 1000 --dof heave "
-                               "--omega-range 2:4:3 --json");
+  const CliRun single = runCli(
+      "radiation --hull hemisphere:r=1 --panels 150 --rho 1000 --dof heave "
+      "--omega-range 2:4:3 --json");
   ASSERT_EQ(single.exitCode, 0) << single.output;
   const nlohmann::json one = nlohmann::json::parse(single.output);
   for (const char* key : {"omega", "added_mass", "damping", "added_mass_column", "damping_column"})
@@ -84,4 +86,51 @@ TEST(CliRadiationCurve, RefusesBadRangesAndCombinations) {
     EXPECT_NE(run.exitCode, 0) << arguments;
     EXPECT_EQ(run.output.find("terminate"), std::string::npos) << run.output;
   }
+}
+
+TEST(CliSeakeepingCurve, RaoCurveAgreesWithTheFreeMotionRunAndWritesWamitFiles) {
+  // seakeeping --omega-range: exciting forces from one wave-packet run, heave added mass and damping from one
+  // pulse run, the RAO from the frequency-domain equation; against the free-heave time-domain run at one
+  // frequency below the resonance (measured: 1.7 % in amplitude, 0.1 deg in phase on this coarse hull; the
+  // single-frequency run carries its beach-reflection ripple, docs/radiation-curves.md).
+  const auto directory = std::filesystem::path(HELMWAVE_BINARY_DIR) / "test_scratch" / "cli_seakeeping_curve";
+  std::filesystem::remove_all(directory);
+  const std::string hull = "seakeeping --hull hemisphere:r=1 --panels 150 --rho 1000 --dofs heave ";
+  const CliRun curveRun =
+      runCli(hull + "--omega-range 2:2.6:4 --json --format wamit --out " + directory.string());
+  ASSERT_EQ(curveRun.exitCode, 0) << curveRun.output;
+  const nlohmann::json curve = nlohmann::json::parse(curveRun.output);
+  ASSERT_EQ(curve["curve"].size(), 4u);
+  const auto& point = curve["curve"][0];
+  for (const char* key : {"omega", "omega_e", "rao", "force_per_amplitude", "usable"})
+    EXPECT_TRUE(point.contains(key)) << key;
+  EXPECT_TRUE(curve.contains("usable_range"));
+  const CliRun singleRun =
+      runCli(hull + "--omega 2 --amplitude 0.02 --periods 20 --fs-first-spacing hull-row --json");
+  ASSERT_EQ(singleRun.exitCode, 0) << singleRun.output;
+  const nlohmann::json single = nlohmann::json::parse(singleRun.output);
+  EXPECT_NEAR(
+      point["rao"]["heave"]["amplitude"].get<double>() / single["rao"]["heave"]["amplitude"].get<double>(),
+      1.0, 0.03);
+  EXPECT_NEAR(point["rao"]["heave"]["phase_deg"].get<double>(),
+              single["rao"]["heave"]["phase_deg"].get<double>(), 3.0);
+  // (The free run's force_per_amplitude is the total hydrodynamic force on the moving body, not the exciting
+  // force; the exciting force is checked against Haskind in tests/seakeeping/test_radiation_curves.cpp.)
+  // helmwave.3: PER BETA I |X| phase Re Im with X / (rho g) (ULEN = 1); helmwave.4 the heave RAO only.
+  for (const char* file : {"helmwave.3", "helmwave.4", "seakeeping-curve.csv", "seakeeping-curve.json"})
+    EXPECT_TRUE(std::filesystem::exists(directory / file)) << file;
+  std::ifstream motions(directory / "helmwave.4");
+  std::string line;
+  int lines = 0;
+  while (std::getline(motions, line)) {
+    std::istringstream fields(line);
+    double period = 0.0, beta = 0.0, amplitude = 0.0, phase = 0.0, re = 0.0, im = 0.0;
+    int i = 0;
+    ASSERT_TRUE(fields >> period >> beta >> i >> amplitude >> phase >> re >> im) << line;
+    EXPECT_EQ(i, 3);
+    EXPECT_EQ(beta, 180.0);
+    EXPECT_NEAR(std::hypot(re, im), amplitude, 1e-5 * amplitude);
+    ++lines;
+  }
+  EXPECT_GE(lines, 1);
 }

@@ -28,7 +28,9 @@ TEST(WamitNumeric, RadiationTableRoundTripsWithWamitNormalisation) {
   const auto file = std::filesystem::path(HELMWAVE_BINARY_DIR) / "test_scratch" / "wamit_roundtrip.1";
   std::filesystem::create_directories(file.parent_path());
   const double rho = 1025.0, length = 2.0;
-  writeFileAtomically(file, [&](std::ostream& stream) { io::writeWamitRadiation(stream, {limit, entry}, rho, length); });
+  writeFileAtomically(file, [&](std::ostream& stream) {
+    io::writeWamitRadiation(stream, {limit, entry}, rho, length);
+  });
   // WAMIT's layout: period, I, J, Abar, Bbar with Abar = A / (rho L^k), Bbar = B / (rho L^k omega).
   std::ifstream text(file);
   std::string first;
@@ -57,7 +59,8 @@ TEST(WamitNumeric, RadiationTableRoundTripsWithWamitNormalisation) {
   EXPECT_FALSE(periods[0].present(2, 4));
   EXPECT_NEAR(periods[0].addedMass(2, 2), 1.5e8, 1e-6 * 1.5e8);
   for (int row = 0; row < 6; ++row) {
-    EXPECT_NEAR(periods[1].addedMass(row, 4), entry.addedMass(row, 4), 1e-6 * std::abs(entry.addedMass(row, 4)));
+    EXPECT_NEAR(periods[1].addedMass(row, 4), entry.addedMass(row, 4),
+                1e-6 * std::abs(entry.addedMass(row, 4)));
     EXPECT_NEAR(periods[1].damping(row, 4), entry.damping(row, 4), 1e-6 * entry.damping(row, 4));
   }
 }

@@ -15,6 +15,7 @@
 #include "core/mesh/builtin_hulls.hpp"
 #include "core/seakeeping/frequency_response.hpp"
 #include "core/seakeeping/time_domain_solver.hpp"
+#include "core/waves/regular_wave.hpp"
 
 using namespace helmwave;
 using namespace helmwave::seakeeping;
@@ -76,18 +77,19 @@ TEST(FrequencyResponse, RecoversConstantAddedMassAndDampingFromAPulse) {
     velocity.push_back(pulse.velocity(t));
   }
   for (double omega : {1.0, 2.0, 3.0}) {
-    const AddedMassDamping value =
-        addedMassDampingFromTransforms(fourierTransform(force, dt, omega), fourierTransform(velocity, dt, omega),
-                                       omega);
+    const AddedMassDamping value = addedMassDampingFromTransforms(
+        fourierTransform(force, dt, omega), fourierTransform(velocity, dt, omega), omega);
     // (xi'' by central differences: 1e-6 relative)
     EXPECT_NEAR(value.addedMass, addedMass, 1e-5 * addedMass) << omega;
     EXPECT_NEAR(value.damping, damping, 1e-5 * damping) << omega;
     // The analytic spectrum of the velocity matches its transform.
     EXPECT_NEAR(std::abs(fourierTransform(velocity, dt, omega)) / pulse.velocitySpectrum(omega), 1.0, 1e-6);
   }
-  EXPECT_NEAR(pulse.velocitySpectrum(pulse.peakFrequency() * 1.01), pulse.velocitySpectrum(pulse.peakFrequency()),
+  EXPECT_NEAR(pulse.velocitySpectrum(pulse.peakFrequency() * 1.01),
+              pulse.velocitySpectrum(pulse.peakFrequency()),
               1e-3 * pulse.velocitySpectrum(pulse.peakFrequency()));
-  EXPECT_LT(pulse.velocitySpectrum(pulse.peakFrequency() * 1.05), pulse.velocitySpectrum(pulse.peakFrequency()));
+  EXPECT_LT(pulse.velocitySpectrum(pulse.peakFrequency() * 1.05),
+            pulse.velocitySpectrum(pulse.peakFrequency()));
 }
 
 TEST(FrequencyResponse, RetardationFunctionOfAGaussianDampingCurve) {
@@ -131,7 +133,8 @@ TEST(RadiationCurves, PulseRunEqualsSingleFrequencyRunOnTheSameGrid) {
   EXPECT_NEAR(curves[0].addedMass[0](2) / single.addedMass(2), 1.0, 3e-3);
   EXPECT_NEAR(curves[0].damping[0](2) / single.damping(2), 1.0, 3e-3);
   const RadiationCurveResult surgeAlone = runRadiationCurve(body, 0, band, 0.02, options);
-  EXPECT_NEAR(curves[1].addedMass[0](0), surgeAlone.addedMass[0](0), 1e-9 * std::abs(surgeAlone.addedMass[0](0)));
+  EXPECT_NEAR(curves[1].addedMass[0](0), surgeAlone.addedMass[0](0),
+              1e-9 * std::abs(surgeAlone.addedMass[0](0)));
   EXPECT_NEAR(curves[1].damping[0](0), surgeAlone.damping[0](0), 1e-9 * std::abs(surgeAlone.damping[0](0)));
   // A_inf of the curve equals the single-frequency limit's order of magnitude and is positive in heave.
   EXPECT_GT(curves[0].infiniteFrequencyAddedMass(2), 0.0);
@@ -171,5 +174,46 @@ TEST(RadiationCurves, HemisphereHeaveAndSurgeAgainstHulmeFromOneRunEach) {
       EXPECT_NEAR(a / table[k][1], 1.0, 0.05) << c.name << " K a " << table[k][0];
       EXPECT_NEAR(b / table[k][2], 1.0, 0.05) << c.name << " K a " << table[k][0];
     }
+  }
+}
+
+TEST(WaveCurves, HemisphereExcitingForcesAgainstHaskindWithHulmesDamping) {
+  // Exciting force on the fixed hemisphere in head seas from one wave-packet run, against the Haskind
+  // relation with Hulme's damping (deep water, axisymmetric body): |X3| = sqrt(2 rho g^2 B33 / (k omega)),
+  // |X1| = sqrt(4 rho g^2 B11 / (k omega)). The single-frequency run on the same hull ripples by +-2 % with
+  // the beach position at K a 1 (9461-9826 N/m against Haskind's 10003; docs/radiation-curves.md); the packet
+  // run has no late reflections. Measured here: within 2.5 %.
+  const SeakeepingBody body = hemisphere(576, true);
+  TimeDomainOptions options;
+  options.rho = kRho;
+  options.stepsPerPeriod = 0;
+  options.firstSpacingFromHullRow = true;
+  options.grid.domainWavelengths = 2.0;
+  options.grid.beachWavelengths = 1.0;
+  WaveCurveOptions band;
+  band.omegaMin = std::sqrt(0.28 * kGravity);
+  band.omegaMax = std::sqrt(2.1 * kGravity);
+  const auto heave = hulmeTable("heave", 0.3, 2.0);
+  const auto surge = hulmeTable("surge", 0.3, 1.4);
+  for (const auto& row : heave)
+    band.outputOmegas.push_back(std::sqrt(row[0] * kGravity));
+  const WaveCurveResult curve = runWaveCurve(body, band, options);
+  EXPECT_TRUE(curve.settled) << curve.tailRatio;
+  const double volume = 2.0 / 3.0 * kPi;
+  for (std::size_t k = 0; k < heave.size(); ++k) {
+    const double omega = band.outputOmegas[k];
+    const double waveNumber = omega * omega / kGravity;
+    const double b33 = heave[k][2] * kRho * volume * omega;
+    const double haskind3 = std::sqrt(2.0 * kRho * kGravity * kGravity * b33 / (waveNumber * omega));
+    EXPECT_NEAR(std::abs(curve.force[k][2]) / haskind3, 1.0, 0.04) << "heave K a " << heave[k][0];
+    for (const auto& surgeRow : surge) {
+      if (std::abs(surgeRow[0] - heave[k][0]) > 1e-9)
+        continue;
+      const double b11 = surgeRow[2] * kRho * volume * omega;
+      const double haskind1 = std::sqrt(4.0 * kRho * kGravity * kGravity * b11 / (waveNumber * omega));
+      EXPECT_NEAR(std::abs(curve.force[k][0]) / haskind1, 1.0, 0.04) << "surge K a " << heave[k][0];
+    }
+    // Head seas on a body symmetric about y = 0: no sway, roll or yaw.
+    EXPECT_LT(std::abs(curve.force[k][1]), 1e-6 * std::abs(curve.force[k][0]));
   }
 }
