@@ -427,13 +427,14 @@ void registerRadiationCommand(CLI::App& application) {
                       "frequency of the forced oscillation [rad/s] (the encounter frequency when U > 0)");
   command->add_option(
       "--omega-range", options->omegaRange,
-      "MIN:MAX:N: whole curves from one broadband (pulse) run per mode, N equally spaced "
-      "frequencies [rad/s]; the grid resolves MAX and absorbs MIN; --periods caps the record in "
-      "periods of MIN (docs/radiation-curves.md)");
+      "MIN:MAX:N: whole curves from one broadband (pulse) run, N equally spaced frequencies [rad/s]; the "
+      "grid resolves MAX and absorbs MIN; --periods caps the record in periods of MIN; curve "
+      "defaults unless given: --fs-domain 2 --fs-beach 1 --fs-first-spacing hull-row "
+      "(docs/radiation-curves.md)");
   command->add_option(
       "--out", options->outDirectory,
-      "with --omega-range: write radiation-curve.csv, radiation-curve.json and retardation.csv "
-      "(K_ij(t)) into this directory");
+      "with --omega-range: write radiation-curve.csv, radiation-curve.json, retardation.csv (K_ij(t)) "
+      "and pulse-record-MODE.csv (time series) into this directory");
   command
       ->add_option("--format", options->format,
                    "with --out: csv (default) or wamit (also helmwave.1, WAMIT .1 layout, ULEN = 1)")
@@ -445,13 +446,14 @@ void registerRadiationCommand(CLI::App& application) {
       ->capture_default_str();
   command
       ->add_option("--curve-pulse-width", options->curve.pulseWidthFactor,
-                   "with --omega-range: Gaussian pulse width sigma times MAX [-]")
+                   "with --omega-range: width sigma of the Gaussian wave-packet pulse times half the band "
+                   "(MAX - MIN) / 2 [-]")
       ->capture_default_str();
   command
       ->add_option(
           "--curve-tail-tolerance", options->curve.tailTolerance,
           "with --omega-range: the record ends when the forced mode's force stays below this fraction "
-          "of its peak for one period of MIN")
+          "of its peak for half a period of MIN")
       ->capture_default_str();
   command->add_option("--speed", options->speed, "forward speed U [m/s]")->capture_default_str();
   command->add_option("--amplitude", options->amplitude, "oscillation amplitude [m or rad] (default 0.01 L)");

@@ -640,7 +640,8 @@ void registerSeakeepingCommand(CLI::App& application) {
   command->add_option("--omega-range", options->omegaRange,
                       "MIN:MAX:N wave frequencies [rad/s]: exciting forces from one wave-packet run with the "
                       "body fixed, and for the free --dofs the added mass and damping from one pulse run, "
-                      "RAOs from the frequency-domain equation (docs/radiation-curves.md)");
+                      "RAOs from the frequency-domain equation; curve defaults as radiation --omega-range "
+                      "(docs/radiation-curves.md)");
   command
       ->add_option("--format", options->format,
                    "with --omega-range and --out: csv (default) or wamit (also helmwave.3 exciting forces "
@@ -656,7 +657,9 @@ void registerSeakeepingCommand(CLI::App& application) {
       "dynamic_pressure_Pa) and free_surface_NNN.vtp (elevation_m) per saved instant, seakeeping.pvd (the "
       "time series of both), hull_harmonic.vtp and free_surface_harmonic.vtp (first-harmonic amplitude and "
       "phase "
-      "over the last period)");
+      "over the last period); with --omega-range: seakeeping-curve.csv and seakeeping-curve.json (and the "
+      "WAMIT "
+      "files of --format wamit)");
   command->add_option("--figures", options->figures,
                       "render wave_elevation.png (plan view at the last saved instant), wave_amplitude.png "
                       "(first-harmonic amplitude / zeta_a over the last period), hull_pressure_amplitude.png "
