@@ -37,9 +37,7 @@ struct RadiationOptions {
   std::string format = "csv";
   seakeeping::RadiationCurveOptions curve;
   /// Whether --fs-domain, --fs-beach, --fs-first-spacing were given (the curve mode has its own defaults).
-  bool givenDomain = false;
-  bool givenBeach = false;
-  bool givenFirstSpacing = false;
+  CurveFlagsGiven given;
   double speed = 0.0;
   double amplitude = 0.0;
   double rho = kSeaWaterDensity;
@@ -93,15 +91,7 @@ void runRadiationCurveCommand(const RadiationOptions& options) {
   seakeeping::TimeDomainOptions settings = options.numerics;
   settings.rho = options.rho;
   settings.speed = options.speed;
-  // Curve defaults (docs/radiation-curves.md): the record ends before waves come back from far away, so a
-  // domain of 2 and a beach of 1 wave length of MIN suffice; the grid starts at the hull's waterline row
-  // (first-order junction error, docs/seakeeping-hemisphere.md).
-  if (!options.givenDomain)
-    settings.grid.domainWavelengths = 2.0;
-  if (!options.givenBeach)
-    settings.grid.beachWavelengths = 1.0;
-  if (!options.givenFirstSpacing)
-    settings.firstSpacingFromHullRow = true;
+  applyCurveDefaults(settings, options.given);
   printEstimateOnStderr(settings);
   const double amplitude = options.amplitude > 0.0 ? options.amplitude : 0.01 * body.length;
   TerminalProgress progress;
@@ -123,13 +113,13 @@ void runRadiationCurveCommand(const RadiationOptions& options) {
   }
   double usableMin = 0.0, usableMax = 1e300;
   for (const auto& result : results) {
-    usableMin = std::max(usableMin, result.usableMin);
-    usableMax = std::min(usableMax, result.usableMax);
+    usableMin = std::max(usableMin, result.usable.min);
+    usableMax = std::min(usableMax, result.usable.max);
   }
   if (usableMin > band.omegaMin * (1.0 + 1e-9) || usableMax < band.omegaMax * (1.0 - 1e-9)) {
     std::cerr << "warning: usable range " << usableMin << " to " << usableMax << " rad/s of the requested "
-              << band.omegaMin << " to " << band.omegaMax << " (limits: " << results.front().usableMinLimit
-              << ", " << results.front().usableMaxLimit << ")\n";
+              << band.omegaMin << " to " << band.omegaMax << " (limits: " << results.front().usable.minLimit
+              << ", " << results.front().usable.maxLimit << ")\n";
   }
   const bool all = several;
   const std::size_t count = results.front().omegas.size();
@@ -152,7 +142,7 @@ void runRadiationCurveCommand(const RadiationOptions& options) {
   out["speed_m_s"] = options.speed;
   out["omega_range"] = {band.omegaMin, band.omegaMax, band.count};
   out["usable_range"] = {usableMin, usableMax};
-  out["usable_range_limits"] = {results.front().usableMinLimit, results.front().usableMaxLimit};
+  out["usable_range_limits"] = {results.front().usable.minLimit, results.front().usable.maxLimit};
   out["reference_point_m"] = {body.reference.x(), body.reference.y(), body.reference.z()};
   nlohmann::json curve = nlohmann::json::array();
   for (std::size_t k = 0; k < count; ++k) {
@@ -180,21 +170,13 @@ void runRadiationCurveCommand(const RadiationOptions& options) {
     out["infinite_frequency_added_mass_column"] = vectorToJson(infinite.col(results.front().mode));
   nlohmann::json runs = nlohmann::json::array();
   for (const auto& result : results) {
-    const auto& d = result.discretisation;
     nlohmann::json run;
     run["dof"] = seakeeping::modeNames()[static_cast<std::size_t>(result.mode)];
     run["settled"] = result.settled;
     run["tail_ratio"] = result.tailRatio;
     run["record_s"] = result.times.back();
     run["pulse_width_s"] = result.pulseWidth;
-    run["hull_panels"] = d.hullPanels;
-    run["free_surface_panels"] = d.freeSurfacePanels;
-    run["time_step_s"] = d.timeStep;
-    run["steps"] = d.steps;
-    run["setup_seconds"] = d.setupSeconds;
-    run["seconds_per_step"] = d.stepSeconds;
-    run["linearisation"] = d.linearisation;
-    addEstimateToJson(d, run);
+    addDiscretisationToJson(result.discretisation, run);
     runs.push_back(run);
   }
   out["runs"] = runs;
@@ -385,12 +367,7 @@ void runRadiationCommand(const RadiationOptions& options) {
   out["speed_m_s"] = options.speed;
   out["periods_used"] = result.periodsUsed;
   out["settled"] = result.settled;
-  out["linearisation"] = d.linearisation;
-  out["convective_force"] = d.convectiveForce;
-  out["hull_panels"] = d.hullPanels;
-  out["free_surface_panels"] = d.freeSurfacePanels;
-  out["time_step_s"] = d.timeStep;
-  addEstimateToJson(d, out);
+  addDiscretisationToJson(d, out);
   out["reference_point_m"] = {body.reference.x(), body.reference.y(), body.reference.z()};
   printJson(out);
 }
@@ -464,9 +441,7 @@ void registerRadiationCommand(CLI::App& application) {
       "print one JSON object: added_mass, damping (SI), rho_kg_m3, omega_e, periods_used, ..., "
       "estimated_memory_bytes, estimated_seconds (the estimate printed on stderr before assembly)");
   command->callback([options, command]() {
-    options->givenDomain = command->count("--fs-domain") > 0;
-    options->givenBeach = command->count("--fs-beach") > 0;
-    options->givenFirstSpacing = command->count("--fs-first-spacing") > 0;
+    options->given = curveFlagsGiven(command);
     runRadiationCommand(*options);
   });
 }

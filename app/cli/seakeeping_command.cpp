@@ -54,9 +54,7 @@ struct SeakeepingOptions {
   std::optional<std::string> figures;
   std::string omegaRange;
   std::string format = "csv";
-  bool givenDomain = false;
-  bool givenBeach = false;
-  bool givenFirstSpacing = false;
+  CurveFlagsGiven given;
   bool json = false;
 };
 
@@ -331,12 +329,7 @@ void runSeakeepingCurveCommand(const SeakeepingOptions& options) {
   seakeeping::TimeDomainOptions settings = options.numerics;
   settings.rho = options.rho;
   settings.speed = speed;
-  if (!options.givenDomain)
-    settings.grid.domainWavelengths = 2.0;
-  if (!options.givenBeach)
-    settings.grid.beachWavelengths = 1.0;
-  if (!options.givenFirstSpacing)
-    settings.firstSpacingFromHullRow = true;
+  applyCurveDefaults(settings, options.given);
   printEstimateOnStderr(settings);
   TerminalProgress progress;
   seakeeping::WaveCurveOptions band;
@@ -356,7 +349,7 @@ void runSeakeepingCurveCommand(const SeakeepingOptions& options) {
   }
   const std::size_t count = waves.omegas.size();
   std::vector<std::array<std::complex<double>, 6>> raos(count);
-  double usableMin = waves.usableMin, usableMax = waves.usableMax;
+  double usableMin = waves.usable.min, usableMax = waves.usable.max;
   std::vector<seakeeping::RadiationCurveResult> radiation;
   if (!free.empty()) {
     seakeeping::RadiationCurveOptions radiationBand;
@@ -395,8 +388,8 @@ void runSeakeepingCurveCommand(const SeakeepingOptions& options) {
     // The radiation usable band is in encounter frequencies: keep the output points inside both.
     for (const auto& column : radiation) {
       for (std::size_t k = 0; k < count; ++k) {
-        const bool inside = waves.omegasE[k] >= column.usableMin * (1.0 - 1e-12) &&
-                            waves.omegasE[k] <= column.usableMax * (1.0 + 1e-12);
+        const bool inside = waves.omegasE[k] >= column.usable.min * (1.0 - 1e-12) &&
+                            waves.omegasE[k] <= column.usable.max * (1.0 + 1e-12);
         if (!inside && waves.omegas[k] >= usableMin && waves.omegas[k] <= usableMax) {
           if (k < count / 2)
             usableMin = std::max(usableMin, k + 1 < count ? waves.omegas[k + 1] : waves.omegas[k]);
@@ -436,18 +429,17 @@ void runSeakeepingCurveCommand(const SeakeepingOptions& options) {
   out["rho_kg_m3"] = options.rho;
   out["omega_range"] = {range.omegaMin, range.omegaMax, range.count};
   out["usable_range"] = {usableMin, usableMax};
-  out["usable_range_limits"] = {waves.usableMinLimit, waves.usableMaxLimit};
+  out["usable_range_limits"] = {waves.usable.minLimit, waves.usable.maxLimit};
   out["center_of_gravity_m"] = {body.reference.x(), body.reference.y(), body.reference.z()};
   out["curve"] = curve;
   out["settled"] = waves.settled &&
                    std::all_of(radiation.begin(), radiation.end(), [](const auto& r) { return r.settled; });
-  out["wave_packet"] = {{"components", waves.components},
-                        {"record_s", waves.times.back()},
-                        {"hull_panels", waves.discretisation.hullPanels},
-                        {"free_surface_panels", waves.discretisation.freeSurfacePanels},
-                        {"steps", waves.discretisation.steps},
-                        {"time_step_s", waves.discretisation.timeStep},
-                        {"settled", waves.settled}};
+  nlohmann::json packet;
+  packet["components"] = waves.components;
+  packet["record_s"] = waves.times.back();
+  packet["settled"] = waves.settled;
+  addDiscretisationToJson(waves.discretisation, packet);
+  out["wave_packet"] = packet;
   if (!options.out.empty()) {
     const std::filesystem::path directory(options.out);
     std::error_code error;
@@ -669,9 +661,7 @@ void registerSeakeepingCommand(CLI::App& application) {
       "print one JSON object: omega_e, rao {mode: {amplitude, phase_deg}}, ..., "
       "estimated_memory_bytes, estimated_seconds (the estimate printed on stderr before assembly)");
   command->callback([options, command]() {
-    options->givenDomain = command->count("--fs-domain") > 0;
-    options->givenBeach = command->count("--fs-beach") > 0;
-    options->givenFirstSpacing = command->count("--fs-first-spacing") > 0;
+    options->given = curveFlagsGiven(command);
     runSeakeepingCommand(*options);
   });
 }

@@ -141,4 +141,33 @@ seakeeping::RadiationCurveOptions parseOmegaRange(const std::string& text) {
   return band;
 }
 
+CurveFlagsGiven curveFlagsGiven(const CLI::App* command) {
+  CurveFlagsGiven given;
+  given.domain = command->count("--fs-domain") > 0;
+  given.beach = command->count("--fs-beach") > 0;
+  given.firstSpacing = command->count("--fs-first-spacing") > 0;
+  return given;
+}
+
+void applyCurveDefaults(seakeeping::TimeDomainOptions& settings, const CurveFlagsGiven& given) {
+  if (!given.domain)
+    settings.grid.domainWavelengths = 2.0;
+  if (!given.beach)
+    settings.grid.beachWavelengths = 1.0;
+  if (!given.firstSpacing)
+    settings.firstSpacingFromHullRow = true;
+}
+
+void addDiscretisationToJson(const seakeeping::DiscretisationReport& report, nlohmann::json& json) {
+  json["hull_panels"] = report.hullPanels;
+  json["free_surface_panels"] = report.freeSurfacePanels;
+  json["time_step_s"] = report.timeStep;
+  json["steps"] = report.steps;
+  json["setup_seconds"] = report.setupSeconds;
+  json["seconds_per_step"] = report.stepSeconds;
+  json["linearisation"] = report.linearisation;
+  json["convective_force"] = report.convectiveForce;
+  addEstimateToJson(report, json);
+}
+
 }  // namespace helmwave::cli

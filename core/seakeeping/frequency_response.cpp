@@ -6,6 +6,24 @@
 
 namespace helmwave::seakeeping {
 
+void UsableRange::raiseMin(double omega, const char* why) {
+  if (std::isfinite(omega) && omega > min) {
+    min = omega;
+    minLimit = why;
+  }
+}
+
+void UsableRange::lowerMax(double omega, const char* why) {
+  if (std::isfinite(omega) && omega < max) {
+    max = omega;
+    maxLimit = why;
+  }
+}
+
+bool UsableRange::contains(double omega) const {
+  return omega >= min * (1.0 - 1e-12) && omega <= max * (1.0 + 1e-12);
+}
+
 std::complex<double> fourierTransform(const std::vector<double>& samples, double dt, double omega) {
   const std::size_t count = samples.size();
   if (count == 0)

@@ -8,9 +8,25 @@
 /// so that a record x(t) = Re{X0 exp(i omega t)} corresponds to the complex amplitude X0.
 
 #include <complex>
+#include <string>
 #include <vector>
 
 namespace helmwave::seakeeping {
+
+/// The band of frequencies [rad/s] within which a curve is trustworthy, and the limit that set each end
+/// ("requested" while no limit is tighter than the requested band).
+struct UsableRange {
+  double min = 0.0;
+  double max = 0.0;
+  std::string minLimit = "requested";
+  std::string maxLimit = "requested";
+  /// Raises min to omega when omega is finite and above it, naming why.
+  void raiseMin(double omega, const char* why);
+  /// Lowers max to omega when omega is finite and below it, naming why.
+  void lowerMax(double omega, const char* why);
+  /// Whether omega lies within [min, max] (relative round-off allowed).
+  bool contains(double omega) const;
+};
 
 /// Trapezoidal Fourier transform X(omega) = int x(t) exp(-i omega t) dt of samples x_n at t_n = n dt,
 /// n = 0..N-1 [units of x times s]. The record is taken as zero outside [t_0, t_{N-1}].

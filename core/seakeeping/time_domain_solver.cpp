@@ -456,6 +456,35 @@ RadiationResult runRadiation(const SeakeepingBody& body, int mode, double omega,
   return result;
 }
 
+void CurveBandOptions::validate(const char* command) const {
+  if (!(std::isfinite(omegaMin) && std::isfinite(omegaMax) && omegaMin > 0.0 && omegaMax > omegaMin)) {
+    std::ostringstream message;
+    message << command << ": the frequency range needs 0 < MIN < MAX, got " << omegaMin << ":" << omegaMax
+            << " rad/s";
+    throw InputError(message.str());
+  }
+  if (outputOmegas.empty() && (count < 2 || count > 10000))
+    throw InputError(std::string(command) + ": the frequency range needs 2..10000 frequencies");
+  for (const double omega : outputOmegas) {
+    if (!(omega >= omegaMin * (1.0 - 1e-12) && omega <= omegaMax * (1.0 + 1e-12)))
+      throw InputError(std::string(command) + ": an output frequency lies outside the band");
+  }
+  if (!(pulseWidthFactor > 0.0) || !(fineZoneWavelengths >= 0.0) || !(tailTolerance > 0.0) ||
+      !(tailPeriods > 0.0)) {
+    throw InputError(std::string(command) +
+                     ": pulse width, fine zone, tail tolerance and tail periods must be positive");
+  }
+}
+
+std::vector<double> CurveBandOptions::frequencies() const {
+  if (!outputOmegas.empty())
+    return outputOmegas;
+  std::vector<double> omegas;
+  for (int k = 0; k < count; ++k)
+    omegas.push_back(omegaMin + (omegaMax - omegaMin) * k / (count - 1.0));
+  return omegas;
+}
+
 std::vector<RadiationCurveResult> runRadiationCurves(
     const SeakeepingBody& body, const std::vector<int>& modes, const RadiationCurveOptions& band,
     const std::vector<double>& amplitudes, const TimeDomainOptions& options, ProgressSink* progress) {
@@ -467,22 +496,7 @@ std::vector<RadiationCurveResult> runRadiationCurves(
     if (!(amplitudes[m] > 0.0) || !std::isfinite(amplitudes[m]))
       throw InputError("radiation: amplitude must be positive");
   }
-  if (!(std::isfinite(band.omegaMin) && std::isfinite(band.omegaMax) && band.omegaMin > 0.0 &&
-        band.omegaMax > band.omegaMin)) {
-    std::ostringstream message;
-    message << "radiation: the frequency range needs 0 < MIN < MAX, got " << band.omegaMin << ":"
-            << band.omegaMax << " rad/s";
-    throw InputError(message.str());
-  }
-  if (band.outputOmegas.empty() && (band.count < 2 || band.count > 10000))
-    throw InputError("radiation: the frequency range needs 2..10000 frequencies");
-  for (const double omega : band.outputOmegas) {
-    if (!(omega >= band.omegaMin * (1.0 - 1e-12) && omega <= band.omegaMax * (1.0 + 1e-12)))
-      throw InputError("radiation: an output frequency lies outside the band");
-  }
-  if (!(band.pulseWidthFactor > 0.0) || !(band.fineZoneWavelengths >= 0.0) || !(band.tailTolerance > 0.0) ||
-      !(band.tailPeriods > 0.0))
-    throw InputError("radiation: pulse width, fine zone, tail tolerance and tail periods must be positive");
+  band.validate("radiation");
   const double shortestWave = 2.0 * kPi * kGravity / (band.omegaMax * band.omegaMax);
   const FrequencyBand grid{band.omegaMin, band.omegaMax, band.fineZoneWavelengths * shortestWave};
   // Steps per period of omegaMax (the time estimate counts `periods` periods of omegaMax).
@@ -606,11 +620,7 @@ std::vector<RadiationCurveResult> runRadiationCurves(
   engine.report_.stepSeconds = secondsSince(loopStart) / std::max(1, n);
   const double recordLength = n * dt;
 
-  std::vector<double> outputOmegas = band.outputOmegas;
-  if (outputOmegas.empty()) {
-    for (int k = 0; k < band.count; ++k)
-      outputOmegas.push_back(band.omegaMin + (band.omegaMax - band.omegaMin) * k / (band.count - 1.0));
-  }
+  const std::vector<double> outputOmegas = band.frequencies();
   const auto waveFrequency = [](double waveLength) { return std::sqrt(2.0 * kPi * kGravity / waveLength); };
   for (std::size_t m = 0; m < modeCount; ++m) {
     RadiationCurveResult& result = results[m];
@@ -637,32 +647,19 @@ std::vector<RadiationCurveResult> runRadiationCurves(
     }
 
     // Usable range: each end is the tightest of the limits that apply to it.
-    result.usableMin = band.omegaMin;
-    result.usableMinLimit = "requested";
-    result.usableMax = band.omegaMax;
-    result.usableMaxLimit = "requested";
-    const auto raiseMin = [&result](double omega, const char* why) {
-      if (omega > result.usableMin) {
-        result.usableMin = omega;
-        result.usableMinLimit = why;
-      }
-    };
-    const auto lowerMax = [&result](double omega, const char* why) {
-      if (omega < result.usableMax) {
-        result.usableMax = omega;
-        result.usableMaxLimit = why;
-      }
-    };
+    UsableRange& usable = result.usable;
+    usable.min = band.omegaMin;
+    usable.max = band.omegaMax;
     // At least 8 panels per wave length in the fine zone, at least 20 steps per period.
-    lowerMax(waveFrequency(8.0 * engine.grid_->maximumRadialSpacing()), "free-surface resolution");
-    lowerMax(2.0 * kPi / (20.0 * dt), "time step");
+    usable.lowerMax(waveFrequency(8.0 * engine.grid_->maximumRadialSpacing()), "free-surface resolution");
+    usable.lowerMax(2.0 * kPi / (20.0 * dt), "time step");
     // The beach at least one wave length wide.
     const double beachWidth = engine.grid_->domainSize() - engine.grid_->beachStart();
-    raiseMin(waveFrequency(beachWidth), "beach width");
+    usable.raiseMin(waveFrequency(beachWidth), "beach width");
     // When the force decayed within the record its transform is complete; otherwise the truncated tail
     // biases the low frequencies, taken as usable from two periods of record after the pulse on.
     if (!result.settled)
-      raiseMin(2.0 * 2.0 * kPi / std::max(recordLength - pulseEnd, 1e-12), "record length");
+      usable.raiseMin(2.0 * 2.0 * kPi / std::max(recordLength - pulseEnd, 1e-12), "record length");
     // The pulse spectrum above 1 % of its peak.
     const GaussianPulse& pulse = pulses[m];
     const double peakOmega = pulse.peakFrequency();
@@ -679,9 +676,9 @@ std::vector<RadiationCurveResult> runRadiationCurves(
           low = middle;
       }
       if (side == 0)
-        raiseMin(0.5 * (low + high), "pulse spectrum");
+        usable.raiseMin(0.5 * (low + high), "pulse spectrum");
       else
-        lowerMax(0.5 * (low + high), "pulse spectrum");
+        usable.lowerMax(0.5 * (low + high), "pulse spectrum");
     }
     result.discretisation = engine.report_;
   }
@@ -718,18 +715,7 @@ double waveFrequencyOfEncounter(double omegaE, double speed, double heading) {
 
 WaveCurveResult runWaveCurve(const SeakeepingBody& body, const WaveCurveOptions& band,
                              const TimeDomainOptions& options, ProgressSink* progress) {
-  if (!(std::isfinite(band.omegaMin) && std::isfinite(band.omegaMax) && band.omegaMin > 0.0 &&
-        band.omegaMax > band.omegaMin)) {
-    std::ostringstream message;
-    message << "seakeeping: the frequency range needs 0 < MIN < MAX, got " << band.omegaMin << ":"
-            << band.omegaMax << " rad/s";
-    throw InputError(message.str());
-  }
-  if (band.outputOmegas.empty() && (band.count < 2 || band.count > 10000))
-    throw InputError("seakeeping: the frequency range needs 2..10000 frequencies");
-  if (!(band.pulseWidthFactor > 0.0) || !(band.tailTolerance > 0.0) || !(band.tailPeriods > 0.0) ||
-      !(band.fineZoneWavelengths >= 0.0))
-    throw InputError("seakeeping: packet width, fine zone, tail tolerance and tail periods must be positive");
+  band.validate("seakeeping");
   const double speed = options.speed;
   const double heading = band.heading;
   const double following = speed * std::cos(heading);
@@ -921,11 +907,7 @@ WaveCurveResult runWaveCurve(const SeakeepingBody& body, const WaveCurveOptions&
   engine.report_.stepSeconds = secondsSince(loopStart) / std::max(1, n);
   const double recordLength = n * dt;
 
-  std::vector<double> outputOmegas = band.outputOmegas;
-  if (outputOmegas.empty()) {
-    for (int k = 0; k < band.count; ++k)
-      outputOmegas.push_back(band.omegaMin + (band.omegaMax - band.omegaMin) * k / (band.count - 1.0));
-  }
+  const std::vector<double> outputOmegas = band.frequencies();
   for (const double omega : outputOmegas) {
     const double omegaE = deepWaterEncounter(omega, speed, heading);
     const std::complex<double> elevation = fourierTransform(result.incidentElevation, dt, omegaE);
@@ -944,34 +926,21 @@ WaveCurveResult runWaveCurve(const SeakeepingBody& body, const WaveCurveOptions&
   }
   // Usable band (wave frequencies): resolution and time step at the high end, beach and record at the low
   // end, the packet spectrum at both (above 1 % of its peak).
-  result.usableMin = band.omegaMin;
-  result.usableMinLimit = "requested";
-  result.usableMax = band.omegaMax;
-  result.usableMaxLimit = "requested";
+  UsableRange& usable = result.usable;
+  usable.min = band.omegaMin;
+  usable.max = band.omegaMax;
   const auto toWave = [&](double omegaE) { return waveFrequencyOfEncounter(omegaE, speed, heading); };
-  const auto raiseMin = [&result](double omega, const char* why) {
-    if (std::isfinite(omega) && omega > result.usableMin) {
-      result.usableMin = omega;
-      result.usableMinLimit = why;
-    }
-  };
-  const auto lowerMax = [&result](double omega, const char* why) {
-    if (std::isfinite(omega) && omega < result.usableMax) {
-      result.usableMax = omega;
-      result.usableMaxLimit = why;
-    }
-  };
   const double resolvedOmega = std::sqrt(2.0 * kPi * kGravity / (8.0 * engine.grid_->maximumRadialSpacing()));
-  lowerMax(resolvedOmega, "free-surface resolution");          // the incident wave itself
-  lowerMax(toWave(resolvedOmega), "free-surface resolution");  // the radiated (encounter) wave
-  lowerMax(toWave(2.0 * kPi / (20.0 * dt)), "time step");
+  usable.lowerMax(resolvedOmega, "free-surface resolution");          // the incident wave itself
+  usable.lowerMax(toWave(resolvedOmega), "free-surface resolution");  // the radiated (encounter) wave
+  usable.lowerMax(toWave(2.0 * kPi / (20.0 * dt)), "time step");
   const double beachWidth = engine.grid_->domainSize() - engine.grid_->beachStart();
-  raiseMin(toWave(std::sqrt(2.0 * kPi * kGravity / beachWidth)), "beach width");
+  usable.raiseMin(toWave(std::sqrt(2.0 * kPi * kGravity / beachWidth)), "beach width");
   if (!result.settled)
-    raiseMin(toWave(2.0 * 2.0 * kPi / std::max(recordLength - pulseEnd, 1e-12)), "record length");
+    usable.raiseMin(toWave(2.0 * 2.0 * kPi / std::max(recordLength - pulseEnd, 1e-12)), "record length");
   const double halfWidth = std::sqrt(std::log(100.0)) * 2.0 / width;  // envelope at 1 % of its peak
-  raiseMin(toWave(std::max(1e-9, carrier - halfWidth)), "packet spectrum");
-  lowerMax(toWave(carrier + halfWidth), "packet spectrum");
+  usable.raiseMin(toWave(std::max(1e-9, carrier - halfWidth)), "packet spectrum");
+  usable.lowerMax(toWave(carrier + halfWidth), "packet spectrum");
   result.discretisation = engine.report_;
   return result;
 }

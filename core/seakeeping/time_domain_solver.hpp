@@ -31,6 +31,7 @@
 #include "core/common/progress.hpp"
 #include "core/mesh/panel_mesh.hpp"
 #include "core/seakeeping/free_surface_grid.hpp"
+#include "core/seakeeping/frequency_response.hpp"
 #include "core/seakeeping/resource_estimate.hpp"
 #include "core/seakeeping/rigid_body.hpp"
 #include "core/waves/regular_wave.hpp"
@@ -168,30 +169,40 @@ struct RadiationResult {
   std::vector<Vector6d> forces;
 };
 
-/// Band and pulse of a broadband radiation run (runRadiationCurve).
-struct RadiationCurveOptions {
-  /// Requested band of (encounter) frequencies [rad/s], 0 < omegaMin < omegaMax, and the number of equally
-  /// spaced output frequencies (>= 2).
+/// The band, output frequencies, pulse and record of a broadband run (radiation or wave packet).
+struct CurveBandOptions {
+  /// Requested band [rad/s] (encounter frequencies of a radiation run, wave frequencies of a wave-packet
+  /// run), 0 < omegaMin < omegaMax, and the number of equally spaced output frequencies (>= 2).
   double omegaMin = 0.0;
   double omegaMax = 0.0;
   int count = 30;
   /// Output frequencies [rad/s] instead of the equal spacing (each within [omegaMin, omegaMax]); empty: the
   /// count equally spaced ones.
   std::vector<double> outputOmegas;
-  /// The displacement pulse is a Gaussian wave packet (GaussianPulse, frequency_response.hpp) with its
-  /// carrier at the band centre and width sigma = pulseWidthFactor / half-band [s]: 2 puts the ends of the
-  /// band at exp(-1) of the envelope's peak and keeps the energy radiated below the band small.
-  double pulseWidthFactor = 2.0;
+  /// The excitation is a Gaussian wave packet (GaussianPulse, frequency_response.hpp) with its carrier at
+  /// the band centre (in encounter frequency) and width sigma = pulseWidthFactor / half-band [s]: 1 puts the
+  /// ends of the band at exp(-1/4) of the envelope's peak with a short record (hemisphere radiation, K a
+  /// 0.2-3: 6.2 s; factor 2: 9.1 s, the same curve within 0.2 %); larger factors radiate less below the band
+  /// but need longer records.
+  double pulseWidthFactor = 1.0;
   /// The grid keeps the panel size of the shortest wave (panelsPerWavelength per lambda(omegaMax)) out to
   /// this many of those wave lengths from the waterline, then grows to lambda(omegaMin) /
   /// panelsPerWavelength; domain and beach follow lambda(omegaMin) (FreeSurfaceGridOptions). [-]
   double fineZoneWavelengths = 3.0;
-  /// The record ends once the force of the forced mode has stayed below tailTolerance of its largest value
-  /// for tailPeriods periods of omegaMin after the pulse [-]; at the latest after TimeDomainOptions::periods
-  /// periods of omegaMin (the result is then flagged as not settled).
+  /// The record ends once the force has stayed below tailTolerance of its largest value for tailPeriods
+  /// periods of omegaMin after the pulse [-]; at the latest after TimeDomainOptions::periods (radiation) or 4
+  /// (wave packet) periods of omegaMin (the result is then flagged as not settled).
   double tailTolerance = 2e-3;
   double tailPeriods = 0.5;
+
+  /// InputError naming the command unless the band, count, output frequencies and factors are valid.
+  void validate(const char* command) const;
+  /// The output frequencies: outputOmegas, or count equally spaced over the band.
+  std::vector<double> frequencies() const;
 };
+
+/// Band and pulse of a broadband radiation run (runRadiationCurve).
+struct RadiationCurveOptions : CurveBandOptions {};
 
 /// Added mass and damping curves of one forced mode j from one broadband run.
 struct RadiationCurveResult {
@@ -204,10 +215,7 @@ struct RadiationCurveResult {
   Vector6d infiniteFrequencyAddedMass = Vector6d::Zero();
   /// Frequencies [rad/s] within which the curve is trustworthy (free-surface resolution, beach width, pulse
   /// spectrum, steps per period, record length) and the limit that set each end.
-  double usableMin = 0.0;
-  double usableMax = 0.0;
-  std::string usableMinLimit;
-  std::string usableMaxLimit;
+  UsableRange usable;
   /// Whether the forced-mode force had decayed (tail criterion) before the record ended, and the ratio of
   /// its largest value over the last tail window to its overall largest value [-].
   bool settled = false;
@@ -240,20 +248,10 @@ std::vector<RadiationCurveResult> runRadiationCurves(const SeakeepingBody& body,
 
 /// Band and packet of a broadband diffraction run (runWaveCurve): the body is held fixed in an incident
 /// wave packet, a sum of regular waves whose amplitudes follow a Gaussian in encounter frequency.
-struct WaveCurveOptions {
-  /// Requested band of wave (absolute) frequencies [rad/s] and the number of equally spaced output
-  /// frequencies (>= 2), or explicit output frequencies within the band.
-  double omegaMin = 0.0;
-  double omegaMax = 0.0;
-  int count = 30;
-  std::vector<double> outputOmegas;
+struct WaveCurveOptions : CurveBandOptions {
+  WaveCurveOptions() { pulseWidthFactor = 2.0; }
   /// Heading of the waves chi [rad] (pi = head seas, regular_wave.hpp).
   double heading = kPi;
-  /// Packet width in time, sigma = pulseWidthFactor / half-band of encounter frequencies [s].
-  double pulseWidthFactor = 2.0;
-  double fineZoneWavelengths = 3.0;
-  double tailTolerance = 2e-3;
-  double tailPeriods = 0.5;
 };
 
 /// Exciting-force curves (Froude-Krylov + diffraction, body fixed) from one packet run.
@@ -265,10 +263,7 @@ struct WaveCurveResult {
   /// crest at the origin (as WaveResult::force of a fixed body).
   std::vector<std::array<std::complex<double>, 6>> force;
   /// Usable band of wave frequencies [rad/s] and the limits that set its ends.
-  double usableMin = 0.0;
-  double usableMax = 0.0;
-  std::string usableMinLimit;
-  std::string usableMaxLimit;
+  UsableRange usable;
   bool settled = false;
   double tailRatio = 0.0;
   /// Regular components of the packet.

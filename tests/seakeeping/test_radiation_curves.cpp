@@ -165,8 +165,8 @@ TEST(RadiationCurves, HemisphereHeaveAndSurgeAgainstHulmeFromOneRunEach) {
       band.outputOmegas.push_back(std::sqrt(row[0] * kGravity));
     const RadiationCurveResult curve = runRadiationCurve(body, c.mode, band, 0.02, options);
     EXPECT_TRUE(curve.settled) << c.name << ": tail " << curve.tailRatio;
-    EXPECT_LE(curve.usableMin, band.outputOmegas.front());
-    EXPECT_GE(curve.usableMax, band.outputOmegas.back());
+    EXPECT_LE(curve.usable.min, band.outputOmegas.front());
+    EXPECT_GE(curve.usable.max, band.outputOmegas.back());
     for (std::size_t k = 0; k < table.size(); ++k) {
       const double omega = band.outputOmegas[k];
       const double a = curve.addedMass[k](c.mode) / (kRho * volume);
