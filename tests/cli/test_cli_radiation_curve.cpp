@@ -134,3 +134,36 @@ TEST(CliSeakeepingCurve, RaoCurveAgreesWithTheFreeMotionRunAndWritesWamitFiles) 
   }
   EXPECT_GE(lines, 1);
 }
+
+TEST(CliSeakeepingCurve, ForwardSpeedExcitingForcesAgreeWithTheSingleFrequencyRun) {
+  // Wigley hull at Fn 0.2 in head seas, body fixed (double body): the wave-packet curve at omega 4.5 rad/s
+  // (omega_e 6.74) against the single-frequency diffraction run on similar numerics. Measured: heave -0.6 %,
+  // pitch -0.1 %, phases within 0.2 deg. A wrong encounter-frequency map or a missing double-body forcing
+  // term of the packet moves these by far more.
+  const std::string common =
+      "seakeeping --hull wigley --panels 200 --dofs none --froude 0.2 --rho 1000 --fs-panels-per-wavelength "
+      "6 "
+      "--json ";
+  const CliRun curveRun = runCli(common + "--omega-range 3.5:6:26");
+  ASSERT_EQ(curveRun.exitCode, 0) << curveRun.output;
+  const CliRun singleRun = runCli(common +
+                                  "--omega 4.5 --amplitude 0.01 --fs-first-spacing hull-row --fs-domain 2 "
+                                  "--fs-beach 1 --periods 14");
+  ASSERT_EQ(singleRun.exitCode, 0) << singleRun.output;
+  const nlohmann::json curve = nlohmann::json::parse(curveRun.output);
+  const nlohmann::json single = nlohmann::json::parse(singleRun.output);
+  const nlohmann::json* point = nullptr;
+  for (const auto& entry : curve["curve"]) {
+    if (std::abs(entry["omega"].get<double>() - 4.5) < 1e-9)
+      point = &entry;
+  }
+  ASSERT_NE(point, nullptr);
+  EXPECT_NEAR((*point)["omega_e"].get<double>(), single["omega_e"].get<double>(), 1e-9);
+  EXPECT_TRUE((*point)["usable"].get<bool>());
+  for (const char* mode : {"heave", "pitch"}) {
+    const auto& got = (*point)["force_per_amplitude"][mode];
+    const auto& expected = single["force_per_amplitude"][mode];
+    EXPECT_NEAR(got["amplitude"].get<double>() / expected["amplitude"].get<double>(), 1.0, 0.03) << mode;
+    EXPECT_NEAR(got["phase_deg"].get<double>(), expected["phase_deg"].get<double>(), 2.0) << mode;
+  }
+}
