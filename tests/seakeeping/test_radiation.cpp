@@ -18,6 +18,7 @@
 #include "core/common/errors.hpp"
 #include "core/mesh/builtin_hulls.hpp"
 #include "core/seakeeping/time_domain_solver.hpp"
+#include "tests/seakeeping/hemisphere_support.hpp"
 
 using namespace helmwave;
 using namespace helmwave::seakeeping;
@@ -29,31 +30,14 @@ constexpr double kRadius = 1.0;
 
 /// The unit hemisphere; graded: wet rows clustered toward the waterline (hemisphere:grading=1).
 SeakeepingBody hemisphere(int panels, bool graded) {
-  mesh::HullMeshOptions options;
-  options.targetPanels = panels;
-  const auto hull = mesh::makeBuiltinHull(
-      ParameterSpec::parse(graded ? "hemisphere:r=1,grading=1" : "hemisphere:r=1"), options);
-  SeakeepingBody body;
-  body.wetted = hull.wetted;
-  body.length = 2.0 * kRadius;
-  return body;
+  return helmwave::testing::unitHemisphere(panels, graded);
 }
 
 /// Hulme's (added mass, damping) at K a from the reference file; throws when absent.
 std::pair<double, double> hulme(const std::string& mode, double ka) {
-  std::ifstream file(std::string(HELMWAVE_RESOURCE_DIR) + "/reference/hulme1982_hemisphere.csv");
-  std::string line;
-  while (std::getline(file, line)) {
-    if (line.empty() || line[0] == '#' || line.rfind("mode", 0) == 0)
-      continue;
-    std::stringstream fields(line);
-    std::string name, kaText, a, b;
-    std::getline(fields, name, ',');
-    std::getline(fields, kaText, ',');
-    std::getline(fields, a, ',');
-    std::getline(fields, b, ',');
-    if (name == mode && std::abs(std::stod(kaText) - ka) < 1e-9)
-      return {std::stod(a), b.empty() ? NAN : std::stod(b)};
+  for (const auto& row : helmwave::testing::hulmeRows(mode)) {
+    if (std::abs(row[0] - ka) < 1e-9)
+      return {row[1], row[2]};
   }
   throw std::runtime_error("no Hulme value for " + mode);
 }

@@ -16,6 +16,7 @@
 #include "core/seakeeping/frequency_response.hpp"
 #include "core/seakeeping/time_domain_solver.hpp"
 #include "core/waves/regular_wave.hpp"
+#include "tests/seakeeping/hemisphere_support.hpp"
 
 using namespace helmwave;
 using namespace helmwave::seakeeping;
@@ -25,35 +26,15 @@ namespace {
 constexpr double kRho = 1000.0;
 
 SeakeepingBody hemisphere(int panels, bool graded) {
-  mesh::HullMeshOptions options;
-  options.targetPanels = panels;
-  const auto hull = mesh::makeBuiltinHull(
-      ParameterSpec::parse(graded ? "hemisphere:r=1,grading=1" : "hemisphere:r=1"), options);
-  SeakeepingBody body;
-  body.wetted = hull.wetted;
-  body.length = 2.0;
-  return body;
+  return helmwave::testing::unitHemisphere(panels, graded);
 }
 
 /// Hulme's table rows of one mode with both a and b given, K a in [low, high]: (K a, a, b).
 std::vector<std::array<double, 3>> hulmeTable(const std::string& mode, double low, double high) {
-  std::ifstream file(std::string(HELMWAVE_RESOURCE_DIR) + "/reference/hulme1982_hemisphere.csv");
-  std::string line;
   std::vector<std::array<double, 3>> rows;
-  while (std::getline(file, line)) {
-    if (line.empty() || line[0] == '#' || line.rfind("mode", 0) == 0)
-      continue;
-    std::stringstream fields(line);
-    std::string name, ka, a, b;
-    std::getline(fields, name, ',');
-    std::getline(fields, ka, ',');
-    std::getline(fields, a, ',');
-    std::getline(fields, b, ',');
-    if (name != mode || b.empty())
-      continue;
-    const double value = std::stod(ka);
-    if (value >= low - 1e-9 && value <= high + 1e-9)
-      rows.push_back({value, std::stod(a), std::stod(b)});
+  for (const auto& row : helmwave::testing::hulmeRows(mode)) {
+    if (!std::isnan(row[2]) && row[0] >= low - 1e-9 && row[0] <= high + 1e-9)
+      rows.push_back(row);
   }
   return rows;
 }
