@@ -159,8 +159,7 @@ void runRadiationCurveCommand(const RadiationOptions& options) {
       point["added_mass_column"] = vectorToJson(addedMass[k].col(j));
       point["damping_column"] = vectorToJson(damping[k].col(j));
     }
-    point["usable"] = results.front().omegas[k] >= usableMin * (1.0 - 1e-12) &&
-                      results.front().omegas[k] <= usableMax * (1.0 + 1e-12);
+    point["usable"] = seakeeping::UsableRange{usableMin, usableMax}.contains(results.front().omegas[k]);
     curve.push_back(point);
   }
   out["curve"] = curve;

@@ -385,24 +385,24 @@ void runSeakeepingCurveCommand(const SeakeepingOptions& options) {
       for (Eigen::Index a = 0; a < n; ++a)
         raos[k][static_cast<std::size_t>(free[static_cast<std::size_t>(a)])] = motion(a);
     }
-    // The radiation usable band is in encounter frequencies: keep the output points inside both.
-    for (const auto& column : radiation) {
-      for (std::size_t k = 0; k < count; ++k) {
-        const bool inside = waves.omegasE[k] >= column.usable.min * (1.0 - 1e-12) &&
-                            waves.omegasE[k] <= column.usable.max * (1.0 + 1e-12);
-        if (!inside && waves.omegas[k] >= usableMin && waves.omegas[k] <= usableMax) {
-          if (k < count / 2)
-            usableMin = std::max(usableMin, k + 1 < count ? waves.omegas[k + 1] : waves.omegas[k]);
-          else
-            usableMax = std::min(usableMax, k > 0 ? waves.omegas[k - 1] : waves.omegas[k]);
-        }
-      }
-    }
   }
+  // A point is usable when its wave frequency is inside the packet run's range and its encounter frequency
+  // inside every radiation run's; the reported range is the packet's, narrowed to the usable points.
   std::vector<bool> usable(count);
+  std::vector<double> usableOmegas;
+  for (std::size_t k = 0; k < count; ++k) {
+    usable[k] = waves.usable.contains(waves.omegas[k]) &&
+                std::all_of(radiation.begin(), radiation.end(),
+                            [&](const auto& column) { return column.usable.contains(waves.omegasE[k]); });
+    if (usable[k])
+      usableOmegas.push_back(waves.omegas[k]);
+  }
+  if (!radiation.empty() && !usableOmegas.empty()) {
+    usableMin = std::max(usableMin, usableOmegas.front());
+    usableMax = std::min(usableMax, usableOmegas.back());
+  }
   nlohmann::json curve = nlohmann::json::array();
   for (std::size_t k = 0; k < count; ++k) {
-    usable[k] = waves.omegas[k] >= usableMin * (1.0 - 1e-12) && waves.omegas[k] <= usableMax * (1.0 + 1e-12);
     nlohmann::json point;
     point["omega"] = waves.omegas[k];
     point["omega_e"] = waves.omegasE[k];

@@ -14,6 +14,7 @@
 #include "core/drift/mean_drift.hpp"
 #include "core/mesh/builtin_hulls.hpp"
 #include "core/seakeeping/rigid_body.hpp"
+#include "tests/seakeeping/hemisphere_support.hpp"
 
 using namespace helmwave;
 
@@ -30,17 +31,11 @@ struct HemisphereDrift {
 
 HemisphereDrift floatingHemisphere(double ka, const std::array<bool, 6>& freeModes, bool graded = false,
                                    int panels = 600) {
-  mesh::HullMeshOptions meshOptions;
-  meshOptions.targetPanels = panels;
-  const auto hull = mesh::makeBuiltinHull(
-      ParameterSpec::parse(graded ? "hemisphere:r=1,grading=1" : "hemisphere:r=1"), meshOptions);
-  seakeeping::SeakeepingBody body;
-  body.wetted = hull.wetted;
-  body.length = 2.0;
-  const double mass = kRho * seakeeping::computeHydrostatics(hull.wetted.mesh).volume;
+  seakeeping::SeakeepingBody body = helmwave::testing::unitHemisphere(panels, graded);
+  const double mass = kRho * seakeeping::computeHydrostatics(body.wetted.mesh).volume;
   body.reference = Eigen::Vector3d(0.0, 0.0, -0.2);
   body.mass = seakeeping::rigidBodyMass(mass, Eigen::Vector3d(0.5, 0.5, 0.5));
-  body.restoring = seakeeping::hydrostaticRestoring(hull.wetted.mesh, kRho, body.reference, body.reference);
+  body.restoring = seakeeping::hydrostaticRestoring(body.wetted.mesh, kRho, body.reference, body.reference);
   seakeeping::TimeDomainOptions options;
   options.rho = kRho;
   options.periods = 20;
