@@ -41,6 +41,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(assimp REQUIRED)
+# CGAL 5.5 (header-only): edge-collapse coarsening of mesh files, used by core/io/mesh_coarsening.cpp only.
+find_package(CGAL 5.5 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
 pkg_check_modules(OPENBLAS REQUIRED IMPORTED_TARGET openblas)

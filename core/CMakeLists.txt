@@ -26,8 +26,10 @@ helmwave_core_module(drift DEPENDS helmwave_seakeeping helmwave_basic_flow)
 # Table coupling needs no drift solver; direct coupling (issue 14) will use helmwave_drift once it exists.
 helmwave_core_module(coupling DEPENDS helmwave_maneuvering helmwave_waves $<TARGET_NAME_IF_EXISTS:helmwave_drift>)
 helmwave_core_module(scenario DEPENDS helmwave_maneuvering nlohmann_json::nlohmann_json)
-# Mesh readers and writers: the only core target that links assimp, so physics tests never need it.
-helmwave_core_module(io DEPENDS helmwave_mesh assimp::assimp)
+# Mesh readers and writers, and the coarsening of mesh files: the only core target that links assimp and
+# CGAL, so physics tests never need them. CGAL is private: only core/io/mesh_coarsening.cpp includes it.
+helmwave_core_module(io DEPENDS helmwave_mesh helmwave_hydrostatics assimp::assimp)
+target_link_libraries(helmwave_io PRIVATE CGAL::CGAL)
 
 # helmwave_core: everything above that exists, for the applications.
 add_library(helmwave_core INTERFACE)
