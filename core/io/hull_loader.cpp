@@ -7,6 +7,8 @@
 
 #include "core/common/errors.hpp"
 #include "core/common/parameter_spec.hpp"
+#include "core/hydrostatics/hydrostatics.hpp"
+#include "core/io/mesh_coarsening.hpp"
 #include "core/io/mesh_readers.hpp"
 #include "core/mesh/clipping.hpp"
 #include "core/mesh/mesh_checks.hpp"
@@ -99,6 +101,75 @@ std::string panelPlace(const MeshFileContents& contents, int panel) {
     text += " (line " + std::to_string(contents.sourceLines[index]) + " of the file)";
   }
   return text;
+}
+
+/// A relative change as a signed percentage with 3 significant digits ("+0.0152 %").
+std::string signedPercent(double ratio) {
+  std::ostringstream text;
+  text.precision(3);
+  text << std::showpos << 100.0 * ratio << " %";
+  return text.str();
+}
+
+/// `--panels N` below the file's wetted panel count: the wetted surface coarsened by edge collapse
+/// (mesh_coarsening.hpp), with a note of the counts and of the change in volume and waterplane area.
+/// Refused (InputError naming N) when the count does not come within kCoarsenedCountTolerance of N (the
+/// waterline edges are kept, each with a triangle of its own, and the collapses are guarded) or when the
+/// volume or waterplane area would change by more than kCoarsenedHydrostaticsTolerance.
+mesh::WettedSurface coarsenedWetted(const std::string& fileName, const mesh::WettedSurface& wetted,
+                                    int target, double gapTolerance, double waterlineTolerance,
+                                    std::vector<std::string>& notes) {
+  const std::string request = "--panels " + std::to_string(target) + ": ";
+  CoarsenedSurface coarse;
+  try {
+    coarse = coarsenToPanelCount(wetted.mesh, target, gapTolerance, waterlineTolerance);
+  } catch (const MeshError& error) {
+    throw MeshError(request + fileName + ": " + error.what());
+  }
+  const Eigen::Index reached = coarse.mesh.panelCount();
+  if (static_cast<double>(reached) > (1.0 + kCoarsenedCountTolerance) * target) {
+    throw InputError(
+        request + fileName + "'s wetted surface cannot be coarsened below " + std::to_string(reached) +
+        " panels: every further edge collapse would move one of its " +
+        std::to_string(coarse.waterlineEdges) +
+        " waterline edges (the free-surface grid starts on them), change the volume by more than " +
+        shortNumber(100.0 * kCoarseningVolumeBudget) + " % in all, turn a panel by more than " +
+        shortNumber(kCoarseningMaximumNormalTurnDegrees) + " deg or make a sliver; ask for --panels " +
+        std::to_string(reached) + " or more");
+  }
+  mesh::WaterlineRepair loops = mesh::closeWaterline(coarse.mesh, gapTolerance, waterlineTolerance);
+  if (!loops.unclosedEnds.empty()) {  // not expected: the waterline edges are kept by construction
+    throw MeshError(request + "coarsening " + fileName + " left its waterline open at " +
+                    pointText(loops.unclosedEnds.front()[0].transpose()));
+  }
+  const hydrostatics::Hydrostatics before = hydrostatics::computeHydrostatics(wetted);
+  hydrostatics::Hydrostatics after;
+  try {
+    after = hydrostatics::computeHydrostatics(loops.wetted);
+  } catch (const MeshError& error) {
+    throw MeshError(request + "coarsening " + fileName + " to " + std::to_string(reached) +
+                    " panels: " + error.what());
+  }
+  const double volumeChange = after.volume / before.volume - 1.0;
+  const double waterplaneChange =
+      before.waterplaneArea > 0.0 ? after.waterplaneArea / before.waterplaneArea - 1.0 : 0.0;
+  const std::string changes =
+      "volume " + signedPercent(volumeChange) + ", waterplane area " + signedPercent(waterplaneChange);
+  if (std::abs(volumeChange) > kCoarsenedHydrostaticsTolerance ||
+      std::abs(waterplaneChange) > kCoarsenedHydrostaticsTolerance) {
+    throw InputError(request + "coarsened to " + std::to_string(reached) + " panels, " + fileName +
+                     " would change by more than " + shortNumber(100.0 * kCoarsenedHydrostaticsTolerance) +
+                     " % (" + changes + "): ask for more panels");
+  }
+  std::string note = request + "coarsened from " + std::to_string(wetted.mesh.panelCount()) + " to " +
+                     std::to_string(reached) +
+                     " panels (triangles; edge collapse, CGAL) with the waterline kept (" +
+                     std::to_string(coarse.waterlineEdges) + " edges)";
+  if (coarse.closedSeamEdges > 0) {
+    note += " and " + std::to_string(coarse.closedSeamEdges) + " seam edges closed first";
+  }
+  notes.push_back(note + ": " + changes);
+  return std::move(loops.wetted);
 }
 
 /// The state of a mesh file's loading, kept when it fails so that inspectHull can show it.
@@ -226,16 +297,22 @@ void loadFile(const std::string& spec, const HullLoadOptions& options, FileLoad&
     wetted = surface;
     loaded.notes.push_back("the mesh is open and lies below z = 0: it is taken as the wetted surface");
   }
+  bool coarsen = false;
   if (options.targetPanels) {
-    if (*options.targetPanels > wetted.panelCount()) {
-      loaded.notes.push_back("--panels " + std::to_string(*options.targetPanels) + ": the file's " +
+    const int target = *options.targetPanels;
+    if (target < 1) {
+      throw InputError("--panels must be a positive panel count (got " + std::to_string(target) + ")");
+    }
+    if (target > wetted.panelCount()) {
+      loaded.notes.push_back("--panels " + std::to_string(target) + ": the file's " +
                              std::to_string(wetted.panelCount()) +
                              " wetted panels refined by splitting the largest (surface and waterline kept)");
-      wetted = mesh::refineToPanelCount(wetted, *options.targetPanels);
+      wetted = mesh::refineToPanelCount(wetted, target);
+    } else if (target == wetted.panelCount()) {
+      loaded.notes.push_back("--panels " + std::to_string(target) +
+                             " is the file's count of wetted panels: kept");
     } else {
-      loaded.notes.push_back("--panels " + std::to_string(*options.targetPanels) +
-                             " is not above the file's " + std::to_string(wetted.panelCount()) +
-                             " wetted panels: a mesh file is refined, never coarsened; its panels are kept");
+      coarsen = true;  // once the waterline is closed (below)
     }
   }
   mesh::WaterlineRepair waterline = mesh::closeWaterline(wetted, gapTolerance, tolerance);
@@ -257,6 +334,10 @@ void loadFile(const std::string& spec, const HullLoadOptions& options, FileLoad&
   loaded.wetted = std::move(waterline.wetted);
   if (loaded.wetted.mesh.empty()) {
     throw MeshError(spec + ": no panel lies below the waterline z = 0 (give --draft?)");
+  }
+  if (coarsen) {
+    loaded.wetted = coarsenedWetted(fileName, loaded.wetted, *options.targetPanels, gapTolerance, tolerance,
+                                    loaded.notes);
   }
   const auto [wetLow, wetHigh] = loaded.wetted.mesh.bounds();
   loaded.length = wetHigh(0) - wetLow(0);

@@ -25,8 +25,11 @@ namespace helmwave::io {
 
 /// How to load and float a hull.
 struct HullLoadOptions {
-  /// Target wetted panel count. Built-in hulls: meshed for it. Mesh files: the wetted panels are refined to
-  /// exactly this count when it is above theirs (mesh::refineToPanelCount), never coarsened.
+  /// Target wetted panel count (>= 1). Built-in hulls: meshed for it. Mesh files: above their wetted panel
+  /// count, the panels are refined to exactly this count (mesh::refineToPanelCount); below it, the wetted
+  /// surface is coarsened to about this many triangles by edge collapse with its waterline kept
+  /// (coarsenToPanelCount, core/io/mesh_coarsening.hpp), refused (InputError) unless the count comes within
+  /// 10 % of it and the volume and waterplane area within 0.1 % of the file's.
   std::optional<int> targetPanels;
   /// Draught [m]. Built-in hulls: keel to waterline. Mesh files: the mesh is moved vertically so that
   /// its lowest point is at z = -draft; without it the file's z = 0 is the calm waterline.

@@ -1,7 +1,8 @@
 /// Tests of patch-built meshes as real tools write them (issue 15): near-coincident vertices are welded,
 /// non-conforming seams (T-junctions, hanging nodes, small cracks) are accepted, patches are oriented
 /// outward, the waterline is closed across cracks, and what cannot be used (a hole, a higher-order GDF) is
-/// refused with a message naming it. `--panels` refines a mesh file keeping its surface.
+/// refused with a message naming it. `--panels` refines a mesh file keeping its surface
+/// (coarsening: test_mesh_coarsening.cpp).
 ///
 /// References: the box of tests/data/meshes/make_seam_files.py (x in [-1, 1], y in [-0.5, 0.5], draught
 /// 0.5 m): V = 1 m^3, B = (0, 0, -0.25) m, waterplane 2 m^2, BMt = 1/6 m, BMl = 2/3 m, exact for the
@@ -148,10 +149,11 @@ TEST(PatchMeshes, PanelsOptionRefinesAMeshFileToTheRequestedCount) {
   EXPECT_EQ(hull.wetted.mesh.panelCount(), 500);
   EXPECT_TRUE(hasNote(hull, "refined by splitting"));
   expectBoxHydrostatics(hull, 1e-5);
+  // Below the file's count it is coarsened (tests/io/test_mesh_coarsening.cpp), as far as its corners and
+  // waterline allow: box.obj's 5 wetted quads (10 triangles) go down to 6 triangles, not 3.
   options.targetPanels = 3;
-  const LoadedHull kept = loadHull(meshData("box.obj").string(), options);
-  EXPECT_TRUE(hasNote(kept, "never coarsened"));
-  EXPECT_EQ(kept.wetted.mesh.panelCount(), 5);
+  expectErrorMentioning<InputError>([&] { loadHull(meshData("box.obj").string(), options); },
+                                    {"--panels 3", "box.obj", "cannot be coarsened below 6 panels"});
 }
 
 /// WAMIT's hydrostatics of the tanker mesh: tanker.hst (C = Cbar rho g, ULEN = 1) and the volume and centre
