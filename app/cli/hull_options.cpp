@@ -25,9 +25,12 @@ io::LoadedHull HullOptions::load() const {
 void addHullOptions(CLI::App* command, HullOptions& hull, const HullOptionChoice& choice) {
   command->add_option("--hull", hull.spec, "hull SPEC: built-in name[:key=value,...] or mesh file (below)")
       ->required();
-  command->add_option("--panels", hull.panels,
-                      "target wetted panel count (built-in hulls: meshed for it; mesh files: largest panels "
-                      "split to reach it, never coarsened)");
+  command->add_option(
+      "--panels", hull.panels,
+      "target wetted panel count (built-in hulls: meshed for it; mesh files: above their count "
+      "the largest panels are split to reach it, below it the wetted surface is coarsened to "
+      "about N triangles by edge collapse with the waterline kept, refused unless the count "
+      "comes within 10 % of N and volume and waterplane area within 0.1 %)");
   command->add_option("--draft", hull.draft,
                       "draught [m], keel to waterline (built-ins: default design draught; mesh files: lowest "
                       "point moved to -draft; without it the file's z = 0 is the waterline)");

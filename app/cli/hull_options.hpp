@@ -17,7 +17,7 @@ namespace helmwave::cli {
 /// The values of the hull options, as given on the command line.
 struct HullOptions {
   std::string spec;             ///< --hull SPEC: built-in name[:key=value,...] or mesh file
-  std::optional<int> panels;    ///< --panels: target wetted panel count (mesh files: refined only)
+  std::optional<int> panels;    ///< --panels: target wetted panel count (mesh files: refined or coarsened)
   std::optional<double> draft;  ///< --draft [m], keel to waterline
   double trimDegrees = 0.0;     ///< --trim [deg], positive bow down (0 where the command has no --trim)
   double scale = 1.0;           ///< --scale: factor on a mesh file's coordinates (1 where not offered)
