@@ -60,17 +60,25 @@ double triangleQuality(const Point& a, const Point& b, const Point& c) {
 /// of the collapsed edge's star worse than kCoarseningMinimumTriangleQuality (unless it was already worse),
 /// that turns a triangle's normal by more than the angle whose cosine is minimumNormalCosine, or whose
 /// volume change would take the sum of the absolute volume changes of the collapses made above volumeBudget
-/// [m^3] (volumeSpent, updated).
+/// [m^3] (volumeSpent, updated), or that lies outside the input's bounding box.
 struct CollapseGuard {
   double minimumNormalCosine = 0.0;
   double volumeBudget = 0.0;
   double* volumeSpent = nullptr;
+  /// Corners of the input's bounding box [m]: a placement outside it (below the keel, beyond the ends or
+  /// the beam) is refused, so that the main dimensions stay the file's.
+  Eigen::Vector3d low = Eigen::Vector3d::Zero();
+  Eigen::Vector3d high = Eigen::Vector3d::Zero();
 
   template <typename Profile>
-  boost::optional<typename Profile::Point> operator()(const Profile& profile,
-                                                      boost::optional<typename Profile::Point> placement) const {
+  boost::optional<typename Profile::Point> operator()(
+      const Profile& profile, boost::optional<typename Profile::Point> placement) const {
     if (!placement) {
       return placement;
+    }
+    const Eigen::Vector3d place(placement->x(), placement->y(), placement->z());
+    if ((place.array() < low.array()).any() || (place.array() > high.array()).any()) {
+      return boost::none;
     }
     const auto& points = profile.vertex_point_map();
     const auto& triangles = profile.triangles();
@@ -85,7 +93,8 @@ struct CollapseGuard {
     auto triangle = triangles.begin();
     const int removed = (profile.left_face_exists() ? 1 : 0) + (profile.right_face_exists() ? 1 : 0);
     for (int r = 0; r < removed; ++r, ++triangle) {
-      volumeChange -= tetrahedron(get(points, triangle->v0), get(points, triangle->v1), get(points, triangle->v2));
+      volumeChange -=
+          tetrahedron(get(points, triangle->v0), get(points, triangle->v1), get(points, triangle->v2));
     }
     for (; triangle != triangles.end(); ++triangle) {
       const Point& a = get(points, triangle->v0);
@@ -130,8 +139,8 @@ std::vector<HalfedgeIndex> borderHalfedges(const TriangleMesh& surface) {
 
 }  // namespace
 
-CoarsenedSurface coarsenToPanelCount(const mesh::PanelMesh& wetted, Eigen::Index targetPanels, double gapTolerance,
-                                     double waterlineTolerance) {
+CoarsenedSurface coarsenToPanelCount(const mesh::PanelMesh& wetted, Eigen::Index targetPanels,
+                                     double gapTolerance, double waterlineTolerance) {
   CoarsenedSurface result;
   const mesh::EdgeTopology topology = mesh::analyzeEdges(wetted);
   const mesh::OpenEdgeClasses openEdges =
@@ -149,9 +158,10 @@ CoarsenedSurface coarsenToPanelCount(const mesh::PanelMesh& wetted, Eigen::Index
     const auto at = [&](int v) { return vertexOf[static_cast<std::size_t>(v)]; };
     if (surface.add_face(at(a), at(b), at(c)) == TriangleMesh::null_face()) {
       std::ostringstream message;
-      message << "wetted panel " << panel + 1
-              << " cannot be joined to its neighbours for coarsening (an edge used twice in the same direction, "
-                 "or a vertex where separate fans of panels meet): the surface is not an oriented 2-manifold";
+      message
+          << "wetted panel " << panel + 1
+          << " cannot be joined to its neighbours for coarsening (an edge used twice in the same direction, "
+             "or a vertex where separate fans of panels meet): the surface is not an oriented 2-manifold";
       throw MeshError(message.str());
     }
   };
@@ -172,7 +182,9 @@ CoarsenedSurface coarsenToPanelCount(const mesh::PanelMesh& wetted, Eigen::Index
   // Close the seams: vertices of open edges off z = 0 snap onto the open edges and vertices of the other
   // side within the tolerance (splitting those edges), then coincident open edges are stitched. Waterline
   // vertices get tolerance 0, so they are not moved.
-  const auto onWaterline = [&](VertexIndex v) { return std::abs(surface.point(v).z()) <= waterlineTolerance; };
+  const auto onWaterline = [&](VertexIndex v) {
+    return std::abs(surface.point(v).z()) <= waterlineTolerance;
+  };
   auto snapTolerance = surface.add_property_map<VertexIndex, double>("v:snap_tolerance", 0.0).first;
   Eigen::Index openEdgesOffWaterline = 0;
   for (const HalfedgeIndex h : borderHalfedges(surface)) {
@@ -214,8 +226,10 @@ CoarsenedSurface coarsenToPanelCount(const mesh::PanelMesh& wetted, Eigen::Index
   result.trianglesBeforeCollapse = static_cast<Eigen::Index>(surface.number_of_faces());
 
   double volumeSpent = 0.0;
+  const auto [low, high] = wetted.bounds();
   const CollapseGuard guard{std::cos(degreesToRadians(kCoarseningMaximumNormalTurnDegrees)),
-                            kCoarseningVolumeBudget * std::abs(mesh::enclosedVolume(wetted)), &volumeSpent};
+                            kCoarseningVolumeBudget * std::abs(mesh::enclosedVolume(wetted)), &volumeSpent,
+                            low, high};
   using Placement =
       simplification::Constrained_placement<simplification::LindstromTurk_placement<TriangleMesh>,
                                             decltype(constrained)>;

@@ -21,7 +21,8 @@ using testing::expectErrorMentioning;
 using testing::meshData;
 
 std::string tankerFile() {
-  return (std::filesystem::path(HELMWAVE_RESOURCE_DIR) / "reference" / "tanker-wamit" / "tanker.gdf").string();
+  return (std::filesystem::path(HELMWAVE_RESOURCE_DIR) / "reference" / "tanker-wamit" / "tanker.gdf")
+      .string();
 }
 
 LoadedHull loadWithPanels(const std::string& file, int panels) {
@@ -39,8 +40,9 @@ bool hasNote(const LoadedHull& hull, const std::string& fragment) {
   return false;
 }
 
-/// The open edges of the coarsened mesh are exactly the waterline: every one has both ends on z = 0 (exactly),
-/// none is a seam or a hole, and they form closed loops (two waterline edges at every waterline vertex).
+/// The open edges of the coarsened mesh are exactly the waterline: every one has both ends on z = 0
+/// (exactly), none is a seam or a hole, and they form closed loops (two waterline edges at every waterline
+/// vertex).
 void expectOnlyAClosedWaterlineIsOpen(const mesh::PanelMesh& surface) {
   const mesh::EdgeTopology topology = mesh::analyzeEdges(surface);
   EXPECT_TRUE(topology.nonManifoldEdges.empty());
@@ -65,8 +67,8 @@ void expectTankerCoarsenedTo(int panels) {
   const LoadedHull coarse = loadWithPanels(tankerFile(), panels);
   ASSERT_EQ(file.wetted.mesh.panelCount(), 4750);
   EXPECT_NEAR(static_cast<double>(coarse.wetted.mesh.panelCount()) / panels, 1.0, 0.1);
-  EXPECT_TRUE(hasNote(coarse, "coarsened from 4750 to " + std::to_string(coarse.wetted.mesh.panelCount()) +
-                                  " panels"));
+  EXPECT_TRUE(hasNote(
+      coarse, "coarsened from 4750 to " + std::to_string(coarse.wetted.mesh.panelCount()) + " panels"));
   EXPECT_TRUE(hasNote(coarse, "volume ")) << "the note gives the volume change";
 
   const hydrostatics::Hydrostatics before = hydrostatics::computeHydrostatics(file.wetted);
@@ -86,7 +88,8 @@ void expectTankerCoarsenedTo(int panels) {
   EXPECT_EQ(loop.col(2).cwiseAbs().maxCoeff(), 0.0);
   EXPECT_DOUBLE_EQ(testing::signedPlanArea(loop), testing::signedPlanArea(original));
   for (Eigen::Index i = 0; i < loop.rows(); ++i) {
-    EXPECT_LT((original.rowwise() - loop.row(i)).rowwise().norm().minCoeff(), 1e-12) << "waterline point " << i;
+    EXPECT_LT((original.rowwise() - loop.row(i)).rowwise().norm().minCoeff(), 1e-12)
+        << "waterline point " << i;
   }
   // Normals still point out of the body: a positive volume (checked above) and every panel a triangle.
   for (const mesh::Panel& panel : coarse.wetted.mesh.panels()) {
@@ -118,8 +121,9 @@ TEST(MeshCoarsening, RefineRequestOnTheTankerStillRefinesBySplitting) {
 TEST(MeshCoarsening, SeamsOfAPatchBuiltBoxAreClosedAndItsCornersKept) {
   // The box of make_seam_files.py with T-junctions on every seam (GDF half hull, 62 wetted panels) and as a
   // CAD STL with its own grid per face (80): coarsened, the polyhedron stays the box (the collapses on flat
-  // faces keep it exactly; the corners are kept by the 45 deg normal-turn limit).
-  for (const auto& [file, panels] : {std::pair{"seams/box_tjunctions.gdf", 30}, std::pair{"seams/cad_box.stl", 40}}) {
+  // faces keep it exactly; the corners are kept by the guards: normal turn, bounding box, volume budget).
+  for (const auto& [file, panels] :
+       {std::pair{"seams/box_tjunctions.gdf", 30}, std::pair{"seams/cad_box.stl", 40}}) {
     SCOPED_TRACE(file);
     const LoadedHull hull = loadWithPanels(meshData(file).string(), panels);
     EXPECT_NEAR(static_cast<double>(hull.wetted.mesh.panelCount()) / panels, 1.0, 0.1);
@@ -130,13 +134,14 @@ TEST(MeshCoarsening, SeamsOfAPatchBuiltBoxAreClosedAndItsCornersKept) {
     EXPECT_NEAR(h.bmt, 1.0 / 6.0, 1e-5);
     expectOnlyAClosedWaterlineIsOpen(hull.wetted.mesh);
   }
-  EXPECT_TRUE(hasNote(loadWithPanels(meshData("seams/box_tjunctions.gdf").string(), 30), "seam edges closed first"));
+  EXPECT_TRUE(
+      hasNote(loadWithPanels(meshData("seams/box_tjunctions.gdf").string(), 30), "seam edges closed first"));
 }
 
 TEST(MeshCoarsening, RequestTheWaterlineCannotMeetIsRefusedNamingTheCount) {
-  expectErrorMentioning<InputError>([] { loadWithPanels(tankerFile(), 300); },
-                                    {"--panels 300", "tanker.gdf", "cannot be coarsened below", "246 waterline edges",
-                                     "ask for --panels"});
+  expectErrorMentioning<InputError>(
+      [] { loadWithPanels(tankerFile(), 300); },
+      {"--panels 300", "tanker.gdf", "cannot be coarsened below", "246 waterline edges", "ask for --panels"});
   expectErrorMentioning<InputError>([] { loadWithPanels(meshData("box.obj").string(), 0); },
                                     {"--panels must be a positive panel count (got 0)"});
 }

@@ -150,10 +150,10 @@ TEST(PatchMeshes, PanelsOptionRefinesAMeshFileToTheRequestedCount) {
   EXPECT_TRUE(hasNote(hull, "refined by splitting"));
   expectBoxHydrostatics(hull, 1e-5);
   // Below the file's count it is coarsened (tests/io/test_mesh_coarsening.cpp), as far as its corners and
-  // waterline allow: box.obj's 5 wetted quads (10 triangles) go down to 6 triangles, not 3.
+  // waterline allow: box.obj's 5 wetted quads are 10 triangles, the fewest that keep the box.
   options.targetPanels = 3;
   expectErrorMentioning<InputError>([&] { loadHull(meshData("box.obj").string(), options); },
-                                    {"--panels 3", "box.obj", "cannot be coarsened below 6 panels"});
+                                    {"--panels 3", "box.obj", "cannot be coarsened below 10 panels"});
 }
 
 /// WAMIT's hydrostatics of the tanker mesh: tanker.hst (C = Cbar rho g, ULEN = 1) and the volume and centre
