@@ -134,8 +134,9 @@ mesh::WettedSurface coarsenedWetted(const std::string& fileName, const mesh::Wet
         std::to_string(coarse.waterlineEdges) +
         " waterline edges (the free-surface grid starts on them), change the volume by more than " +
         shortNumber(100.0 * kCoarseningVolumeBudget) + " % in all, turn a panel by more than " +
-        shortNumber(kCoarseningMaximumNormalTurnDegrees) + " deg or make a sliver; ask for --panels " +
-        std::to_string(reached) + " or more");
+        shortNumber(kCoarseningMaximumNormalTurnDegrees) +
+        " deg, leave the file's bounding box or make a sliver; ask for --panels " + std::to_string(reached) +
+        " or more");
   }
   mesh::WaterlineRepair loops = mesh::closeWaterline(coarse.mesh, gapTolerance, waterlineTolerance);
   if (!loops.unclosedEnds.empty()) {  // not expected: the waterline edges are kept by construction
