@@ -113,6 +113,29 @@ TEST(DataChart, ImageHasSizeAndShowsBothSeriesInTheirColours) {
   EXPECT_GT(nonBackgroundPixels(image), 2000);
 }
 
+TEST(DataChart, LargeValuesAreDrawnAndTheirPowerOfTenGoesIntoTheAxisTitle) {
+  // Pitch damping of a ship in SI, about 1.4e10 kg m^2/s: VTK 9.1 drew no line for such values (the ticks
+  // were right, the axes empty). Divided by 1e10 before they reach VTK, the lines are there, and the axis
+  // title says by what the tick values are to be multiplied.
+  std::vector<DataSeries> series = twoParabolas(SeriesStyle::Lines, SeriesStyle::Lines);
+  for (DataSeries& line : series) {
+    for (double& value : line.y) {
+      value = 1e10 * (1.0 + value);
+    }
+  }
+  DataChartOptions options;
+  options.yTitle = "B55 [kg m^2/s]";
+  ChartFigure figure({400, 300});
+  addDataChart(figure.scene(), series, options, vtkRectf(0.0F, 0.0F, 400.0F, 300.0F), 300);
+  vtkChartXY* chart = firstChart(figure.scene());
+  ASSERT_NE(chart, nullptr);
+  EXPECT_EQ(chart->GetAxis(vtkAxis::LEFT)->GetTitle(), std::string("B55 [kg m^2/s] (\u00d7 1e10)"));
+  EXPECT_EQ(chart->GetAxis(vtkAxis::BOTTOM)->GetTitle(), std::string(""));
+  const auto image = figure.render();
+  EXPECT_GT(pixelsOfColor(image, style::seriesColor(0)), 200);
+  EXPECT_GT(pixelsOfColor(image, style::seriesColor(1)), 200);
+}
+
 TEST(DataChart, PointsAndLinesGiveDifferentPictures) {
   const DataChartOptions options;
   const auto lines =

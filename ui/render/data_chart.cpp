@@ -360,9 +360,66 @@ void validateDataChart(const std::vector<DataSeries>& series, const DataChartOpt
   validateInterval(options.yRange, "y", options.logY);
 }
 
-void addDataChart(vtkContextScene* scene, const std::vector<DataSeries>& series,
-                  const DataChartOptions& options, const vtkRectf& area, int figureHeight) {
-  validateDataChart(series, options);
+namespace {
+
+/// The power of ten by which the values of a linear axis are divided before they reach VTK: 10^e with e the
+/// decade of the largest magnitude (data or fixed range) when that is at least 1e5 or below 1e-3, else 1.
+/// VTK 9.1's chart draws no line at all for values of about 1e10 (added mass and damping of a ship in SI)
+/// although its axis ticks are right; scaled to [1, 10) they are drawn. Log axes are left alone.
+double axisDivisor(const std::vector<DataSeries>& series, const std::optional<AxisInterval>& fixed, bool useX,
+                   bool logarithmic) {
+  if (logarithmic) {
+    return 1.0;
+  }
+  double largest = 0.0;
+  for (const DataSeries& line : series) {
+    for (const double value : useX ? line.x : line.y) {
+      largest = std::max(largest, std::abs(value));
+    }
+  }
+  if (fixed) {
+    largest = std::max({largest, std::abs(fixed->minimum), std::abs(fixed->maximum)});
+  }
+  if (largest == 0.0 || (largest >= 1e-3 && largest < 1e5)) {
+    return 1.0;
+  }
+  return std::pow(10.0, std::floor(std::log10(largest)));
+}
+
+/// " (x 1e10)" style suffix for an axis title whose values were divided by divisor (a power of ten).
+std::string divisorSuffix(double divisor) {
+  return " (\u00d7 1e" + std::to_string(static_cast<int>(std::lround(std::log10(divisor)))) + ")";
+}
+
+}  // namespace
+
+void addDataChart(vtkContextScene* scene, const std::vector<DataSeries>& unscaledSeries,
+                  const DataChartOptions& unscaledOptions, const vtkRectf& area, int figureHeight) {
+  validateDataChart(unscaledSeries, unscaledOptions);
+  const double xDivisor = axisDivisor(unscaledSeries, unscaledOptions.xRange, true, unscaledOptions.logX);
+  const double yDivisor = axisDivisor(unscaledSeries, unscaledOptions.yRange, false, unscaledOptions.logY);
+  std::vector<DataSeries> series = unscaledSeries;
+  DataChartOptions options = unscaledOptions;
+  for (DataSeries& line : series) {
+    for (double& value : line.x) {
+      value /= xDivisor;
+    }
+    for (double& value : line.y) {
+      value /= yDivisor;
+    }
+  }
+  if (xDivisor != 1.0) {
+    options.xTitle += divisorSuffix(xDivisor);
+    if (options.xRange) {
+      options.xRange = AxisInterval{options.xRange->minimum / xDivisor, options.xRange->maximum / xDivisor};
+    }
+  }
+  if (yDivisor != 1.0) {
+    options.yTitle += divisorSuffix(yDivisor);
+    if (options.yRange) {
+      options.yRange = AxisInterval{options.yRange->minimum / yDivisor, options.yRange->maximum / yDivisor};
+    }
+  }
   const int titleFont = style::fontSize(style::TextRole::Title, figureHeight);
   const float titleBand = options.title.empty() ? 0.0F : 2.2F * static_cast<float>(titleFont);
   const Margins margins = chartMargins(figureHeight, !options.yTitle.empty(), !options.xTitle.empty());

@@ -64,7 +64,9 @@ void validateDataChart(const std::vector<DataSeries>& series, const DataChartOpt
 /// Adds the chart (axes, series, legend) and its title into scene, within area [px, scene coordinates,
 /// origin lower left] of a figure figureHeight pixels high. Series are drawn in order with the style's
 /// colours (style::seriesColor(i) for series i) and, where they have markers, a marker shape per series
-/// (circle, square, diamond, cross, plus, repeating). Validates first (validateDataChart).
+/// (circle, square, diamond, cross, plus, repeating). Validates first (validateDataChart). A linear axis
+/// whose largest magnitude is 1e5 or more, or below 1e-3, is drawn in units of its power of ten (the values
+/// divided by 10^e, " (\u00d7 1e<e>)" appended to its title): VTK draws no line for values of about 1e10.
 void addDataChart(vtkContextScene* scene, const std::vector<DataSeries>& series,
                   const DataChartOptions& options, const vtkRectf& area, int figureHeight);
 
