@@ -467,6 +467,17 @@ void runSeakeepingCurveCommand(const SeakeepingOptions& options) {
         }
       }
     });
+    // The wave-packet record itself, like radiation's pulse-record-MODE.csv: whether the force decayed
+    // within the record (or grew, which a truncated transform would hide) can be seen here.
+    writeFileAtomically(directory / "packet-record.csv", [&](std::ostream& stream) {
+      stream << "t_s,zeta_origin_m,F_surge,F_sway,F_heave,F_roll,F_pitch,F_yaw\n" << std::setprecision(10);
+      for (std::size_t s = 0; s < waves.times.size(); ++s) {
+        stream << waves.times[s] << "," << waves.incidentElevation[s];
+        for (int i = 0; i < 6; ++i)
+          stream << "," << waves.forces[s](i);
+        stream << "\n";
+      }
+    });
     if (options.format == "wamit") {
       const std::array<bool, 6> all{{true, true, true, true, true, true}};
       writeFileAtomically(directory / "helmwave.3", [&](std::ostream& stream) {
@@ -649,7 +660,8 @@ void registerSeakeepingCommand(CLI::App& application) {
       "dynamic_pressure_Pa) and free_surface_NNN.vtp (elevation_m) per saved instant, seakeeping.pvd (the "
       "time series of both), hull_harmonic.vtp and free_surface_harmonic.vtp (first-harmonic amplitude and "
       "phase "
-      "over the last period); with --omega-range: seakeeping-curve.csv and seakeeping-curve.json (and the "
+      "over the last period); with --omega-range: seakeeping-curve.csv, seakeeping-curve.json, "
+      "packet-record.csv (the wave-packet force record) (and the "
       "WAMIT "
       "files of --format wamit)");
   command->add_option("--figures", options->figures,

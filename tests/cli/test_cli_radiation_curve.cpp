@@ -2,11 +2,15 @@
 // files --out writes (CSV, JSON, retardation functions, WAMIT .1 with --format wamit), and the refusals.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "tests/cli/cli_runner.hpp"
 
@@ -133,6 +137,25 @@ TEST(CliSeakeepingCurve, RaoCurveAgreesWithTheFreeMotionRunAndWritesWamitFiles) 
     ++lines;
   }
   EXPECT_GE(lines, 1);
+  // packet-record.csv: the wave-packet force record, one row per step, starting at t = 0, with the incident
+  // elevation at the origin (a Gaussian packet: largest in the middle of the record, small at its start).
+  std::ifstream record(directory / "packet-record.csv");
+  ASSERT_TRUE(std::getline(record, line));
+  EXPECT_EQ(line, "t_s,zeta_origin_m,F_surge,F_sway,F_heave,F_roll,F_pitch,F_yaw");
+  std::vector<double> times, elevations;
+  while (std::getline(record, line)) {
+    std::istringstream fields(line);
+    std::string cell;
+    std::getline(fields, cell, ',');
+    times.push_back(std::stod(cell));
+    std::getline(fields, cell, ',');
+    elevations.push_back(std::abs(std::stod(cell)));
+  }
+  ASSERT_GT(times.size(), 20u);
+  EXPECT_EQ(times.front(), 0.0);
+  const double largestElevation = *std::max_element(elevations.begin(), elevations.end());
+  EXPECT_GT(largestElevation, 0.0);
+  EXPECT_LT(elevations.front(), 0.1 * largestElevation);
 }
 
 TEST(CliSeakeepingCurve, ForwardSpeedExcitingForcesAgreeWithTheSingleFrequencyRun) {
