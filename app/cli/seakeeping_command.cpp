@@ -338,7 +338,12 @@ void runSeakeepingCurveCommand(const SeakeepingOptions& options) {
   band.count = range.count;
   band.heading = degreesToRadians(options.headingDegrees);
   const seakeeping::WaveCurveResult waves = seakeeping::runWaveCurve(body, band, settings, &progress);
-  if (!waves.settled) {
+  if (waves.growthDetectedAt > 0.0) {
+    std::cerr << "warning: the wave-packet force grew again after the packet had passed (detected at t = "
+              << waves.growthDetectedAt << " s: a slow free-surface instability); the record was cut at t = "
+              << (waves.times.empty() ? 0.0 : waves.times.back()) << " s where it was quietest (tail "
+              << waves.tailRatio << " of its peak)\n";
+  } else if (!waves.settled) {
     std::cerr << "warning: the wave-packet force had not decayed when the record ended (tail "
               << waves.tailRatio << " of its peak); the lowest frequencies are approximate\n";
   }
@@ -438,6 +443,8 @@ void runSeakeepingCurveCommand(const SeakeepingOptions& options) {
   packet["components"] = waves.components;
   packet["record_s"] = waves.times.back();
   packet["settled"] = waves.settled;
+  packet["tail_ratio"] = waves.tailRatio;
+  packet["growth_detected_at_s"] = waves.growthDetectedAt;
   addDiscretisationToJson(waves.discretisation, packet);
   out["wave_packet"] = packet;
   if (!options.out.empty()) {

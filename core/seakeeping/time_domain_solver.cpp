@@ -845,6 +845,11 @@ WaveCurveResult runWaveCurve(const SeakeepingBody& body, const WaveCurveOptions&
   Eigen::VectorXd bc(nH), pressure(nH), kinematicForcing, dynamicForcing;
   RankineSolution solution;
   double largestForce = 0.0, tailLargest = 0.0;
+  // Growth after the packet has passed: the quietest tail level seen so far and its step.
+  double quietestTail = std::numeric_limits<double>::infinity();
+  int quietestStep = -1;
+  constexpr double kGrowthFactor = 10.0;    // tail level above the quietest one that counts as growth
+  constexpr double kPassedFraction = 0.05;  // the quietest level must be below this fraction of the peak
   const Clock::time_point loopStart = Clock::now();
   int n = 0;
   for (;; ++n) {
@@ -887,6 +892,27 @@ WaveCurveResult runWaveCurve(const SeakeepingBody& body, const WaveCurveOptions&
       }
       if (tailLargest <= band.tailTolerance * largestForce) {
         result.settled = true;
+        break;
+      }
+      if (tailLargest < quietestTail) {
+        quietestTail = tailLargest;
+        quietestStep = n;
+      } else if (quietestTail < kPassedFraction * largestForce &&
+                 tailLargest > kGrowthFactor * quietestTail) {
+        // The force grows again although the packet has passed: cut the record where it was quietest, so that
+        // the growing (non-physical) part does not enter the transform.
+        result.growthDetectedAt = t;
+        const auto keep = static_cast<std::size_t>(quietestStep + 1);
+        for (int i = 0; i < 6; ++i) {
+          rhoQ[static_cast<std::size_t>(i)].resize(keep);
+          rhoX[static_cast<std::size_t>(i)].resize(keep);
+          froudeKrylov[static_cast<std::size_t>(i)].resize(keep);
+        }
+        result.times.resize(keep);
+        result.incidentElevation.resize(keep);
+        result.forces.resize(keep);
+        tailLargest = quietestTail;
+        n = quietestStep;
         break;
       }
     }

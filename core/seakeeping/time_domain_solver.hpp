@@ -266,6 +266,11 @@ struct WaveCurveResult {
   UsableRange usable;
   bool settled = false;
   double tailRatio = 0.0;
+  /// When the force grew again after the packet had passed (a slow free-surface instability; it grew
+  /// 6000-fold within 70 s on the 246 m MSS tanker at zero speed), the time [s] at which the growth was
+  /// detected, and the record was cut where it had been quietest (settled stays false). 0 when no growth was
+  /// seen.
+  double growthDetectedAt = 0.0;
   /// Regular components of the packet.
   int components = 0;
   DiscretisationReport discretisation;
