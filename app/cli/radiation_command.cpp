@@ -201,15 +201,8 @@ void runRadiationCurveCommand(const RadiationOptions& options) {
     });
     for (const auto& result : results) {
       const std::string name = seakeeping::modeNames()[static_cast<std::size_t>(result.mode)];
-      writeFileAtomically(directory / ("pulse-record-" + name + ".csv"), [&](std::ostream& stream) {
-        stream << "t_s,xi,F_surge,F_sway,F_heave,F_roll,F_pitch,F_yaw\n" << std::setprecision(10);
-        for (std::size_t s = 0; s < result.times.size(); ++s) {
-          stream << result.times[s] << "," << result.motion[s];
-          for (int i = 0; i < 6; ++i)
-            stream << "," << result.forces[s](i);
-          stream << "\n";
-        }
-      });
+      writeForceRecordCsv(directory / ("pulse-record-" + name + ".csv"), "xi", result.times, result.motion,
+                          result.forces);
     }
     writeFileAtomically(directory / "radiation-curve.json",
                         [&](std::ostream& stream) { stream << out.dump(2) << "\n"; });

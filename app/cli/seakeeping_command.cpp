@@ -476,15 +476,8 @@ void runSeakeepingCurveCommand(const SeakeepingOptions& options) {
     });
     // The wave-packet record itself, like radiation's pulse-record-MODE.csv: whether the force decayed
     // within the record (or grew, which a truncated transform would hide) can be seen here.
-    writeFileAtomically(directory / "packet-record.csv", [&](std::ostream& stream) {
-      stream << "t_s,zeta_origin_m,F_surge,F_sway,F_heave,F_roll,F_pitch,F_yaw\n" << std::setprecision(10);
-      for (std::size_t s = 0; s < waves.times.size(); ++s) {
-        stream << waves.times[s] << "," << waves.incidentElevation[s];
-        for (int i = 0; i < 6; ++i)
-          stream << "," << waves.forces[s](i);
-        stream << "\n";
-      }
-    });
+    writeForceRecordCsv(directory / "packet-record.csv", "zeta_origin_m", waves.times,
+                        waves.incidentElevation, waves.forces);
     if (options.format == "wamit") {
       const std::array<bool, 6> all{{true, true, true, true, true, true}};
       writeFileAtomically(directory / "helmwave.3", [&](std::ostream& stream) {

@@ -5,8 +5,10 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <iomanip>
 #include <string>
 
+#include "core/common/atomic_file.hpp"
 #include "core/common/errors.hpp"
 
 namespace helmwave::cli {
@@ -168,6 +170,21 @@ void addDiscretisationToJson(const seakeeping::DiscretisationReport& report, nlo
   json["linearisation"] = report.linearisation;
   json["convective_force"] = report.convectiveForce;
   addEstimateToJson(report, json);
+}
+
+void writeForceRecordCsv(const std::filesystem::path& path, const std::string& columnName,
+                         const std::vector<double>& times, const std::vector<double>& column,
+                         const std::vector<seakeeping::Vector6d>& forces) {
+  writeFileAtomically(path, [&](std::ostream& stream) {
+    stream << "t_s," << columnName << ",F_surge,F_sway,F_heave,F_roll,F_pitch,F_yaw\n"
+           << std::setprecision(10);
+    for (std::size_t s = 0; s < times.size(); ++s) {
+      stream << times[s] << "," << column[s];
+      for (int i = 0; i < 6; ++i)
+        stream << "," << forces[s](i);
+      stream << "\n";
+    }
+  });
 }
 
 }  // namespace helmwave::cli

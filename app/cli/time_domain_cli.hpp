@@ -4,8 +4,10 @@
 /// seakeeping), declared once so both commands document and default them the same way.
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "core/seakeeping/time_domain_solver.hpp"
 
@@ -48,5 +50,11 @@ void addDiscretisationToJson(const seakeeping::DiscretisationReport& report, nlo
 
 /// The estimate's --json keys: estimated_memory_bytes [bytes] and estimated_seconds [s].
 void addEstimateToJson(const seakeeping::DiscretisationReport& report, nlohmann::json& json);
+
+/// Writes a time record as CSV (atomically): t_s, one named column (the forced motion, or the incident
+/// elevation at the origin), then F_surge ... F_yaw [N, N m] per step.
+void writeForceRecordCsv(const std::filesystem::path& path, const std::string& columnName,
+                         const std::vector<double>& times, const std::vector<double>& column,
+                         const std::vector<seakeeping::Vector6d>& forces);
 
 }  // namespace helmwave::cli
