@@ -102,7 +102,14 @@ void runRadiationCurveCommand(const RadiationOptions& options) {
       seakeeping::runRadiationCurves(body, modes, band, amplitudes, settings, &progress);
   for (const seakeeping::RadiationCurveResult& result : results) {
     const int mode = result.mode;
-    if (!result.settled) {
+    if (result.growthDetectedAt > 0.0) {
+      std::cerr << "warning: the " << seakeeping::modeNames()[static_cast<std::size_t>(mode)]
+                << " pulse force grew again after the pulse had passed (detected at t = "
+                << result.growthDetectedAt
+                << " s: a slow free-surface instability); the record was cut at t = "
+                << (result.times.empty() ? 0.0 : result.times.back()) << " s where it was quietest (tail "
+                << result.tailRatio << " of its peak)\n";
+    } else if (!result.settled) {
       std::cerr
           << "warning: the " << seakeeping::modeNames()[static_cast<std::size_t>(mode)]
           << " pulse response had not decayed when the record ended (tail " << result.tailRatio
@@ -173,6 +180,7 @@ void runRadiationCurveCommand(const RadiationOptions& options) {
     run["dof"] = seakeeping::modeNames()[static_cast<std::size_t>(result.mode)];
     run["settled"] = result.settled;
     run["tail_ratio"] = result.tailRatio;
+    run["growth_detected_at_s"] = result.growthDetectedAt;
     run["record_s"] = result.times.back();
     run["pulse_width_s"] = result.pulseWidth;
     addDiscretisationToJson(result.discretisation, run);

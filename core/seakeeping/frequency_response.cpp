@@ -1,5 +1,6 @@
 #include "core/seakeeping/frequency_response.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/common/conventions.hpp"
@@ -22,6 +23,32 @@ void UsableRange::lowerMax(double omega, const char* why) {
 
 bool UsableRange::contains(double omega) const {
   return omega >= min * (1.0 - 1e-12) && omega <= max * (1.0 + 1e-12);
+}
+
+DecayMonitor::DecayMonitor(double tailTolerance, int tailSteps, double growthFactor, double passedFraction)
+    : tailTolerance_(tailTolerance),
+      tailSteps_(std::max(1, tailSteps)),
+      growthFactor_(growthFactor),
+      passedFraction_(passedFraction),
+      window_(static_cast<std::size_t>(std::max(1, tailSteps)), 0.0) {}
+
+DecayMonitor::Verdict DecayMonitor::observe(int step, double level, bool excitationOver) {
+  window_[static_cast<std::size_t>(seen_ % tailSteps_)] = level;
+  ++seen_;
+  peak_ = std::max(peak_, level);
+  if (!excitationOver || seen_ < tailSteps_)
+    return Verdict::Continue;
+  tailLevel_ = *std::max_element(window_.begin(), window_.end());
+  if (tailLevel_ <= tailTolerance_ * peak_)
+    return Verdict::Decayed;
+  if (quietestStep_ < 0 || tailLevel_ < quietest_) {
+    quietest_ = tailLevel_;
+    quietestStep_ = step;
+  } else if (quietest_ < passedFraction_ * peak_ && tailLevel_ > growthFactor_ * quietest_) {
+    tailLevel_ = quietest_;
+    return Verdict::Growth;
+  }
+  return Verdict::Continue;
 }
 
 std::complex<double> fourierTransform(const std::vector<double>& samples, double dt, double omega) {

@@ -50,6 +50,48 @@ struct GaussianPulse {
   double peakFrequency() const;
 };
 
+/// Watches the force level of a broadband (pulse or packet) run once its excitation is over, step by step,
+/// and says when to end the record: when the response has decayed below tailTolerance of its peak (the
+/// transform is then complete), or when it grows again although the excitation has passed (a slow
+/// free-surface instability, docs/radiation-curves.md): then the record should be cut at the quietest
+/// step seen, before the growing part enters the transform. The level is the largest |force| over the last
+/// tailSteps steps (a sliding window), so that one zero crossing does not count as decay.
+class DecayMonitor {
+ public:
+  enum class Verdict {
+    Continue,  ///< keep stepping
+    Decayed,   ///< the level fell below tailTolerance of the peak: end the record here
+    Growth,    ///< the level grew growthFactor-fold above its quietest, itself below passedFraction of the
+               ///< peak: cut the record at quietestStep()
+  };
+  /// tailTolerance and passedFraction relative to the peak level, growthFactor relative to the quietest
+  /// level; tailSteps >= 1.
+  DecayMonitor(double tailTolerance, int tailSteps, double growthFactor = 10.0, double passedFraction = 0.05);
+  /// Records the force level of step `step` (steps in increasing order, from 0) [any force unit].
+  /// excitationOver: the pulse or packet has passed the body, so decay and growth are judged.
+  Verdict observe(int step, double level, bool excitationOver);
+  /// The largest level seen.
+  double peak() const { return peak_; }
+  /// The windowed level at the last judged step (after a Growth verdict: the quietest one).
+  double tailLevel() const { return tailLevel_; }
+  /// tailLevel() / peak() (0 before anything was seen).
+  double tailRatio() const { return peak_ > 0.0 ? tailLevel_ / peak_ : 0.0; }
+  /// The step of the quietest windowed level after the excitation (-1 before any was judged).
+  int quietestStep() const { return quietestStep_; }
+
+ private:
+  double tailTolerance_;
+  int tailSteps_;
+  double growthFactor_;
+  double passedFraction_;
+  std::vector<double> window_;  // the last tailSteps levels, circular
+  int seen_ = 0;
+  double peak_ = 0.0;
+  double tailLevel_ = 0.0;
+  double quietest_ = 0.0;
+  int quietestStep_ = -1;
+};
+
 /// Added mass and damping at omega from the transforms of the radiation force F_i(t) and of the velocity
 /// v(t) of the forced mode: F(omega) = -(i omega A + B) V(omega), so B = Re(-F/V), A = Im(-F/V) / omega.
 struct AddedMassDamping {

@@ -52,6 +52,11 @@ double stableTimeStep(double lambdaMax, double maximumConvectiveRate) {
 
 namespace {
 
+/// A record that ended (cap reached, or cut at the onset of growth) with its force at most this fraction of
+/// its peak over the last tail window: the part of the transform that the truncation drops is of that order
+/// relative to the peak, so the record-length limit of the usable range is not applied.
+constexpr double kNegligibleTruncatedTail = 0.02;
+
 using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) {
@@ -549,8 +554,10 @@ std::vector<RadiationCurveResult> runRadiationCurves(
   std::vector<RankineSolution> solutions;
   Eigen::MatrixXd hullConditions(nH, columns);
   Eigen::MatrixXd surfacePotentials(nF, columns);
-  std::vector<double> largestForce(modeCount, 0.0), tailLargest(modeCount, 0.0);
+  // Per mode: whether its record has ended (decayed, or cut at the onset of growth) and where.
+  std::vector<DecayMonitor> monitors(modeCount, DecayMonitor(band.tailTolerance, tailSteps));
   std::vector<bool> decayed(modeCount, false);
+  std::vector<int> cutStep(modeCount, -1);
   const Clock::time_point loopStart = Clock::now();
   int n = 0;
   for (;; ++n) {
@@ -591,20 +598,24 @@ std::vector<RadiationCurveResult> runRadiationCurves(
       }
       result.forces.push_back(force);
       const int mode = modes[m];
-      largestForce[m] = std::max(largestForce[m], std::abs(force(mode)));
       // Tail: the largest |F_jj| over the last tail window, once the pulse is over.
-      if (!decayed[m] && t > pulseEnd + tailWindow && n >= tailSteps) {
-        tailLargest[m] = 0.0;
-        for (int s = n - tailSteps + 1; s <= n; ++s)
-          tailLargest[m] =
-              std::max(tailLargest[m], std::abs(result.forces[static_cast<std::size_t>(s)](mode)));
-        decayed[m] = tailLargest[m] <= band.tailTolerance * largestForce[m];
+      if (!decayed[m] && cutStep[m] < 0) {
+        const DecayMonitor::Verdict verdict =
+            monitors[m].observe(n, std::abs(force(mode)), t > pulseEnd + tailWindow);
+        if (verdict == DecayMonitor::Verdict::Decayed) {
+          decayed[m] = true;
+        } else if (verdict == DecayMonitor::Verdict::Growth) {
+          cutStep[m] = monitors[m].quietestStep();
+          result.growthDetectedAt = t;
+        }
       }
-      allDecayed = allDecayed && decayed[m];
+      allDecayed = allDecayed && (decayed[m] || cutStep[m] >= 0);
     }
     if (allDecayed || n >= maximumSteps)
       break;
     for (std::size_t m = 0; m < modeCount; ++m) {
+      if (cutStep[m] >= 0)
+        continue;  // its record is complete; the growing free surface is not stepped on
       std::swap(engine.elevation_, elevations[m]);
       std::swap(engine.potential_, potentials[m]);
       engine.advanceFreeSurface(solutions[m].freeSurfaceVerticalVelocity, t);
@@ -625,10 +636,24 @@ std::vector<RadiationCurveResult> runRadiationCurves(
   for (std::size_t m = 0; m < modeCount; ++m) {
     RadiationCurveResult& result = results[m];
     result.settled = decayed[m];
-    result.tailRatio = largestForce[m] > 0.0 ? tailLargest[m] / largestForce[m] : 0.0;
+    result.tailRatio = monitors[m].tailRatio();
+    // A record cut at the onset of growth ends at its quietest step (the velocity pulse is long over).
+    std::vector<double> velocity = velocityRecord;
+    double modeRecordLength = recordLength;
+    if (cutStep[m] >= 0) {
+      const auto keep = static_cast<std::size_t>(cutStep[m] + 1);
+      for (int i = 0; i < 6; ++i) {
+        rhoQ[m][static_cast<std::size_t>(i)].resize(keep);
+        rhoX[m][static_cast<std::size_t>(i)].resize(keep);
+      }
+      velocity.resize(keep);
+      result.times.resize(keep);
+      result.motion.resize(keep);
+      result.forces.resize(keep);
+      modeRecordLength = cutStep[m] * dt;
+    }
     for (const double omega : outputOmegas) {
-      const std::complex<double> velocityTransform =
-          amplitudes[m] * fourierTransform(velocityRecord, dt, omega);
+      const std::complex<double> velocityTransform = amplitudes[m] * fourierTransform(velocity, dt, omega);
       Vector6d addedMass, damping;
       for (int i = 0; i < 6; ++i) {
         // F = d(rho Q)/dt + rho X: F(omega) = i omega Q(omega) + X(omega).
@@ -658,8 +683,8 @@ std::vector<RadiationCurveResult> runRadiationCurves(
     usable.raiseMin(waveFrequency(beachWidth), "beach width");
     // When the force decayed within the record its transform is complete; otherwise the truncated tail
     // biases the low frequencies, taken as usable from two periods of record after the pulse on.
-    if (!result.settled)
-      usable.raiseMin(2.0 * 2.0 * kPi / std::max(recordLength - pulseEnd, 1e-12), "record length");
+    if (!result.settled && result.tailRatio > kNegligibleTruncatedTail)
+      usable.raiseMin(2.0 * 2.0 * kPi / std::max(modeRecordLength - pulseEnd, 1e-12), "record length");
     // The pulse spectrum above 1 % of its peak.
     const GaussianPulse& pulse = pulses[m];
     const double peakOmega = pulse.peakFrequency();
@@ -844,12 +869,7 @@ WaveCurveResult runWaveCurve(const SeakeepingBody& body, const WaveCurveOptions&
   Eigen::VectorXcd phasor(count);
   Eigen::VectorXd bc(nH), pressure(nH), kinematicForcing, dynamicForcing;
   RankineSolution solution;
-  double largestForce = 0.0, tailLargest = 0.0;
-  // Growth after the packet has passed: the quietest tail level seen so far and its step.
-  double quietestTail = std::numeric_limits<double>::infinity();
-  int quietestStep = -1;
-  constexpr double kGrowthFactor = 10.0;    // tail level above the quietest one that counts as growth
-  constexpr double kPassedFraction = 0.05;  // the quietest level must be below this fraction of the peak
+  DecayMonitor monitor(band.tailTolerance, tailSteps);
   const Clock::time_point loopStart = Clock::now();
   int n = 0;
   for (;; ++n) {
@@ -882,39 +902,26 @@ WaveCurveResult runWaveCurve(const SeakeepingBody& body, const WaveCurveOptions&
     }
     result.forces.push_back(force);
     const double size = force.head<3>().norm() + force.tail<3>().norm() / std::max(body.length, 1e-12);
-    largestForce = std::max(largestForce, size);
-    if (t > pulseEnd + tailWindow && n >= tailSteps) {
-      tailLargest = 0.0;
-      for (int s = n - tailSteps + 1; s <= n; ++s) {
-        const Vector6d& f = result.forces[static_cast<std::size_t>(s)];
-        tailLargest =
-            std::max(tailLargest, f.head<3>().norm() + f.tail<3>().norm() / std::max(body.length, 1e-12));
+    const DecayMonitor::Verdict verdict = monitor.observe(n, size, t > pulseEnd + tailWindow);
+    if (verdict == DecayMonitor::Verdict::Decayed) {
+      result.settled = true;
+      break;
+    }
+    if (verdict == DecayMonitor::Verdict::Growth) {
+      // The force grows again although the packet has passed: cut the record where it was quietest, so that
+      // the growing (non-physical) part does not enter the transform.
+      result.growthDetectedAt = t;
+      const auto keep = static_cast<std::size_t>(monitor.quietestStep() + 1);
+      for (int i = 0; i < 6; ++i) {
+        rhoQ[static_cast<std::size_t>(i)].resize(keep);
+        rhoX[static_cast<std::size_t>(i)].resize(keep);
+        froudeKrylov[static_cast<std::size_t>(i)].resize(keep);
       }
-      if (tailLargest <= band.tailTolerance * largestForce) {
-        result.settled = true;
-        break;
-      }
-      if (tailLargest < quietestTail) {
-        quietestTail = tailLargest;
-        quietestStep = n;
-      } else if (quietestTail < kPassedFraction * largestForce &&
-                 tailLargest > kGrowthFactor * quietestTail) {
-        // The force grows again although the packet has passed: cut the record where it was quietest, so that
-        // the growing (non-physical) part does not enter the transform.
-        result.growthDetectedAt = t;
-        const auto keep = static_cast<std::size_t>(quietestStep + 1);
-        for (int i = 0; i < 6; ++i) {
-          rhoQ[static_cast<std::size_t>(i)].resize(keep);
-          rhoX[static_cast<std::size_t>(i)].resize(keep);
-          froudeKrylov[static_cast<std::size_t>(i)].resize(keep);
-        }
-        result.times.resize(keep);
-        result.incidentElevation.resize(keep);
-        result.forces.resize(keep);
-        tailLargest = quietestTail;
-        n = quietestStep;
-        break;
-      }
+      result.times.resize(keep);
+      result.incidentElevation.resize(keep);
+      result.forces.resize(keep);
+      n = monitor.quietestStep();
+      break;
     }
     if (n >= maximumSteps)
       break;
@@ -928,7 +935,7 @@ WaveCurveResult runWaveCurve(const SeakeepingBody& body, const WaveCurveOptions&
       throwIfCancelled(progress);
     }
   }
-  result.tailRatio = largestForce > 0.0 ? tailLargest / largestForce : 0.0;
+  result.tailRatio = monitor.tailRatio();
   engine.report_.steps = n;
   engine.report_.stepSeconds = secondsSince(loopStart) / std::max(1, n);
   const double recordLength = n * dt;
@@ -962,7 +969,7 @@ WaveCurveResult runWaveCurve(const SeakeepingBody& body, const WaveCurveOptions&
   usable.lowerMax(toWave(2.0 * kPi / (20.0 * dt)), "time step");
   const double beachWidth = engine.grid_->domainSize() - engine.grid_->beachStart();
   usable.raiseMin(toWave(std::sqrt(2.0 * kPi * kGravity / beachWidth)), "beach width");
-  if (!result.settled)
+  if (!result.settled && result.tailRatio > kNegligibleTruncatedTail)
     usable.raiseMin(toWave(2.0 * 2.0 * kPi / std::max(recordLength - pulseEnd, 1e-12)), "record length");
   const double halfWidth = std::sqrt(std::log(100.0)) * 2.0 / width;  // envelope at 1 % of its peak
   usable.raiseMin(toWave(std::max(1e-9, carrier - halfWidth)), "packet spectrum");

@@ -220,6 +220,10 @@ struct RadiationCurveResult {
   /// its largest value over the last tail window to its overall largest value [-].
   bool settled = false;
   double tailRatio = 0.0;
+  /// When the force grew again after the pulse had passed (a slow free-surface instability), the time [s]
+  /// at which the growth was detected; the record was then cut where it had been quietest (settled stays
+  /// false). 0 when no growth was seen.
+  double growthDetectedAt = 0.0;
   double pulseWidth = 0.0;
   DiscretisationReport discretisation;
   /// Time series: t [s], xi_j [m or rad], hydrodynamic force on each mode [N, N m].

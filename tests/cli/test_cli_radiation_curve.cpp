@@ -43,6 +43,9 @@ TEST(CliRadiationCurve, CurveKeysFilesAndWamitOutput) {
   ASSERT_EQ(out["usable_range"].size(), 2u);
   EXPECT_LE(out["usable_range"][0].get<double>(), out["usable_range"][1].get<double>());
   EXPECT_EQ(out["runs"].size(), 2u);
+  for (const auto& modeRun : out["runs"])
+    EXPECT_EQ(modeRun["growth_detected_at_s"].get<double>(), 0.0)
+        << "a short hemisphere record does not grow";
   for (const char* file : {"radiation-curve.csv", "radiation-curve.json", "retardation.csv", "helmwave.1",
                            "pulse-record-heave.csv", "pulse-record-surge.csv"})
     EXPECT_TRUE(std::filesystem::exists(directory / file)) << file;

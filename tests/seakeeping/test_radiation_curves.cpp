@@ -7,8 +7,10 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/common/conventions.hpp"
@@ -84,6 +86,74 @@ TEST(FrequencyResponse, RetardationFunctionOfAGaussianDampingCurve) {
   const std::vector<double> kernel = retardationFunction(omegas, damping, times);
   for (std::size_t m = 0; m < times.size(); ++m)
     EXPECT_NEAR(kernel[m], std::exp(-times[m] * times[m] / 4.0) / std::sqrt(kPi), 2e-3) << times[m];
+}
+
+namespace {
+
+/// Feeds |cos(omega t)| level(t) to a DecayMonitor, the excitation over from t = 10 s; returns the verdict
+/// and the step at which it came (the last step when none came).
+std::pair<DecayMonitor::Verdict, int> monitorRecord(DecayMonitor& monitor,
+                                                    const std::function<double(double)>& level, double dt,
+                                                    int steps) {
+  for (int n = 0; n < steps; ++n) {
+    const double t = n * dt;
+    const DecayMonitor::Verdict verdict =
+        monitor.observe(n, std::abs(std::cos(1.3 * t)) * level(t), t > 10.0);
+    if (verdict != DecayMonitor::Verdict::Continue)
+      return {verdict, n};
+  }
+  return {DecayMonitor::Verdict::Continue, steps - 1};
+}
+
+}  // namespace
+
+TEST(DecayMonitor, EndsADecayingRecordWhenItsWindowFallsBelowTheTolerance) {
+  // Peak 1 at t = 0, decay exp(-t/5): the window (5 s) maximum is that of its earliest crest of |cos|
+  // (period 2.4 s), so it reaches 2e-3 between t = 2.6 + 5 ln 500 = 33.7 s and 5 + 5 ln 500 = 36.1 s.
+  const double dt = 0.01;
+  DecayMonitor monitor(2e-3, 500);
+  const auto [verdict, step] = monitorRecord(
+      monitor, [](double t) { return std::exp(-t / 5.0); }, dt, 10000);
+  EXPECT_EQ(verdict, DecayMonitor::Verdict::Decayed);
+  EXPECT_GE(step * dt, 33.6);
+  EXPECT_LE(step * dt, 36.2);
+  EXPECT_LE(monitor.tailRatio(), 2e-3);
+}
+
+TEST(DecayMonitor, CutsARecordThatGrowsAgainAfterItHadDecayedAtItsQuietestStep) {
+  // Decays to 1 % of the peak at t = 23 s, then grows exp(+(t - 30)/4) (the slow instability of a tanker
+  // packet run): growth is declared once the window level is 10 times the quietest, and the cut goes to the
+  // quietest step, where the level is about 1 % of the peak.
+  const double dt = 0.01;
+  const auto level = [](double t) { return std::exp(-t / 5.0) + 1e-6 * std::exp((t - 30.0) / 1.5); };
+  DecayMonitor monitor(1e-4, 500);
+  const auto [verdict, step] = monitorRecord(monitor, level, dt, 10000);
+  ASSERT_EQ(verdict, DecayMonitor::Verdict::Growth);
+  EXPECT_GT(step * dt, 35.0);
+  EXPECT_LT(step * dt, 60.0);
+  const double quietest = monitor.quietestStep() * dt;
+  EXPECT_GT(quietest, 25.0);
+  EXPECT_LT(quietest, step * dt);
+  EXPECT_LT(monitor.tailRatio(), 0.05);
+  EXPECT_GT(monitor.tailRatio(), 1e-4);
+}
+
+TEST(DecayMonitor, DoesNotCutWhatIsStillLargeOrStillExcited) {
+  // A response that never falls below 5 % of its peak (a 10 % floor from t = 11.5 s, then growing 7-fold by
+  // t = 60 s, still below the peak) is not cut: that is an unsettled record, not growth after decay; nor is
+  // anything judged while the excitation lasts.
+  const double dt = 0.01;
+  DecayMonitor floorMonitor(1e-3, 500);
+  const auto [floorVerdict, floorStep] = monitorRecord(
+      floorMonitor,
+      [](double t) {
+        return std::max(0.1, std::exp(-t / 5.0)) * (t < 40.0 ? 1.0 : std::exp((t - 40.0) / 10.0));
+      },
+      dt, 6000);
+  EXPECT_EQ(floorVerdict, DecayMonitor::Verdict::Continue) << floorStep;
+  DecayMonitor excited(1e-3, 100);
+  for (int n = 0; n < 5000; ++n)
+    EXPECT_EQ(excited.observe(n, n < 100 ? 1.0 : 1e-9 * n, false), DecayMonitor::Verdict::Continue);
 }
 
 TEST(RadiationCurves, PulseRunEqualsSingleFrequencyRunOnTheSameGrid) {
