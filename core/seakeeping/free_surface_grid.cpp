@@ -22,6 +22,37 @@ void requirePositive(double value, const char* name) {
   }
 }
 
+/// Distance [m] from point to the closed polygon (x, y of its rows).
+double distanceToPolygon(const Eigen::Vector2d& point, const std::vector<Eigen::Vector2d>& polygon) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t p = 0; p < polygon.size(); ++p) {
+    const Eigen::Vector2d& a = polygon[p];
+    const Eigen::Vector2d& b = polygon[(p + 1) % polygon.size()];
+    const Eigen::Vector2d edge = b - a;
+    const double lengthSquared = edge.squaredNorm();
+    const double t = lengthSquared > 0.0 ? std::clamp((point - a).dot(edge) / lengthSquared, 0.0, 1.0) : 0.0;
+    best = std::min(best, (a + t * edge - point).norm());
+  }
+  return best;
+}
+
+/// Radius rho along the ray centre + rho ray, beyond the waterline point at radius inner, at which the
+/// distance to the waterline polygon is `distance` (bisection; the distance grows along the ray outside a
+/// star-shaped polygon), at least minimum [m].
+double offsetRadius(const Eigen::Vector2d& centre, const Eigen::Vector2d& ray, double inner, double outermost,
+                    double distance, double minimum, const std::vector<Eigen::Vector2d>& polygon) {
+  double low = inner;
+  double high = outermost + distance;  // any point this far from the centre is at least `distance` away
+  for (int iteration = 0; iteration < 100 && high - low > 1e-12 * high; ++iteration) {
+    const double middle = 0.5 * (low + high);
+    if (distanceToPolygon(centre + middle * ray, polygon) < distance)
+      low = middle;
+    else
+      high = middle;
+  }
+  return std::max(0.5 * (low + high), minimum);
+}
+
 }  // namespace
 
 mesh::VertexMatrix meshWaterline(const mesh::PanelMesh& wetted) {
@@ -231,12 +262,29 @@ FreeSurfaceGrid::FreeSurfaceGrid(const mesh::VertexMatrix& waterline, double rad
   domainSize_ = stations.back();
   radial_ = static_cast<int>(stations.size()) - 1;
 
-  // Vertices (i, k) -> k * around + i, panels (i, k) with normal -z.
+  // Vertices (i, k) -> k * around + i, panels (i, k) with normal -z. Offset rings: the radius along ray i
+  // at which the distance to the waterline is s_k, and at least a quarter of the station step beyond the
+  // previous ring (the rings stay ordered where the waterline is not convex).
   mesh::VertexMatrix vertices(static_cast<Eigen::Index>(around_) * (radial_ + 1), 3);
-  for (int k = 0; k <= radial_; ++k) {
-    for (int i = 0; i < around_; ++i) {
-      const Eigen::Vector2d point = inner[static_cast<std::size_t>(i)] +
-                                    stations[static_cast<std::size_t>(k)] * rays[static_cast<std::size_t>(i)];
+  double outermost = 0.0;
+  for (const Eigen::Vector2d& point : inner)
+    outermost = std::max(outermost, (point - centre).norm());
+  for (int i = 0; i < around_; ++i) {
+    const Eigen::Vector2d& ray = rays[static_cast<std::size_t>(i)];
+    const double innerRadius = (inner[static_cast<std::size_t>(i)] - centre).norm();
+    double radius = innerRadius;
+    for (int k = 0; k <= radial_; ++k) {
+      const double station = stations[static_cast<std::size_t>(k)];
+      if (k == 0) {
+        radius = innerRadius;
+      } else if (options.offsetRings) {
+        const double step = station - stations[static_cast<std::size_t>(k - 1)];
+        radius = offsetRadius(centre, ray, radius, outermost, station, radius + 0.25 * step, inner);
+      } else {
+        radius = innerRadius + station;
+      }
+      const Eigen::Vector2d point =
+          k == 0 ? inner[static_cast<std::size_t>(i)] : Eigen::Vector2d(centre + radius * ray);
       vertices.row(static_cast<Eigen::Index>(k) * around_ + i) << point.x(), point.y(), 0.0;
     }
   }

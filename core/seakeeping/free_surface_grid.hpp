@@ -4,10 +4,11 @@
 ///
 /// An O-grid fitted to the hull waterline: ring 0 starts on the waterline itself (the waterline vertices,
 /// each segment subdivided equally, so that the free-surface and hull panels share the waterline), and grid
-/// lines run outward along straight rays from the waterline centroid. The radial spacing starts at the
+/// lines run outward along straight rays from the waterline centroid; ring k is the waterline's offset curve
+/// at distance s_k (FreeSurfaceGridOptions::offsetRings). The radial spacing s_k starts at the
 /// waterline panel size and grows geometrically up to wavelength / panelsPerWavelength; the grid ends a
 /// distance `domainSize` outside the waterline. In the outer `beachWidth` the Newtonian-cooling beach
-/// nu(s) = alpha omega ((s - s0) / lambda)^2 (s = distance from the waterline along the ray, s0 = start of
+/// nu(s) = alpha omega ((s - s0) / lambda)^2 (s = distance from the waterline, of the ring; s0 = start of
 /// the beach) damps the outgoing waves (docs/seakeeping.md, shared method section 4).
 ///
 /// Indexing: panel (i, k) with i = 0..around-1 counter-clockwise seen from above and k = 0..radial-1 outward
@@ -49,6 +50,13 @@ struct FreeSurfaceGridOptions {
   /// the beach while the short ones are resolved only where they can still travel back to the hull within the
   /// record. 0 (default): the cap holds over the whole domain.
   double fineZoneDistance = 0.0;
+  /// Ring k at true distance s_k from the waterline (its offset curve, sampled along the rays; default) or
+  /// along-ray distance s_k (the waterline shape translated along each ray). Along rays, the sharp bow of a
+  /// slender hull repeats on every ring as a spike of sheared panels ahead of the stem, on which the discrete
+  /// Dirichlet-to-Neumann map has complex eigenvalues: modes there grow slowly even at zero speed (e-folding
+  /// 7-10 s on the S-175, docs/seakeeping.md "Why offset rings"). The offset curve is round ahead of the
+  /// stem. On a circular waterline the two are the same grid.
+  bool offsetRings = true;
 };
 
 /// The waterline of a wetted mesh as its own boundary: the closed loop of mesh edges on z = 0 used by exactly

@@ -70,6 +70,12 @@ TimeDomainOptions coarseOptions(
   options.grid.panelsPerWavelength = 8.0;
   options.grid.domainWavelengths = 2.0;
   options.grid.beachWavelengths = 1.0;
+  // Rings translated along the rays (the grid before 22 Dec), on which the tolerances below were set. On the
+  // default offset-ring grid the Timman-Newman residuals of this coarse case converge with the hull mesh:
+  // |A35(U) - A53(-U)| 0.99 / 0.72 / 0.36 and |B35(U) - B53(-U)| 0.70 / 1.10 / 1.49 at 300 / 600 / 1200 hull
+  // panels (ray rings: 0.44 / 0.35 / 0.21 and 2.24 / 0.90 / 0.94), against tolerances of about 0.75 and 4.3;
+  // the 1200-panel runs take 70 s each, too long for this suite (docs/seakeeping.md, free-surface grid).
+  options.grid.offsetRings = false;
   return options;
 }
 
