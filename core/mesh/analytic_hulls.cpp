@@ -234,9 +234,21 @@ ClosedShape makeSpheroid(const ParameterSpec& spec, const HullMeshOptions& optio
 }
 
 ClosedShape makeCylinder(const ParameterSpec& spec, const HullMeshOptions& options) {
-  spec.allowOnly({"r", "draft"});
+  spec.allowOnly({"r", "draft", "grading"});
   const double r = spec.positiveNumber("r", 1.0);
   const double designDraft = spec.positiveNumber("draft", 2.0);
+  // Cosine clustering weight of the wet rows toward the keel corner and the waterline: 0 uniform, 0.5 (the
+  // default mesh), 1 full cosine (top row pi^2 / (4 n^2) of the draught for n rows: 0.022 m on the default
+  // 800-panel r = 1, draft 4 cylinder). With the free-surface grid starting at the same size
+  // (--fs-first-spacing hull-row) the panels on both sides of the hull/free-surface junction shrink, whose
+  // error is first order in their size: the drift at k a 2 goes from -6.1 % to +1.0 % (docs/drift.md).
+  const double grading = spec.number("grading", 0.5);
+  if (!(grading >= 0.0 && grading <= 1.0)) {
+    throw InputError(
+        "invalid spec '" + spec.text() +
+        "': grading must be in [0, 1] (0 uniform rows, 1 full cosine clustering toward the keel " +
+        "corner and the waterline), got " + number(grading));
+  }
   const double height = 2.0 * designDraft;  // freeboard = design draught
   ClosedShape shape;
   shape.length = 2.0 * r;
@@ -244,12 +256,13 @@ ClosedShape makeCylinder(const ParameterSpec& spec, const HullMeshOptions& optio
   shape.draft = resolveDraft(options, designDraft, height, spec.text());
   const int panels = targetPanelCount(options, 800, spec.text());
   shape.description = "vertical cylinder r=" + number(r) + " m, draft " + number(shape.draft) +
-                      " m, height " + number(height) + " m";
+                      " m, height " + number(height) + " m" +
+                      (grading != 0.5 ? ", waterline grading " + number(grading) : "");
   const double wetArea = 2.0 * kPi * r * shape.draft + kPi * r * r;
   const double spacing = std::sqrt(wetArea / panels);
   const int longitudes = multipleOf(4, 2.0 * kPi * r / spacing);
   const int rings = atLeast(2, r / spacing);
-  const std::vector<double> z = verticalNodes(-shape.draft, height - shape.draft, spacing, 0.5);
+  const std::vector<double> z = verticalNodes(-shape.draft, height - shape.draft, spacing, grading);
   GridPatch side(static_cast<int>(z.size()), longitudes + 1);
   for (int i = 0; i < side.rows; ++i) {
     for (int j = 0; j <= longitudes; ++j) {
