@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
+#include <vector>
 
 #include "core/common/conventions.hpp"
 #include "core/drift/mean_drift.hpp"
@@ -30,22 +33,48 @@ struct CylinderRun {
   bool settled = false;
 };
 
-CylinderRun runFixedCylinder(
-    double ka, int hullPanels, double controlRadius = 0.0,
-    const seakeeping::FreeSurfaceGridOptions& grid = {},
-    drift::WaterlineElevation elevation = drift::WaterlineElevation::FreeSurfaceExtrapolated) {
+/// The numerics of one fixed-cylinder run; the defaults are those of `helmwave-cli seakeeping --hull
+/// cylinder:r=1,draft=4` (800 panels, automatic time step) with 20 periods.
+struct CylinderCase {
+  std::string spec = "cylinder:r=1,draft=4";
+  int hullPanels = 800;
+  /// Start the free-surface grid at the height of the hull's top row (--fs-first-spacing hull-row).
+  bool firstSpacingFromHullRow = false;
+  /// Control-cylinder radius [m] (0: the default of core/drift).
+  double controlRadius = 0.0;
+  seakeeping::FreeSurfaceGridOptions grid;
+  drift::WaterlineElevation elevation = drift::WaterlineElevation::FreeSurfaceExtrapolated;
+  drift::HullVelocity hullVelocity = drift::HullVelocity::SurfaceFit;
+  /// Time steps per period (0: automatic).
+  int stepsPerPeriod = 0;
+  /// Simulated periods.
+  int periods = 20;
+};
+
+/// The waterline-graded cylinder of docs/drift.md: rows clustered toward the waterline (grading=1, top row
+/// 0.022 m on 800 panels) and the free-surface grid starting at the same size.
+CylinderCase gradedWaterline(int hullPanels = 800) {
+  CylinderCase graded;
+  graded.spec = "cylinder:r=1,draft=4,grading=1";
+  graded.hullPanels = hullPanels;
+  graded.firstSpacingFromHullRow = true;
+  return graded;
+}
+
+CylinderRun runFixedCylinder(double ka, const CylinderCase& numerics = {}) {
   mesh::HullMeshOptions meshOptions;
-  meshOptions.targetPanels = hullPanels;
-  const auto hull = mesh::makeBuiltinHull(ParameterSpec::parse("cylinder:r=1,draft=4"), meshOptions);
+  meshOptions.targetPanels = numerics.hullPanels;
+  const auto hull = mesh::makeBuiltinHull(ParameterSpec::parse(numerics.spec), meshOptions);
   seakeeping::SeakeepingBody body;
   body.wetted = hull.wetted;
   body.length = 2.0;
   body.reference = Eigen::Vector3d(0.0, 0.0, -2.0);
   seakeeping::TimeDomainOptions options;
   options.rho = kRho;
-  options.periods = 20;
-  options.stepsPerPeriod = 0;  // automatic, as the CLI
-  options.grid = grid;
+  options.periods = numerics.periods;
+  options.stepsPerPeriod = numerics.stepsPerPeriod;
+  options.firstSpacingFromHullRow = numerics.firstSpacingFromHullRow;
+  options.grid = numerics.grid;
   waves::RegularWaveParameters wave;
   wave.amplitude = 0.05;
   wave.omega = std::sqrt(ka * kGravity);
@@ -53,8 +82,9 @@ CylinderRun runFixedCylinder(
   const seakeeping::WaveResult result = seakeeping::runWave(body, wave, seakeeping::MotionModes{}, options);
   drift::MeanDriftOptions driftOptions;
   driftOptions.rho = kRho;
-  driftOptions.controlRadius = controlRadius;
-  driftOptions.waterlineElevation = elevation;
+  driftOptions.controlRadius = numerics.controlRadius;
+  driftOptions.waterlineElevation = numerics.elevation;
+  driftOptions.hullVelocity = numerics.hullVelocity;
   const drift::MeanDriftLoads loads = drift::computeMeanDrift(body, result, wave, driftOptions);
   const double scale = kRho * kGravity * wave.amplitude * wave.amplitude * 1.0;
   CylinderRun run;
@@ -65,11 +95,17 @@ CylinderRun runFixedCylinder(
   run.farField = loads.farField ? loads.farField->forceX / scale : std::nan("");
   run.spread = loads.periodSpread;
   run.settled = result.settled;
+  const seakeeping::DiscretisationReport& used = result.discretisation;
   std::printf(
-      "k a %.2f: exact %.4f near %.4f (%+.1f %%) far %.4f (%+.1f %%), spread %.3g, terms wl %.4f v2 %.4f\n",
+      "k a %.2f: exact %.4f near %.4f (%+.1f %%) far %.4f (%+.1f %%), spread %.3g, terms wl %.4f v2 %.4f, "
+      "%ld hull + %ld free-surface panels, %d steps, %.0f s (%s%s), settled %d after %.1f s, %d periods\n",
       ka, run.exact, run.nearField, 100.0 * (run.nearField / run.exact - 1.0), run.farField,
       100.0 * (run.farField / run.exact - 1.0), run.spread, loads.nearField.waterline(0) / scale,
-      loads.nearField.velocitySquared(0) / scale);
+      loads.nearField.velocitySquared(0) / scale, static_cast<long>(used.hullPanels),
+      static_cast<long>(used.freeSurfacePanels), used.steps,
+      used.setupSeconds + used.stepSeconds * used.steps, numerics.spec.c_str(),
+      numerics.firstSpacingFromHullRow ? ", hull-row" : "", result.settled ? 1 : 0, result.steadyStartTime,
+      result.periodsUsed);
   return run;
 }
 
@@ -96,11 +132,11 @@ TEST(MacCamyFuchsOracle, FarFieldFormulaAgreesWithNearField) {
 }
 
 // k a = 1 (wave length 2 pi a), default numerics and the default 800-panel mesh: near field within 5 % of the
-// exact value (measured -4.5 %; a sign error in either term or a missing waterline term is off by > 30 %),
+// exact value (measured -1.8 %; a sign error in either term or a missing waterline term is off by > 30 %),
 // far field within 8 % (measured -4.6 %: it falls with the control radius, docs/drift.md), the transverse
 // force and yaw moment zero by symmetry, the period-to-period spread small.
 TEST(CylinderDrift, FixedCylinderMatchesMacCamyFuchsAtKaOne) {
-  const CylinderRun run = runFixedCylinder(1.0, 800);
+  const CylinderRun run = runFixedCylinder(1.0);
   EXPECT_NEAR(run.nearField / run.exact, 1.0, 0.05);
   EXPECT_NEAR(run.farField / run.exact, 1.0, 0.08);
   EXPECT_LT(std::abs(run.nearFieldSway), 1e-3 * run.exact);
@@ -109,60 +145,140 @@ TEST(CylinderDrift, FixedCylinderMatchesMacCamyFuchsAtKaOne) {
   EXPECT_LT(run.spread, 0.05);
 }
 
-// Convergence sweep (not in CI; scripts/validate-drift): hull panels, free-surface resolution and control
-// radius at k a = 1 and 2.
+// Short waves, k a = 2 and 3 (3.1 and 2.1 m waves on a 1 m cylinder): with the rows graded toward the
+// waterline and the free-surface grid starting at the top row's height (docs/drift.md, "Measured accuracy"),
+// the near field is within 5 % at both (measured +1.0 % and -0.2 %) and the far field within 5 % at k a = 2
+// (-3.4 %) and 10 % at k a = 3 (-7.6 %: the scattered wave is 10 % weak with 32 panels around, 10.7 per wave
+// length). The default mesh gives -6.1 % / -13.9 % and -4.1 % / -15.3 %. At k a = 2 the transient detector
+// still flags the 20-period record (it settles after 31 s, with the same drift to 0.1 %), so the
+// period-to-period spread is checked instead. About 3 s per run.
+TEST(CylinderDrift, GradedWaterlineMatchesMacCamyFuchsAtShortWaves) {
+  for (const double ka : {2.0, 3.0}) {
+    const CylinderRun run = runFixedCylinder(ka, gradedWaterline());
+    EXPECT_NEAR(run.nearField / run.exact, 1.0, 0.05) << "k a " << ka;
+    EXPECT_NEAR(run.farField / run.exact, 1.0, ka < 2.5 ? 0.05 : 0.10) << "k a " << ka;
+    EXPECT_LT(std::abs(run.nearFieldSway), 1e-3 * run.exact);
+    EXPECT_LT(run.spread, 0.01) << "k a " << ka;
+  }
+}
+
+// Diagnostics (not in CI; scripts/validate-drift): the range k a 0.5-3 on the default mesh and on
+// the waterline-graded one, at 800 and 1600 panels.
+TEST(CylinderDrift, DISABLED_KaRange) {
+  for (const int panels : {800, 1600}) {
+    CylinderCase plain;
+    plain.hullPanels = panels;
+    for (const CylinderCase& numerics : {plain, gradedWaterline(panels)})
+      for (const double ka : {0.5, 1.0, 1.5, 2.0, 2.5, 3.0})
+        runFixedCylinder(ka, numerics);
+  }
+}
+
 TEST(CylinderDrift, DISABLED_WaterlineElevationChoice) {
   for (const double ka : {1.0, 2.0}) {
     for (const auto choice :
          {drift::WaterlineElevation::FreeSurfaceExtrapolated, drift::WaterlineElevation::FreeSurfaceFirstRing,
-          drift::WaterlineElevation::SourcePotential})
-      runFixedCylinder(ka, 800, 0.0, {}, choice);
+          drift::WaterlineElevation::SourcePotential}) {
+      CylinderCase numerics;
+      numerics.elevation = choice;
+      runFixedCylinder(ka, numerics);
+    }
   }
 }
 
-// The range k a 0.5-3 at the default 800 panels and at 1600 (scripts/validate-drift).
-TEST(CylinderDrift, DISABLED_KaRange) {
-  for (const int panels : {800, 1600})
-    for (const double ka : {0.5, 1.0, 1.5, 2.0, 3.0})
-      runFixedCylinder(ka, panels);
+namespace {
+
+/// One case from the environment: HW_KA (comma list of k a, default 1), HW_SPEC (hull spec), HW_PANELS (hull
+/// panels, default 800), HW_HULL_ROW (set: free-surface grid from the hull's top row), HW_RADIUS (control
+/// radius [m]), HW_STEPS (steps per period), HW_PERIODS, HW_FS_PPW, HW_FS_AROUND, HW_FS_FIRST [m],
+/// HW_FS_GROWTH, HW_FS_DOMAIN, HW_FS_BEACH (FreeSurfaceGridOptions), HW_ELEVATION (first | source),
+/// HW_SOURCE_VELOCITY (set: HullVelocity::SourceDerivative).
+CylinderCase caseFromEnvironment() {
+  const auto number = [](const char* name, double fallback) {
+    const char* text = std::getenv(name);
+    return text != nullptr ? std::atof(text) : fallback;
+  };
+  CylinderCase numerics;
+  if (const char* spec = std::getenv("HW_SPEC"))
+    numerics.spec = spec;
+  numerics.hullPanels = static_cast<int>(number("HW_PANELS", 800));
+  numerics.firstSpacingFromHullRow = std::getenv("HW_HULL_ROW") != nullptr;
+  numerics.controlRadius = number("HW_RADIUS", 0.0);
+  numerics.stepsPerPeriod = static_cast<int>(number("HW_STEPS", 0));
+  numerics.periods = static_cast<int>(number("HW_PERIODS", 20));
+  seakeeping::FreeSurfaceGridOptions& grid = numerics.grid;
+  grid.panelsPerWavelength = number("HW_FS_PPW", grid.panelsPerWavelength);
+  grid.panelsAround = static_cast<int>(number("HW_FS_AROUND", grid.panelsAround));
+  grid.firstSpacing = number("HW_FS_FIRST", grid.firstSpacing);
+  grid.growthRatio = number("HW_FS_GROWTH", grid.growthRatio);
+  grid.domainWavelengths = number("HW_FS_DOMAIN", grid.domainWavelengths);
+  grid.beachWavelengths = number("HW_FS_BEACH", grid.beachWavelengths);
+  if (const char* choice = std::getenv("HW_ELEVATION"))
+    numerics.elevation = std::string(choice) == "first" ? drift::WaterlineElevation::FreeSurfaceFirstRing
+                                                        : drift::WaterlineElevation::SourcePotential;
+  if (std::getenv("HW_SOURCE_VELOCITY") != nullptr)
+    numerics.hullVelocity = drift::HullVelocity::SourceDerivative;
+  return numerics;
+}
+
+}  // namespace
+
+TEST(CylinderDrift, DISABLED_OnePoint) {
+  const CylinderCase numerics = caseFromEnvironment();
+  const char* list = std::getenv("HW_KA");
+  for (const char* cursor = list != nullptr ? list : "1"; *cursor != '\0';) {
+    char* end = nullptr;
+    const double ka = std::strtod(cursor, &end);
+    if (end == cursor)
+      break;
+    runFixedCylinder(ka, numerics);
+    cursor = *end == ',' ? end + 1 : end;
+  }
 }
 
 TEST(CylinderDrift, DISABLED_ControlRadius) {
-  for (const double ka : {1.0, 2.0})
-    for (const double radius : {1.5, 2.0, 2.5})
-      runFixedCylinder(ka, 800, radius);
-}
-
-TEST(CylinderDrift, DISABLED_FineMeshes) {
-  for (const double ka : {1.0, 2.0})
-    for (const int panels : {1600, 3200})
-      runFixedCylinder(ka, panels);
+  for (const double ka : {1.0, 2.0}) {
+    for (const double radius : {1.5, 2.0, 2.5}) {
+      CylinderCase numerics;
+      numerics.controlRadius = radius;
+      runFixedCylinder(ka, numerics);
+    }
+  }
 }
 
 TEST(CylinderDrift, DISABLED_ConvergenceSweep) {
   for (const double ka : {1.0, 2.0}) {
-    for (const int panels : {400, 800, 1600})
-      runFixedCylinder(ka, panels);
-    for (const double radius : {2.0, 3.0, 4.0})
-      runFixedCylinder(ka, 800, radius);
-    seakeeping::FreeSurfaceGridOptions fine;
-    fine.panelsPerWavelength = 20.0;
-    runFixedCylinder(ka, 800, 0.0, fine);
+    for (const int panels : {400, 800, 1600, 3200}) {
+      CylinderCase numerics;
+      numerics.hullPanels = panels;
+      runFixedCylinder(ka, numerics);
+    }
+    for (const double radius : {2.0, 3.0, 4.0}) {
+      CylinderCase numerics;
+      numerics.controlRadius = radius;
+      runFixedCylinder(ka, numerics);
+    }
+    CylinderCase fine;
+    fine.grid.panelsPerWavelength = 20.0;
+    runFixedCylinder(ka, fine);
   }
 }
 
 // Diagnostic: the first-order potential and velocity on the cylinder wall against MacCamy-Fuchs, by row.
 TEST(CylinderDrift, DISABLED_FirstOrderWallField) {
-  const double ka = 2.0;
+  const double ka = std::getenv("HW_KA") ? std::atof(std::getenv("HW_KA")) : 2.0;
   mesh::HullMeshOptions meshOptions;
-  meshOptions.targetPanels = 800;
-  const auto hull = mesh::makeBuiltinHull(ParameterSpec::parse("cylinder:r=1,draft=4"), meshOptions);
+  meshOptions.targetPanels = std::getenv("HW_PANELS") ? std::atoi(std::getenv("HW_PANELS")) : 800;
+  const char* spec = std::getenv("HW_SPEC");
+  const auto hull = mesh::makeBuiltinHull(
+      ParameterSpec::parse(spec != nullptr ? spec : "cylinder:r=1,draft=4"), meshOptions);
   seakeeping::SeakeepingBody body;
   body.wetted = hull.wetted;
   body.length = 2.0;
   seakeeping::TimeDomainOptions options;
   options.rho = kRho;
   options.periods = 20;
+  options.firstSpacingFromHullRow = std::getenv("HW_HULL_ROW") != nullptr;
   waves::RegularWaveParameters wave;
   wave.amplitude = 1.0;
   wave.omega = std::sqrt(ka * kGravity);
@@ -202,11 +318,85 @@ TEST(CylinderDrift, DISABLED_FirstOrderWallField) {
   const Eigen::Index around = result.firstOrder.freeSurfaceAround;
   for (Eigen::Index i = 0; i < around; i += around / 8) {
     const Eigen::Vector3d c = result.freeSurfaceMesh.centroids().row(i).transpose();
+    const Eigen::Vector3d c1 = result.freeSurfaceMesh.centroids().row(i + around).transpose();
+    const std::complex<double> zeta0 = result.firstOrder.freeSurfaceElevation(i);
+    const std::complex<double> zeta1 = result.firstOrder.freeSurfaceElevation(i + around);
+    const double r0 = std::hypot(c.x(), c.y()) - 1.0, r1 = std::hypot(c1.x(), c1.y()) - 1.0;
+    const std::complex<double> extrapolatedZeta = zeta0 - r0 * (zeta1 - zeta0) / (r1 - r0);
     const double theta = std::atan2(c.y(), c.x());
     const std::complex<double> incidentZeta(incident.elevation(c.x(), c.y(), 0.0),
                                             -incident.elevation(c.x(), c.y(), 0.5 * kPi / omega));
-    std::printf("ring0 theta %6.2f r %.3f |zeta| %.4f exact(wall) %.4f\n", theta, std::hypot(c.x(), c.y()),
-                std::abs(incidentZeta + result.firstOrder.freeSurfaceElevation(i)),
+    std::printf("ring0 theta %6.2f r %.3f |zeta| %.4f extrapolated %.4f exact(wall) %.4f\n", theta,
+                std::hypot(c.x(), c.y()), std::abs(incidentZeta + zeta0),
+                std::abs(incidentZeta + extrapolatedZeta),
                 std::abs(drift::testing::macCamyFuchsWall(ka, theta).first));
+  }
+}
+
+// Diagnostic: the first-order field on the control cylinder R against MacCamy-Fuchs (HW_KA, HW_RADIUS,
+// HW_PANELS, HW_FS_AROUND).
+TEST(CylinderDrift, DISABLED_ControlSurfaceField) {
+  using Complex = std::complex<double>;
+  const double ka = std::getenv("HW_KA") ? std::atof(std::getenv("HW_KA")) : 3.0;
+  const double radius = std::getenv("HW_RADIUS") ? std::atof(std::getenv("HW_RADIUS")) : 1.5;
+  mesh::HullMeshOptions meshOptions;
+  meshOptions.targetPanels = std::getenv("HW_PANELS") ? std::atoi(std::getenv("HW_PANELS")) : 800;
+  const auto hull = mesh::makeBuiltinHull(ParameterSpec::parse("cylinder:r=1,draft=4"), meshOptions);
+  seakeeping::SeakeepingBody body;
+  body.wetted = hull.wetted;
+  body.length = 2.0;
+  seakeeping::TimeDomainOptions options;
+  options.rho = kRho;
+  options.periods = 20;
+  options.stepsPerPeriod = 0;
+  options.firstSpacingFromHullRow = std::getenv("HW_HULL_ROW") != nullptr;
+  if (const char* around = std::getenv("HW_FS_AROUND"))
+    options.grid.panelsAround = std::atoi(around);
+  waves::RegularWaveParameters wave;
+  wave.amplitude = 1.0;
+  wave.omega = std::sqrt(ka * kGravity);
+  wave.heading = 0.0;
+  const seakeeping::WaveResult result = seakeeping::runWave(body, wave, seakeeping::MotionModes{}, options);
+  const seakeeping::SourceField field(body.wetted.mesh, result.freeSurfaceMesh);
+  const waves::RegularWave incident(wave);
+  const double omega = wave.omega, k = ka;
+  const double kr = k * radius;
+  const int modes = static_cast<int>(kr) + 30;
+  std::vector<Complex> radial, scatteredRadial;
+  for (int m = 0; m < modes; ++m) {
+    const Complex ratio = 0.5 * (drift::testing::besselJ(m - 1, ka) - drift::testing::besselJ(m + 1, ka)) /
+                          drift::testing::hankelDerivative(m, ka);
+    const Complex factor = (m == 0 ? 1.0 : 2.0) * std::pow(Complex(0.0, -1.0), m);
+    radial.push_back(factor * (drift::testing::besselJ(m, kr) - ratio * drift::testing::hankel(m, kr)));
+    scatteredRadial.push_back(-factor * ratio * drift::testing::hankel(m, kr));
+  }
+  for (const double z : {0.0, -0.02, -0.1, -0.3}) {
+    const int count = 12;
+    Eigen::MatrixX3d points(count + 1, 3);
+    for (int a = 0; a <= count; ++a) {
+      const double theta = kPi * a / count;
+      points.row(a) << radius * std::cos(theta), radius * std::sin(theta), z;
+    }
+    Eigen::MatrixXcd potential;
+    std::array<Eigen::MatrixXcd, 3> velocity;
+    field.evaluate(points, result.firstOrder.sourceStrengths, potential, velocity);
+    for (int a = 0; a <= count; ++a) {
+      const double theta = kPi * a / count;
+      const Eigen::Vector3d x = points.row(a).transpose();
+      Complex exact = 0.0, exactScattered = 0.0;
+      for (int m = 0; m < modes; ++m) {
+        exact += radial[static_cast<std::size_t>(m)] * std::cos(m * theta);
+        exactScattered += scatteredRadial[static_cast<std::size_t>(m)] * std::cos(m * theta);
+      }
+      exact *= std::exp(k * z);  // zeta-like: Phi / C
+      exactScattered *= std::exp(k * z);
+      const Complex scattered = potential(a, 0) / Complex(0.0, kGravity / omega);
+      const Complex incidentPhi(incident.potential(x, 0.0), -incident.potential(x, 0.5 * kPi / omega));
+      const Complex phi = (incidentPhi + potential(a, 0)) / Complex(0.0, kGravity / omega);
+      std::printf(
+          "z %5.2f theta %6.1f |phi/C| %.4f exact %.4f ratio %.4f | scattered ratio %.4f phase %+.1f deg\n",
+          z, theta * 180.0 / kPi, std::abs(phi), std::abs(exact), std::abs(phi) / std::abs(exact),
+          std::abs(scattered) / std::abs(exactScattered), std::arg(scattered / exactScattered) * 180.0 / kPi);
+    }
   }
 }
