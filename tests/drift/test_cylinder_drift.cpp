@@ -132,7 +132,7 @@ TEST(MacCamyFuchsOracle, FarFieldFormulaAgreesWithNearField) {
 }
 
 // k a = 1 (wave length 2 pi a), default numerics and the default 800-panel mesh: near field within 5 % of the
-// exact value (measured -1.8 %; a sign error in either term or a missing waterline term is off by > 30 %),
+// exact value (measured -3.6 %; a sign error in either term or a missing waterline term is off by > 30 %),
 // far field within 8 % (measured -4.6 %: it falls with the control radius, docs/drift.md), the transverse
 // force and yaw moment zero by symmetry, the period-to-period spread small.
 TEST(CylinderDrift, FixedCylinderMatchesMacCamyFuchsAtKaOne) {
@@ -147,9 +147,9 @@ TEST(CylinderDrift, FixedCylinderMatchesMacCamyFuchsAtKaOne) {
 
 // Short waves, k a = 2 and 3 (3.1 and 2.1 m waves on a 1 m cylinder): with the rows graded toward the
 // waterline and the free-surface grid starting at the top row's height (docs/drift.md, "Measured accuracy"),
-// the near field is within 5 % at both (measured +1.0 % and -0.2 %) and the far field within 5 % at k a = 2
+// the near field is within 5 % at both (measured -0.7 % and -1.5 %) and the far field within 5 % at k a = 2
 // (-3.4 %) and 10 % at k a = 3 (-7.6 %: the scattered wave is 10 % weak with 32 panels around, 10.7 per wave
-// length). The default mesh gives -6.1 % / -13.9 % and -4.1 % / -15.3 %. At k a = 2 the transient detector
+// length). The default mesh gives -7.9 % / -13.9 % and -5.6 % / -15.3 %. At k a = 2 the transient detector
 // still flags the 20-period record (it settles after 31 s, with the same drift to 0.1 %), so the
 // period-to-period spread is checked instead. About 3 s per run.
 TEST(CylinderDrift, GradedWaterlineMatchesMacCamyFuchsAtShortWaves) {

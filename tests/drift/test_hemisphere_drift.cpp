@@ -30,7 +30,7 @@ struct HemisphereDrift {
 };
 
 HemisphereDrift floatingHemisphere(double ka, const std::array<bool, 6>& freeModes, bool graded = false,
-                                   int panels = 600) {
+                                   int panels = 600, int stepsPerPeriod = 0) {
   seakeeping::SeakeepingBody body = helmwave::testing::unitHemisphere(panels, graded);
   const double mass = kRho * seakeeping::computeHydrostatics(body.wetted.mesh).volume;
   body.reference = Eigen::Vector3d(0.0, 0.0, -0.2);
@@ -39,7 +39,7 @@ HemisphereDrift floatingHemisphere(double ka, const std::array<bool, 6>& freeMod
   seakeeping::TimeDomainOptions options;
   options.rho = kRho;
   options.periods = 20;
-  options.stepsPerPeriod = 0;  // automatic, as the CLI
+  options.stepsPerPeriod = stepsPerPeriod;  // 0: automatic, as the CLI
   options.firstSpacingFromHullRow = graded;
   waves::RegularWaveParameters wave;
   wave.amplitude = 0.02;
@@ -57,28 +57,35 @@ HemisphereDrift floatingHemisphere(double ka, const std::array<bool, 6>& freeMod
   drift.farField = loads.farField ? loads.farField->forceX / scale : std::nan("");
   drift.terms = loads.nearField;
   drift.heaveRao = std::abs(result.rao[2]);
-  std::printf("K a %.2f: heave RAO %.3f, near %.4f far %.4f (wl %.4f v2 %.4f motion %.4f rotation %.4f)\n",
-              ka, drift.heaveRao, drift.nearField, drift.farField, loads.nearField.waterline(0) / scale,
-              loads.nearField.velocitySquared(0) / scale, loads.nearField.motion(0) / scale,
-              loads.nearField.rotation(0) / scale);
+  std::printf(
+      "K a %.2f: heave RAO %.3f, near %.4f far %.4f (wl %.4f v2 %.4f motion %.4f rotation %.4f), %d steps "
+      "per "
+      "period\n",
+      ka, drift.heaveRao, drift.nearField, drift.farField, loads.nearField.waterline(0) / scale,
+      loads.nearField.velocitySquared(0) / scale, loads.nearField.motion(0) / scale,
+      loads.nearField.rotation(0) / scale, result.discretisation.steps / options.periods);
   return drift;
 }
 
 }  // namespace
 
 // Head seas travelling towards -x: the drift pushes the body towards -x. Surge and heave free at K a = 1
-// (near the heave resonance, RAO 1.85), default 600-panel mesh: near and far field within 10 % (measured 8 %;
-// fixed body 1 %, surge alone 3.5 %), with the motion term a large part of the near field (leaving it out
-// moves the near field by about 75 %). With pitch free they do not agree yet (docs/drift.md, open).
+// (near the heave resonance, RAO 1.86), default 600-panel mesh, 100 steps per period: near and far field
+// within 10 % (measured 8.6 %; 7.7 % at 160 and 7.0 % at 320 steps; fixed body 3.7 %), with the motion term a
+// large part of the near field (leaving it out moves the near field by about 75 %). The automatic 40 steps
+// per period are too coarse for this resonant heave: the far field moves by 6 % from 40 to 320 steps, and
+// near and far differ by 12 % there. With pitch free they do not agree yet (docs/drift.md, open). 19 s.
 TEST(HemisphereDrift, SurgeHeaveNearFieldMatchesFarFieldAtKaOne) {
-  const HemisphereDrift drift = floatingHemisphere(1.0, {{true, false, true, false, false, false}});
+  const HemisphereDrift drift =
+      floatingHemisphere(1.0, {{true, false, true, false, false, false}}, false, 600, 100);
   EXPECT_LT(drift.nearField, 0.0);
   EXPECT_NEAR(drift.nearField / drift.farField, 1.0, 0.10);
   EXPECT_GT(std::abs(drift.terms.motion(0)), 0.3 * std::abs(drift.terms.total()(0)));
 }
 
 // Diagnostic sweep (not in CI): HW_KA (one K a), HW_MODES (six 0/1 flags, surge..yaw), HW_GRADED,
-// HW_PANELS select the case; docs/drift.md lists what it gave.
+// HW_PANELS, HW_STEPS (steps per period, default automatic) select the case; docs/drift.md lists what it
+// gave.
 TEST(HemisphereDrift, DISABLED_Sweep) {
   const char* list = std::getenv("HW_KA");
   std::array<bool, 6> modes{{true, false, true, false, true, false}};
@@ -87,5 +94,6 @@ TEST(HemisphereDrift, DISABLED_Sweep) {
       modes[j] = selection[j] == '1';
   const int panels = std::getenv("HW_PANELS") ? std::atoi(std::getenv("HW_PANELS")) : 600;
   for (const double ka : list ? std::vector<double>{std::atof(list)} : std::vector<double>{0.5, 1.0, 2.0})
-    floatingHemisphere(ka, modes, std::getenv("HW_GRADED") != nullptr, panels);
+    floatingHemisphere(ka, modes, std::getenv("HW_GRADED") != nullptr, panels,
+                       std::getenv("HW_STEPS") ? std::atoi(std::getenv("HW_STEPS")) : 0);
 }
