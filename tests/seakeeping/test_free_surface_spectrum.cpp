@@ -33,7 +33,8 @@ struct SpectrumCase {
   FreeSurfaceGridOptions grid;
 };
 
-/// D (#free surface square) of the hull mesh and grid: column j is d phi/dz for phi = e_j on the free surface.
+/// D (#free surface square) of the hull mesh and grid: column j is d phi/dz for phi = e_j on the free
+/// surface.
 Eigen::MatrixXd dirichletToNeumann(const RankineProblem& problem) {
   const Eigen::Index nH = problem.hullCount();
   const Eigen::Index nF = problem.freeSurfaceCount();
@@ -87,9 +88,9 @@ double analyse(const SpectrumCase& spectrumCase) {
     const Eigen::VectorXcd vector = solver.eigenvectors().col(k);
     Eigen::Index where = 0;
     vector.cwiseAbs().maxCoeff(&where);
-    std::printf("  %.4f  mu = %.4g %+.4gi  at x %.1f y %.1f ring %ld\n", growth[static_cast<std::size_t>(r)].first,
-                mu(k).real(), mu(k).imag(), centroids(where, 0), centroids(where, 1),
-                static_cast<long>(where / grid.around()));
+    std::printf("  %.4f  mu = %.4g %+.4gi  at x %.1f y %.1f ring %ld\n",
+                growth[static_cast<std::size_t>(r)].first, mu(k).real(), mu(k).imag(), centroids(where, 0),
+                centroids(where, 1), static_cast<long>(where / grid.around()));
   }
   if (std::getenv("HELMWAVE_SPECTRUM_STEP") == nullptr)
     return growth.front().first;  // the one-step matrix (twice the size) only on request
@@ -110,8 +111,9 @@ double analyse(const SpectrumCase& spectrumCase) {
   for (Eigen::Index k = 0; k < amplification.size(); ++k)
     largest.emplace_back(std::abs(amplification(k)), k);
   std::sort(largest.rbegin(), largest.rend());
-  std::printf("largest |amplification| per step (dt %.4f s), growth rate 1/s, period s, |zeta|max at x, y, ring:\n",
-              dt);
+  std::printf(
+      "largest |amplification| per step (dt %.4f s), growth rate 1/s, period s, |zeta|max at x, y, ring:\n",
+      dt);
   for (int r = 0; r < 12; ++r) {
     const Eigen::Index k = largest[static_cast<std::size_t>(r)].second;
     const Eigen::VectorXcd vector = stepSolver.eigenvectors().col(k).head(nF);
@@ -119,9 +121,9 @@ double analyse(const SpectrumCase& spectrumCase) {
     vector.cwiseAbs().maxCoeff(&where);
     const double rate = std::log(largest[static_cast<std::size_t>(r)].first) / dt;
     const double angle = std::abs(std::arg(amplification(k)));
-    std::printf("  %.6f rate %.4f period %.2f at x %.1f y %.1f ring %ld\n", largest[static_cast<std::size_t>(r)].first,
-                rate, angle > 0.0 ? 2.0 * kPi * dt / angle : 0.0, centroids(where, 0), centroids(where, 1),
-                static_cast<long>(where / grid.around()));
+    std::printf("  %.6f rate %.4f period %.2f at x %.1f y %.1f ring %ld\n",
+                largest[static_cast<std::size_t>(r)].first, rate, angle > 0.0 ? 2.0 * kPi * dt / angle : 0.0,
+                centroids(where, 0), centroids(where, 1), static_cast<long>(where / grid.around()));
   }
   return growth.front().first;
 }
@@ -137,10 +139,11 @@ SpectrumCase coarseS175(int panels, bool offsetRings) {
 
 }  // namespace
 
-// S-175, 342 hull + 1178 free-surface panels, lambda 244 m: with rings translated along the rays, D has complex
-// eigenvalue pairs whose modes sit on the centre line 10-30 m ahead of the stem and grow at 0.073-0.089 1/s
-// (e-folding 11-14 s, measured; the restrained 0 kn run at 866 hull panels diverged after 184 s). With the
-// offset rings the largest rate is 0.0016 1/s (e-folding 10 minutes, far longer than any record). About 30 s.
+// S-175, 342 hull + 1178 free-surface panels, lambda 244 m: with rings translated along the rays, D has
+// complex eigenvalue pairs whose modes sit on the centre line 10-30 m ahead of the stem and grow at
+// 0.073-0.089 1/s (e-folding 11-14 s, measured; the restrained 0 kn run at 866 hull panels diverged after 184
+// s). With the offset rings the largest rate is 0.0016 1/s (e-folding 10 minutes, far longer than any
+// record). About 30 s.
 TEST(FreeSurfaceSpectrum, OffsetRingsRemoveTheGrowingModesAheadOfTheStem) {
   const double offset = analyse(coarseS175(300, true));
   const double ray = analyse(coarseS175(300, false));
@@ -148,8 +151,8 @@ TEST(FreeSurfaceSpectrum, OffsetRingsRemoveTheGrowingModesAheadOfTheStem) {
   EXPECT_GT(ray, 0.05) << "the case no longer shows the growth it guards against";
 }
 
-// The same at 866 hull + 2346 free-surface panels (8 minutes with HELMWAVE_SPECTRUM_STEP): ray rings 0.106 1/s
-// (one-step matrix at 70 steps per period: 0.152 1/s), offset rings 0.036 1/s (one mode on ring 1 at the
+// The same at 866 hull + 2346 free-surface panels (8 minutes with HELMWAVE_SPECTRUM_STEP): ray rings 0.106
+// 1/s (one-step matrix at 70 steps per period: 0.152 1/s), offset rings 0.036 1/s (one mode on ring 1 at the
 // stem), then 0.002 1/s. HELMWAVE_SPECTRUM_RAY_RINGS=1 for the ray rings, HELMWAVE_SPECTRUM_PANELS=N.
 TEST(FreeSurfaceSpectrum, DISABLED_S175CoarseZeroSpeed) {
   int panels = 800;
