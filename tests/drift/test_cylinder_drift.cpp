@@ -264,26 +264,47 @@ TEST(CylinderDrift, DISABLED_ConvergenceSweep) {
   }
 }
 
-// Diagnostic: the first-order potential and velocity on the cylinder wall against MacCamy-Fuchs, by row.
-TEST(CylinderDrift, DISABLED_FirstOrderWallField) {
-  const double ka = std::getenv("HW_KA") ? std::atof(std::getenv("HW_KA")) : 2.0;
+namespace {
+
+/// A fixed-cylinder wave run of unit amplitude for the field diagnostics below, set from the environment:
+/// HW_KA (default defaultKa), HW_PANELS (800), HW_SPEC (cylinder:r=1,draft=4), HW_HULL_ROW (first
+/// free-surface ring as high as the top hull row), HW_FS_AROUND (free-surface panels around).
+struct DiagnosticRun {
+  double ka = 0.0;
+  seakeeping::SeakeepingBody body;
+  waves::RegularWaveParameters wave;
+  seakeeping::WaveResult result;
+};
+
+DiagnosticRun diagnosticCylinderRun(double defaultKa) {
+  DiagnosticRun run;
+  run.ka = std::getenv("HW_KA") ? std::atof(std::getenv("HW_KA")) : defaultKa;
   mesh::HullMeshOptions meshOptions;
   meshOptions.targetPanels = std::getenv("HW_PANELS") ? std::atoi(std::getenv("HW_PANELS")) : 800;
   const char* spec = std::getenv("HW_SPEC");
   const auto hull = mesh::makeBuiltinHull(
       ParameterSpec::parse(spec != nullptr ? spec : "cylinder:r=1,draft=4"), meshOptions);
-  seakeeping::SeakeepingBody body;
-  body.wetted = hull.wetted;
-  body.length = 2.0;
+  run.body.wetted = hull.wetted;
+  run.body.length = 2.0;
   seakeeping::TimeDomainOptions options;
   options.rho = kRho;
   options.periods = 20;
+  options.stepsPerPeriod = 0;
   options.firstSpacingFromHullRow = std::getenv("HW_HULL_ROW") != nullptr;
-  waves::RegularWaveParameters wave;
-  wave.amplitude = 1.0;
-  wave.omega = std::sqrt(ka * kGravity);
-  wave.heading = 0.0;
-  const seakeeping::WaveResult result = seakeeping::runWave(body, wave, seakeeping::MotionModes{}, options);
+  if (const char* around = std::getenv("HW_FS_AROUND"))
+    options.grid.panelsAround = std::atoi(around);
+  run.wave.amplitude = 1.0;
+  run.wave.omega = std::sqrt(run.ka * kGravity);
+  run.wave.heading = 0.0;
+  run.result = seakeeping::runWave(run.body, run.wave, seakeeping::MotionModes{}, options);
+  return run;
+}
+
+}  // namespace
+
+// Diagnostic: the first-order potential and velocity on the cylinder wall against MacCamy-Fuchs, by row.
+TEST(CylinderDrift, DISABLED_FirstOrderWallField) {
+  const auto& [ka, body, wave, result] = diagnosticCylinderRun(2.0);
   const seakeeping::SourceField field(body.wetted.mesh, result.freeSurfaceMesh);
   const Eigen::MatrixX3d points = field.hullCollocationPoints();
   Eigen::MatrixXcd potential;
@@ -333,30 +354,12 @@ TEST(CylinderDrift, DISABLED_FirstOrderWallField) {
   }
 }
 
-// Diagnostic: the first-order field on the control cylinder R against MacCamy-Fuchs (HW_KA, HW_RADIUS,
-// HW_PANELS, HW_FS_AROUND).
+// Diagnostic: the first-order field on the control cylinder R against MacCamy-Fuchs (HW_RADIUS and the
+// variables of diagnosticCylinderRun).
 TEST(CylinderDrift, DISABLED_ControlSurfaceField) {
   using Complex = std::complex<double>;
-  const double ka = std::getenv("HW_KA") ? std::atof(std::getenv("HW_KA")) : 3.0;
   const double radius = std::getenv("HW_RADIUS") ? std::atof(std::getenv("HW_RADIUS")) : 1.5;
-  mesh::HullMeshOptions meshOptions;
-  meshOptions.targetPanels = std::getenv("HW_PANELS") ? std::atoi(std::getenv("HW_PANELS")) : 800;
-  const auto hull = mesh::makeBuiltinHull(ParameterSpec::parse("cylinder:r=1,draft=4"), meshOptions);
-  seakeeping::SeakeepingBody body;
-  body.wetted = hull.wetted;
-  body.length = 2.0;
-  seakeeping::TimeDomainOptions options;
-  options.rho = kRho;
-  options.periods = 20;
-  options.stepsPerPeriod = 0;
-  options.firstSpacingFromHullRow = std::getenv("HW_HULL_ROW") != nullptr;
-  if (const char* around = std::getenv("HW_FS_AROUND"))
-    options.grid.panelsAround = std::atoi(around);
-  waves::RegularWaveParameters wave;
-  wave.amplitude = 1.0;
-  wave.omega = std::sqrt(ka * kGravity);
-  wave.heading = 0.0;
-  const seakeeping::WaveResult result = seakeeping::runWave(body, wave, seakeeping::MotionModes{}, options);
+  const auto& [ka, body, wave, result] = diagnosticCylinderRun(3.0);
   const seakeeping::SourceField field(body.wetted.mesh, result.freeSurfaceMesh);
   const waves::RegularWave incident(wave);
   const double omega = wave.omega, k = ka;
