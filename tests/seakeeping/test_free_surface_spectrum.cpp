@@ -153,10 +153,14 @@ TEST(FreeSurfaceSpectrum, OffsetRingsRemoveTheGrowingModesAheadOfTheStem) {
 
 // The same at 866 hull + 2346 free-surface panels (8 minutes with HELMWAVE_SPECTRUM_STEP): ray rings 0.106
 // 1/s (one-step matrix at 70 steps per period: 0.152 1/s), offset rings 0.036 1/s (one mode on ring 1 at the
-// stem), then 0.002 1/s. HELMWAVE_SPECTRUM_RAY_RINGS=1 for the ray rings, HELMWAVE_SPECTRUM_PANELS=N.
+// stem), then 0.002 1/s. HELMWAVE_SPECTRUM_RAY_RINGS=1 for the ray rings, HELMWAVE_SPECTRUM_PANELS=N,
+// HELMWAVE_SPECTRUM_FIRST_SPACING=metres for the first ring.
 TEST(FreeSurfaceSpectrum, DISABLED_S175CoarseZeroSpeed) {
   int panels = 800;
   if (const char* text = std::getenv("HELMWAVE_SPECTRUM_PANELS"))
     panels = std::atoi(text);
-  analyse(coarseS175(panels, std::getenv("HELMWAVE_SPECTRUM_RAY_RINGS") == nullptr));
+  SpectrumCase spectrumCase = coarseS175(panels, std::getenv("HELMWAVE_SPECTRUM_RAY_RINGS") == nullptr);
+  if (const char* text = std::getenv("HELMWAVE_SPECTRUM_FIRST_SPACING"))
+    spectrumCase.grid.firstSpacing = std::atof(text);  // [m]; 0: the mean waterline segment
+  analyse(spectrumCase);
 }
