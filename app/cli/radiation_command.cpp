@@ -103,12 +103,9 @@ void runRadiationCurveCommand(const RadiationOptions& options) {
   for (const seakeeping::RadiationCurveResult& result : results) {
     const int mode = result.mode;
     if (result.growthDetectedAt > 0.0) {
-      std::cerr << "warning: the " << seakeeping::modeNames()[static_cast<std::size_t>(mode)]
-                << " pulse force grew again after the pulse had passed (detected at t = "
-                << result.growthDetectedAt
-                << " s: a slow free-surface instability); the record was cut at t = "
-                << (result.times.empty() ? 0.0 : result.times.back()) << " s where it was quietest (tail "
-                << result.tailRatio << " of its peak)\n";
+      warnRecordCutAtGrowth(seakeeping::modeNames()[static_cast<std::size_t>(mode)] + " pulse", "pulse",
+                            result.growthDetectedAt, result.times.empty() ? 0.0 : result.times.back(),
+                            result.tailRatio);
     } else if (!result.settled) {
       std::cerr
           << "warning: the " << seakeeping::modeNames()[static_cast<std::size_t>(mode)]

@@ -339,10 +339,8 @@ void runSeakeepingCurveCommand(const SeakeepingOptions& options) {
   band.heading = degreesToRadians(options.headingDegrees);
   const seakeeping::WaveCurveResult waves = seakeeping::runWaveCurve(body, band, settings, &progress);
   if (waves.growthDetectedAt > 0.0) {
-    std::cerr << "warning: the wave-packet force grew again after the packet had passed (detected at t = "
-              << waves.growthDetectedAt << " s: a slow free-surface instability); the record was cut at t = "
-              << (waves.times.empty() ? 0.0 : waves.times.back()) << " s where it was quietest (tail "
-              << waves.tailRatio << " of its peak)\n";
+    warnRecordCutAtGrowth("wave-packet", "packet", waves.growthDetectedAt,
+                          waves.times.empty() ? 0.0 : waves.times.back(), waves.tailRatio);
   } else if (!waves.settled) {
     std::cerr << "warning: the wave-packet force had not decayed when the record ended (tail "
               << waves.tailRatio << " of its peak); the lowest frequencies are approximate\n";

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <exception>
 #include <iomanip>
+#include <iostream>
 #include <string>
 
 #include "core/common/atomic_file.hpp"
@@ -170,6 +171,14 @@ void addDiscretisationToJson(const seakeeping::DiscretisationReport& report, nlo
   json["linearisation"] = report.linearisation;
   json["convective_force"] = report.convectiveForce;
   addEstimateToJson(report, json);
+}
+
+void warnRecordCutAtGrowth(const std::string& what, const std::string& excitation, double detectedAt,
+                           double cutAt, double tailRatio) {
+  std::cerr << "warning: the " << what << " force grew again after the " << excitation
+            << " had passed (detected at t = " << detectedAt
+            << " s: a slow free-surface instability); the record was cut at t = " << cutAt
+            << " s where it was quietest (tail " << tailRatio << " of its peak)\n";
 }
 
 void writeForceRecordCsv(const std::filesystem::path& path, const std::string& columnName,

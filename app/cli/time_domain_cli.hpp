@@ -51,6 +51,11 @@ void addDiscretisationToJson(const seakeeping::DiscretisationReport& report, nlo
 /// The estimate's --json keys: estimated_memory_bytes [bytes] and estimated_seconds [s].
 void addEstimateToJson(const seakeeping::DiscretisationReport& report, nlohmann::json& json);
 
+/// The stderr warning for a broadband record that the growth guard cut (DecayMonitor): `what` names the
+/// record ("heave pulse", "wave-packet"), `excitation` what had passed ("pulse", "packet"); times [s].
+void warnRecordCutAtGrowth(const std::string& what, const std::string& excitation, double detectedAt,
+                           double cutAt, double tailRatio);
+
 /// Writes a time record as CSV (atomically): t_s, one named column (the forced motion, or the incident
 /// elevation at the origin), then F_surge ... F_yaw [N, N m] per step.
 void writeForceRecordCsv(const std::filesystem::path& path, const std::string& columnName,

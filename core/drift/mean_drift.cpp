@@ -385,18 +385,6 @@ MeanDriftLoads computeMeanDrift(const seakeeping::SeakeepingBody& body, const se
       gridWaterline(surface, fields.freeSurfaceAround, rings, extrapolate, atWaterline);
       gridElevationPeriods.push_back(atWaterline);
     }
-    // The solver's step (zeta^{n+1} = zeta^n + dt d phi/dz^n, then phi^{n+1} = phi^n - g dt zeta^{n+1}) makes
-    // the elevation recorded at t_n the elevation at t_n - dt/2, whereas the source strengths belong to t_n:
-    // the recorded amplitude lags by omega dt / 2 (3.7 degrees at 49 steps per period). Uncorrected, on the
-    // graded cylinder at k a = 0.5 it moved the waterline term by +11 % and the near field by -7 %
-    // (docs/drift.md).
-    const double timeStep = result.discretisation.timeStep;
-    if (timeStep > 0.0) {
-      const Complex halfStepLead = std::polar(1.0, 0.5 * omega * timeStep);
-      gridElevation *= halfStepLead;
-      for (Eigen::VectorXcd& periodElevation : gridElevationPeriods)
-        periodElevation *= halfStepLead;
-    }
   }
   const Eigen::Index nW = waterline.midpoints.rows();
   Eigen::MatrixX3d points(nH + nW, 3);

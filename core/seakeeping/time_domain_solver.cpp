@@ -1241,11 +1241,17 @@ WaveResult runWave(const SeakeepingBody& body, const waves::RegularWaveParameter
   fields.doubleBody = engine.doubleBody_;
   const Eigen::Index ringPanels =
       std::min<Eigen::Index>(nF, 2 * static_cast<Eigen::Index>(fields.freeSurfaceAround));
+  // The step (zeta^{n+1} = zeta^n + dt d phi/dz^n, then phi^{n+1} = phi^n - g dt zeta^{n+1}) makes the
+  // elevation sampled at t_n the elevation at t_n - dt/2, while the source strengths and motions belong to
+  // t_n: the sampled amplitude lags by omega dt / 2 (3.7 degrees at 49 steps per period), which moved the
+  // drift's waterline term by +11 % on the graded cylinder at k a = 0.5 (docs/drift.md). The fields handed
+  // over are put back on the instants of the source strengths.
+  const std::complex<double> halfStepLead = std::polar(1.0, 0.5 * omegaE * engine.dt_);
   fields.waterlineRingElevationPeriods =
-      elevationHarmonics.blocks().block(0, firstPeriod, ringPanels, lastPeriod - firstPeriod);
+      halfStepLead * elevationHarmonics.blocks().block(0, firstPeriod, ringPanels, lastPeriod - firstPeriod);
   fields.sourceStrengths = strengthHarmonics.amplitude(firstPeriod, lastPeriod);
   fields.sourceStrengthPeriods = strengthHarmonics.blocks().middleCols(firstPeriod, lastPeriod - firstPeriod);
-  fields.freeSurfaceElevation = elevationHarmonics.amplitude(firstPeriod, lastPeriod);
+  fields.freeSurfaceElevation = halfStepLead * elevationHarmonics.amplitude(firstPeriod, lastPeriod);
   fields.motionPeriods = Eigen::MatrixXcd::Zero(6, lastPeriod - firstPeriod);
   fields.forcePeriods = Eigen::MatrixXcd::Zero(6, lastPeriod - firstPeriod);
   const std::size_t periodSamples = static_cast<std::size_t>(engine.stepsPerPeriod_);

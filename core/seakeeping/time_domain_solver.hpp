@@ -316,10 +316,11 @@ struct FirstOrderFields {
   /// One-period amplitudes of the first-order hydrodynamic force and moment on the body (forcesTime:
   /// incident + disturbance pressure, without the restoring) [N, N m] (6 x periods of the window).
   Eigen::MatrixXcd forcePeriods;
-  /// Amplitude of the disturbance wave elevation at the free-surface panel centroids [m] (#free surface).
+  /// Amplitude of the disturbance wave elevation at the free-surface panel centroids [m] (#free surface), at
+  /// the instants of the source strengths (the step samples it half a step earlier; that lag is removed).
   Eigen::VectorXcd freeSurfaceElevation;
   /// One-period amplitudes of the disturbance elevation on the first two free-surface rings (the waterline
-  /// ones) [m] (2 around x periods of the window).
+  /// ones) [m] (2 around x periods of the window), likewise at the instants of the source strengths.
   Eigen::MatrixXcd waterlineRingElevationPeriods;
   /// Steady relative velocity W the run was linearised about, at the hull collocation points (#hull x 3,
   /// body frame) [m/s]: (-U, 0, 0) for Neumann-Kelvin, grad Phi_B - (U, 0, 0) for the double body.
