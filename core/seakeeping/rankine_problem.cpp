@@ -16,12 +16,18 @@ namespace helmwave::seakeeping {
 
 namespace {
 
-Eigen::MatrixX3d uniformDirection(Eigen::Index rows, bool enabled) {
+std::vector<Eigen::MatrixX3d> uniformDirection(Eigen::Index rows, bool enabled) {
   if (!enabled)
-    return Eigen::MatrixX3d(0, 3);
+    return {};
   Eigen::MatrixX3d directions = Eigen::MatrixX3d::Zero(rows, 3);
   directions.col(0).setOnes();
-  return directions;
+  return {directions};
+}
+
+std::vector<Eigen::MatrixX3d> singleField(const Eigen::MatrixX3d& directions) {
+  if (directions.rows() == 0)
+    return {};
+  return {directions};
 }
 
 }  // namespace
@@ -32,11 +38,19 @@ RankineProblem::RankineProblem(const mesh::PanelMesh& hull, const mesh::PanelMes
 
 RankineProblem::RankineProblem(const mesh::PanelMesh& hull, const mesh::PanelMesh& freeSurface,
                                const Eigen::MatrixX3d& hullDirections, ProgressSink* progress)
+    : RankineProblem(hull, freeSurface, singleField(hullDirections), progress) {}
+
+RankineProblem::RankineProblem(const mesh::PanelMesh& hull, const mesh::PanelMesh& freeSurface,
+                               const std::vector<Eigen::MatrixX3d>& hullDirectionFields,
+                               ProgressSink* progress)
     : hullCount_(hull.panelCount()),
       freeSurfaceCount_(freeSurface.panelCount()),
-      withX_(hullDirections.rows() > 0) {
-  if (withX_ && hullDirections.rows() != hull.panelCount())
-    throw InputError("Rankine problem: the hull direction field needs one row per hull panel");
+      withX_(!hullDirectionFields.empty()),
+      fieldCount_(static_cast<int>(hullDirectionFields.size())),
+      weights_(Eigen::VectorXd::Ones(static_cast<Eigen::Index>(hullDirectionFields.size()))) {
+  for (const Eigen::MatrixX3d& field : hullDirectionFields)
+    if (field.rows() != hull.panelCount())
+      throw InputError("Rankine problem: the hull direction field needs one row per hull panel");
   if (hullCount_ == 0)
     throw MeshError("Rankine problem: the wetted hull has no panels");
   const auto start = std::chrono::steady_clock::now();
@@ -58,7 +72,7 @@ RankineProblem::RankineProblem(const mesh::PanelMesh& hull, const mesh::PanelMes
   const Eigen::MatrixX3d& surfaceCentroids = freeSurface.centroids();
 
   Eigen::MatrixXd matrix(n, n);
-  const Eigen::Index outputRows = freeSurfaceCount_ + hullCount_ * (withX_ ? 2 : 1);
+  const Eigen::Index outputRows = freeSurfaceCount_ + hullCount_ * (1 + fieldCount_);
   outputs_.resize(outputRows, n);
   const bem::SourcePanelOptions options;
   // One column (source panel j) per task: column-major storage makes this cache-friendly.
@@ -70,9 +84,9 @@ RankineProblem::RankineProblem(const mesh::PanelMesh& hull, const mesh::PanelMes
       const bem::SourceInfluence influence = bem::sourceInfluence(source, x, options);
       matrix(i, j) = hullNormals.row(i).dot(influence.gradient.transpose());
       outputs_(freeSurfaceCount_ + i, j) = influence.potential;
-      if (withX_)
-        outputs_(freeSurfaceCount_ + hullCount_ + i, j) =
-            hullDirections.row(i).dot(influence.gradient.transpose());
+      for (int k = 0; k < fieldCount_; ++k)
+        outputs_(freeSurfaceCount_ + hullCount_ * (1 + k) + i, j) =
+            hullDirectionFields[static_cast<std::size_t>(k)].row(i).dot(influence.gradient.transpose());
     }
     for (Eigen::Index i = 0; i < freeSurfaceCount_; ++i) {
       const Eigen::Vector3d x = surfaceCentroids.row(i).transpose();
@@ -112,11 +126,34 @@ void RankineProblem::solve(const Eigen::VectorXd& hullNormalVelocity,
   solution.freeSurfaceVerticalVelocity = outputWork_.head(freeSurfaceCount_);
   solution.hullPotential = outputWork_.segment(freeSurfaceCount_, hullCount_);
   solution.sourceStrengths = work_;
-  if (withX_) {
-    solution.hullPotentialX = outputWork_.tail(hullCount_);
-  } else {
+  fillDirectional(outputWork_.data(), solution);
+}
+
+void RankineProblem::setDirectionWeights(const Eigen::VectorXd& weights) {
+  if (weights.size() != fieldCount_ || !weights.allFinite())
+    throw InputError("Rankine problem: one finite weight per hull direction field is needed");
+  weights_ = weights;
+  unitWeight_ = fieldCount_ == 1 && weights_(0) == 1.0;
+}
+
+void RankineProblem::fillDirectional(const double* outputs, RankineSolution& solution) const {
+  if (!withX_) {
     solution.hullPotentialX.resize(0);
+    solution.hullDirectionalDerivatives.resize(0, 0);
+    return;
   }
+  const Eigen::Map<const Eigen::MatrixXd> blocks(outputs + freeSurfaceCount_ + hullCount_, hullCount_,
+                                                 fieldCount_);
+  if (unitWeight_) {
+    solution.hullPotentialX = blocks.col(0);
+    solution.hullDirectionalDerivatives.resize(0, 0);
+    return;
+  }
+  solution.hullPotentialX = blocks * weights_;
+  if (fieldCount_ > 1)
+    solution.hullDirectionalDerivatives = blocks;
+  else
+    solution.hullDirectionalDerivatives.resize(0, 0);
 }
 
 void RankineProblem::solveMany(const Eigen::MatrixXd& hullNormalVelocities,
@@ -142,10 +179,7 @@ void RankineProblem::solveMany(const Eigen::MatrixXd& hullNormalVelocities,
     RankineSolution& solution = solutions[static_cast<std::size_t>(c)];
     solution.freeSurfaceVerticalVelocity = outputs.col(c).head(freeSurfaceCount_);
     solution.hullPotential = outputs.col(c).segment(freeSurfaceCount_, hullCount_);
-    if (withX_)
-      solution.hullPotentialX = outputs.col(c).tail(hullCount_);
-    else
-      solution.hullPotentialX.resize(0);
+    fillDirectional(outputs.col(c).data(), solution);
     solution.sourceStrengths.resize(0);
   }
 }

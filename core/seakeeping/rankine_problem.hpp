@@ -23,8 +23,12 @@ struct RankineSolution {
   Eigen::VectorXd hullPotential;
   /// Directional derivative d_p . grad phi at the hull centroids (#hull; empty unless requested): d phi/dx
   /// [m/s] with the withHullXDerivative constructor, W . grad phi [m^2/s^2] with a per-panel direction field
-  /// W (the steady relative velocity, for the convective pressure term at forward speed).
+  /// W (the steady relative velocity, for the convective pressure term at forward speed). With several
+  /// direction fields D_k it is sum_k w_k D_k . grad phi (setDirectionWeights).
   Eigen::VectorXd hullPotentialX;
+  /// With several direction fields: D_k . grad phi at the hull centroids, one column per field (#hull x
+  /// fields); empty with one field or none.
+  Eigen::MatrixXd hullDirectionalDerivatives;
   /// d phi / d z at the free-surface centroids [m/s] (#free surface).
   Eigen::VectorXd freeSurfaceVerticalVelocity;
   /// The source strengths sigma [m/s] (#hull + #free surface; phi = sum_j sigma_j int 1/r dS, SourceField).
@@ -43,6 +47,17 @@ class RankineProblem {
   /// frame; e.g. the steady relative velocity W [m/s]) instead of d/dx; an empty matrix means no such rows.
   RankineProblem(const mesh::PanelMesh& hull, const mesh::PanelMesh& freeSurface,
                  const Eigen::MatrixX3d& hullDirections, ProgressSink* progress = nullptr);
+  /// As above with several direction fields D_k (each #hull x 3): one block of output rows per field, so
+  /// that a steady flow W = sum_k w_k D_k that changes during a run (a maneuvering ship: the unit flows of
+  /// u, v and r) needs no new assembly, only new weights (setDirectionWeights; all 1 at first).
+  RankineProblem(const mesh::PanelMesh& hull, const mesh::PanelMesh& freeSurface,
+                 const std::vector<Eigen::MatrixX3d>& hullDirectionFields, ProgressSink* progress = nullptr);
+
+  /// Number of hull direction fields (0: no directional output).
+  int directionFieldCount() const { return fieldCount_; }
+  /// Weights w_k of the direction fields in RankineSolution::hullPotentialX (one per field). Throws
+  /// InputError for the wrong size or a non-finite weight.
+  void setDirectionWeights(const Eigen::VectorXd& weights);
 
   Eigen::Index hullCount() const { return hullCount_; }
   Eigen::Index freeSurfaceCount() const { return freeSurfaceCount_; }
@@ -77,9 +92,16 @@ class RankineProblem {
   Eigen::Index hullCount_ = 0;
   Eigen::Index freeSurfaceCount_ = 0;
   bool withX_ = false;
+  int fieldCount_ = 0;
+  /// Weights of the direction fields, and whether they are all exactly 1 with one field (then the output
+  /// rows are copied as they are).
+  Eigen::VectorXd weights_;
+  bool unitWeight_ = true;
   /// LU factors of the mixed influence matrix (N by N).
   bem::DenseLuSolver solver_;
-  /// Output rows: [d/dz at free surface; potential at hull; d/dx at hull (optional)] by N.
+  /// Fills the directional outputs of one solution from the output rows (column `column` of outputs).
+  void fillDirectional(const double* outputs, RankineSolution& solution) const;
+  /// Output rows: [d/dz at free surface; potential at hull; D_k . grad at hull, k = 1..fields] by N.
   Eigen::MatrixXd outputs_;
   double assemblySeconds_ = 0.0;
   double factorSeconds_ = 0.0;

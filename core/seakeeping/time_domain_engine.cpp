@@ -25,8 +25,8 @@ void validateOptions(const TimeDomainOptions& options, double omega) {
   }
   if (!(options.rho > 0.0) || !std::isfinite(options.rho))
     throw InputError("seakeeping: --rho must be positive");
-  if (!std::isfinite(options.speed))
-    throw InputError("seakeeping: the speed must be finite");
+  if (!std::isfinite(options.speed) || !std::isfinite(options.sway) || !std::isfinite(options.yawRate))
+    throw InputError("seakeeping: the speed, sway velocity and yaw rate must be finite");
   if (options.stepsPerPeriod < 0)
     throw InputError("seakeeping: steps per period must be positive (or 0 = automatic)");
   if (options.periods < options.minimumFitPeriods + 2) {
@@ -60,8 +60,9 @@ TimeDomainEngine::TimeDomainEngine(const SeakeepingBody& body, double omegaE, do
   double resolved = std::min(2.0 * kPi * kGravity / (omegaE * omegaE), shortestWaveLength);
   // At forward speed the transverse Kelvin wave length 2 pi U^2 / g (= 2 pi Fn^2 L) is resolved too when it
   // is at least a quarter of the body length (Fn >= 0.2); shorter steady-like waves carry little energy.
-  if (options.speed != 0.0) {
-    const double kelvin = 2.0 * kPi * options.speed * options.speed / kGravity;
+  const double frameSpeed = std::hypot(options.speed, options.sway);  // speed of the body-frame origin
+  if (frameSpeed != 0.0) {
+    const double kelvin = 2.0 * kPi * frameSpeed * frameSpeed / kGravity;
     if (kelvin >= 0.25 * body.length)
       resolved = std::min(resolved, kelvin);
   }
@@ -86,11 +87,18 @@ TimeDomainEngine::TimeDomainEngine(const SeakeepingBody& body, double omegaE, do
     progress->report(0.05, "assembling the influence matrix");
   normals_ = generalizedNormals(hull_, body.reference);
   prepareSteadyFlow(body, progress);
-  problem_ = std::make_unique<RankineProblem>(
-      hull_, grid_->mesh(), options.speed != 0.0 ? hullRelativeVelocity_ : Eigen::MatrixX3d(0, 3), progress);
+  std::vector<Eigen::MatrixX3d> directionFields;
+  if (!unitFlows_.empty()) {
+    for (const SteadyFlowFields& unitFlow : unitFlows_)
+      directionFields.push_back(unitFlow.hullRelativeVelocity);
+  } else if (moving_) {
+    directionFields.push_back(hullRelativeVelocity_);
+  }
+  problem_ = std::make_unique<RankineProblem>(hull_, grid_->mesh(), directionFields, progress);
+  if (!unitFlows_.empty())
+    problem_->setDirectionWeights(slowState_);
   convective_ = grid_->convectiveOperator(surfaceRelativeVelocity_);
   weightedNormals_ = normals_.array().colwise() * hull_.areas().array();
-  weightedMTerms_ = mTerms_.array().colwise() * hull_.areas().array();
   nu_ = grid_->beachProfile() * beachOmega;
 
   // Stability: largest eigenvalue of the discrete Dirichlet-to-Neumann map phi -> d phi/dz (power
@@ -112,6 +120,9 @@ TimeDomainEngine::TimeDomainEngine(const SeakeepingBody& body, double omegaE, do
   double convectiveRate = 0.0;  // largest diagonal of the upwind operator [1/s]
   for (Eigen::Index p = 0; p < convective_.rows(); ++p)
     convectiveRate = std::max(convectiveRate, convective_.coeff(p, p));
+  dirichletToNeumannMaximum_ = lambda;
+  if (options.variableSlowState)
+    convectiveRate *= kSlowStateConvectiveMargin;
   stableDt_ = stableTimeStep(lambda, convectiveRate);
   const double period = 2.0 * kPi / omegaE;
   const double beachRate = nu_.size() > 0 ? nu_.maxCoeff() : 0.0;  // nu_max [1/s]
@@ -171,45 +182,142 @@ TimeDomainEngine::TimeDomainEngine(const SeakeepingBody& body, double omegaE, do
 }
 
 void TimeDomainEngine::prepareSteadyFlow(const SeakeepingBody& body, ProgressSink* progress) {
-  const double speed = options_.speed;
-  const mesh::PanelMesh& surface = grid_->mesh();
-  surfaceRelativeVelocity_ = Eigen::MatrixX2d::Zero(nF_, 2);
-  surfaceRelativeVelocity_.col(0).setConstant(-speed);
-  hullRelativeVelocity_ = Eigen::MatrixX3d::Zero(nH_, 3);
-  hullRelativeVelocity_.col(0).setConstant(-speed);
-  surfaceStrain_ = Eigen::VectorXd::Zero(nF_);
-  // m-terms of the uniform stream: m_{1..3} = 0, m_{4..6} = (0, U n3, -U n2).
-  mTerms_ = Eigen::MatrixXd::Zero(nH_, 6);
-  mTerms_.col(4) = speed * normals_.col(2);
-  mTerms_.col(5) = -speed * normals_.col(1);
-  if (options_.linearisation != FreeSurfaceLinearisation::DoubleBody || speed == 0.0)
-    return;
-  if (progress != nullptr)
-    progress->report(0.02, "double-body basic flow");
-  basic_flow::BasicFlowOptions flowOptions;
-  flowOptions.trailingWake = false;  // straight course: the surge flow of a symmetric hull has no lift
-  flowOptions.antisymmetricModes = false;
-  const basic_flow::BasicFlow flow(hull_, flowOptions);
-  const basic_flow::Motion motion{speed, 0.0, 0.0};
-  const Eigen::MatrixX3d surfacePoints = surface.centroids();
-  const Eigen::MatrixX3d surfaceVelocity = flow.velocityAt(motion, surfacePoints);
-  const Eigen::Matrix<double, Eigen::Dynamic, 9> surfaceGradient =
-      flow.velocityGradientAt(motion, surfacePoints);
-  surfaceRelativeVelocity_.col(0) = surfaceVelocity.col(0).array() - speed;
-  surfaceRelativeVelocity_.col(1) = surfaceVelocity.col(1);
-  // Phi_zz = -(Phi_xx + Phi_yy) on z = 0 (Laplace; the double body has Phi_z = 0 there).
-  surfaceStrain_ = -(surfaceGradient.col(0) + surfaceGradient.col(4));
-  basicFlowSurfaceVelocity_ = surfaceVelocity.leftCols<2>();
-  hullRelativeVelocity_ = flow.relativeVelocity(motion);
+  const TimeDomainOptions& o = options_;
+  moving_ = hasSteadyFlow(o);
+  slowState_ = Eigen::Vector3d(o.speed, o.sway, o.yawRate);
+  const bool doubleBody = o.linearisation == FreeSurfaceLinearisation::DoubleBody && moving_;
+  std::unique_ptr<basic_flow::BasicFlow> flow;
+  if (doubleBody) {
+    if (progress != nullptr)
+      progress->report(0.02, "double-body basic flow");
+    basic_flow::BasicFlowOptions flowOptions;
+    // A straight course (u only) of a symmetric hull has no lift; drift and yaw shed the trailing sheet.
+    flowOptions.trailingWake = o.sway != 0.0 || o.yawRate != 0.0 || o.variableSlowState;
+    flowOptions.antisymmetricModes = false;
+    flow = std::make_unique<basic_flow::BasicFlow>(hull_, flowOptions);
+  }
+  if (o.variableSlowState) {
+    unitFlows_.clear();
+    for (int k = 0; k < 3; ++k) {
+      Eigen::Vector3d unit = Eigen::Vector3d::Zero();
+      unit(k) = 1.0;
+      unitFlows_.push_back(steadyFlowOf(body, flow.get(), unit(0), unit(1), unit(2)));
+    }
+    SteadyFlowFields combined = unitFlows_[0];
+    combined.surfaceRelativeVelocity *= slowState_(0);
+    combined.hullRelativeVelocity *= slowState_(0);
+    combined.basicFlowSurfaceVelocity *= slowState_(0);
+    combined.surfaceStrain *= slowState_(0);
+    combined.mTerms *= slowState_(0);
+    for (int k = 1; k < 3; ++k) {
+      const SteadyFlowFields& unitFlow = unitFlows_[static_cast<std::size_t>(k)];
+      combined.surfaceRelativeVelocity += slowState_(k) * unitFlow.surfaceRelativeVelocity;
+      combined.hullRelativeVelocity += slowState_(k) * unitFlow.hullRelativeVelocity;
+      combined.basicFlowSurfaceVelocity += slowState_(k) * unitFlow.basicFlowSurfaceVelocity;
+      combined.surfaceStrain += slowState_(k) * unitFlow.surfaceStrain;
+      combined.mTerms += slowState_(k) * unitFlow.mTerms;
+    }
+    useSteadyFlow(combined);
+  } else {
+    useSteadyFlow(steadyFlowOf(body, flow.get(), o.speed, o.sway, o.yawRate));
+  }
+  doubleBody_ = doubleBody;
+}
+
+TimeDomainEngine::SteadyFlowFields TimeDomainEngine::steadyFlowOf(const SeakeepingBody& body,
+                                                                  const basic_flow::BasicFlow* flow, double u,
+                                                                  double v, double r) const {
+  const basic_flow::Motion motion{u, v, r};
+  const Eigen::MatrixX3d& surfacePoints = grid_->mesh().centroids();
+  const Eigen::MatrixX3d& hullPoints = hull_.centroids();
+  const Eigen::MatrixX3d& normals = hull_.normals();
+  SteadyFlowFields fields;
+  // The uniform (rotating) stream W = -V(x), V = (u - r y, v + r x, 0), and its m-terms about the origin:
+  // m_{1..3} = -(n.grad) W = (-r n_y, r n_x, 0), m_{4..6} = -(n x W) + x x m_{1..3}.
+  fields.surfaceRelativeVelocity.resize(nF_, 2);
+  for (Eigen::Index p = 0; p < nF_; ++p)
+    fields.surfaceRelativeVelocity.row(p) =
+        -motion.bodyVelocity(surfacePoints.row(p).transpose()).head<2>().transpose();
+  fields.hullRelativeVelocity.resize(nH_, 3);
+  Eigen::MatrixXd originMTerms(nH_, 6);
+  for (Eigen::Index p = 0; p < nH_; ++p) {
+    const Eigen::Vector3d x = hullPoints.row(p).transpose();
+    const Eigen::Vector3d n = normals.row(p).transpose();
+    const Eigen::Vector3d relative = -motion.bodyVelocity(x);
+    fields.hullRelativeVelocity.row(p) = relative.transpose();
+    const Eigen::Vector3d translation(-r * n.y(), r * n.x(), 0.0);
+    originMTerms.row(p).head<3>() = translation.transpose();
+    originMTerms.row(p).tail<3>() = (-n.cross(relative) + x.cross(translation)).transpose();
+  }
+  fields.basicFlowSurfaceVelocity = Eigen::MatrixX2d::Zero(nF_, 2);
+  fields.surfaceStrain = Eigen::VectorXd::Zero(nF_);
+  if (flow != nullptr) {
+    const Eigen::MatrixX3d surfaceVelocity = flow->velocityAt(motion, surfacePoints);
+    const Eigen::Matrix<double, Eigen::Dynamic, 9> surfaceGradient =
+        flow->velocityGradientAt(motion, surfacePoints);
+    fields.surfaceRelativeVelocity += surfaceVelocity.leftCols<2>();
+    // Phi_zz = -(Phi_xx + Phi_yy) on z = 0 (Laplace; the double body has Phi_z = 0 there).
+    fields.surfaceStrain = -(surfaceGradient.col(0) + surfaceGradient.col(4));
+    fields.basicFlowSurfaceVelocity = surfaceVelocity.leftCols<2>();
+    fields.hullRelativeVelocity = flow->relativeVelocity(motion);
+    originMTerms = flow->mTerms(motion);
+  }
   // m-terms about the reference point: m_{4..6} = -(n.grad)(x' cross W) with x' = x - reference,
-  // = m_{4..6}(origin) + reference cross m_{1..3} (the translation part shifts like a moment arm).
-  const basic_flow::MatrixX6d originMTerms = flow.mTerms(motion);
-  mTerms_ = originMTerms;
+  // = m_{4..6}(origin) - reference cross m_{1..3} (the translation part shifts like a moment arm).
+  fields.mTerms = originMTerms;
   for (Eigen::Index p = 0; p < nH_; ++p) {
     const Eigen::Vector3d translation = originMTerms.row(p).head<3>().transpose();
-    mTerms_.row(p).segment<3>(3) -= body.reference.cross(translation).transpose();
+    fields.mTerms.row(p).segment<3>(3) -= body.reference.cross(translation).transpose();
   }
-  doubleBody_ = true;
+  return fields;
+}
+
+void TimeDomainEngine::useSteadyFlow(const SteadyFlowFields& fields) {
+  surfaceRelativeVelocity_ = fields.surfaceRelativeVelocity;
+  hullRelativeVelocity_ = fields.hullRelativeVelocity;
+  basicFlowSurfaceVelocity_ = fields.basicFlowSurfaceVelocity;
+  surfaceStrain_ = fields.surfaceStrain;
+  mTerms_ = fields.mTerms;
+  weightedMTerms_ = mTerms_.array().colwise() * hull_.areas().array();
+}
+
+void TimeDomainEngine::applySlowState(double u, double v, double r) {
+  if (unitFlows_.size() != 3)
+    throw InputError(
+        "seakeeping: the slow state can change only in a run prepared for it (variableSlowState)");
+  if (!std::isfinite(u) || !std::isfinite(v) || !std::isfinite(r))
+    throw InputError("seakeeping: the slow state (u, v, r) must be finite");
+  const Eigen::Vector3d state(u, v, r);
+  SteadyFlowFields combined;
+  combined.surfaceRelativeVelocity = Eigen::MatrixX2d::Zero(nF_, 2);
+  combined.hullRelativeVelocity = Eigen::MatrixX3d::Zero(nH_, 3);
+  combined.basicFlowSurfaceVelocity = Eigen::MatrixX2d::Zero(nF_, 2);
+  combined.surfaceStrain = Eigen::VectorXd::Zero(nF_);
+  combined.mTerms = Eigen::MatrixXd::Zero(nH_, 6);
+  for (int k = 0; k < 3; ++k) {
+    const SteadyFlowFields& unitFlow = unitFlows_[static_cast<std::size_t>(k)];
+    combined.surfaceRelativeVelocity += state(k) * unitFlow.surfaceRelativeVelocity;
+    combined.hullRelativeVelocity += state(k) * unitFlow.hullRelativeVelocity;
+    combined.basicFlowSurfaceVelocity += state(k) * unitFlow.basicFlowSurfaceVelocity;
+    combined.surfaceStrain += state(k) * unitFlow.surfaceStrain;
+    combined.mTerms += state(k) * unitFlow.mTerms;
+  }
+  Eigen::SparseMatrix<double> convective = grid_->convectiveOperator(combined.surfaceRelativeVelocity);
+  double convectiveRate = 0.0;
+  for (Eigen::Index p = 0; p < convective.rows(); ++p)
+    convectiveRate = std::max(convectiveRate, convective.coeff(p, p));
+  const double stable = stableTimeStep(dirichletToNeumannMaximum_, convectiveRate);
+  if (dt_ > options_.stabilityFactor * stable) {
+    std::ostringstream message;
+    message << "seakeeping: the slow state u = " << u << " m/s, v = " << v << " m/s, r = " << r
+            << " rad/s makes the time step " << dt_ << " s unstable (limit "
+            << options_.stabilityFactor * stable << " s for the relative flow); use more steps per period";
+    throw InputError(message.str());
+  }
+  useSteadyFlow(combined);
+  convective_ = std::move(convective);
+  problem_->setDirectionWeights(state);
+  slowState_ = state;
 }
 
 void TimeDomainEngine::advanceFreeSurface(const Eigen::VectorXd& verticalVelocity, double time,

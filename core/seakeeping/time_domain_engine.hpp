@@ -16,7 +16,9 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
+#include "core/basic_flow/basic_flow.hpp"
 #include "core/common/conventions.hpp"
 #include "core/common/progress.hpp"
 #include "core/mesh/panel_mesh.hpp"
@@ -72,6 +74,26 @@ class TimeDomainEngine {
   /// SolverDivergenceError when the free-surface elevation is not finite or exceeds divergenceLimit_.
   void checkFinite(double time) const;
 
+  /// Sets the slow state (u, v, r) [m/s, m/s, rad/s] of a run prepared with variableSlowState: the steady
+  /// flow fields, m-terms, upwind operator and hull direction weights become the superposition of the unit
+  /// flows (O(N), no assembly). Throws InputError without variableSlowState, for a non-finite state, or when
+  /// the new relative flow makes the run's time step unstable (naming the state and the limit).
+  void applySlowState(double u, double v, double r);
+
+  /// The steady flow of one slow state, or of one unit motion (u, v, r) = (1, 0, 0), (0, 1, 0), (0, 0, 1):
+  /// all its fields are linear in the motion.
+  struct SteadyFlowFields {
+    /// W on the free surface (#free surface x 2) and on the hull (#hull x 3) [m/s].
+    Eigen::MatrixX2d surfaceRelativeVelocity;
+    Eigen::MatrixX3d hullRelativeVelocity;
+    /// Horizontal grad Phi_B on the free surface (#free surface x 2) [m/s]; zero for Neumann-Kelvin.
+    Eigen::MatrixX2d basicFlowSurfaceVelocity;
+    /// d^2 Phi_B / dz^2 on the free surface [1/s]; zero for Neumann-Kelvin.
+    Eigen::VectorXd surfaceStrain;
+    /// m-terms on the hull (#hull x 6) about the reference point.
+    Eigen::MatrixXd mTerms;
+  };
+
   /// Copy of the caller's options (estimateReady cleared).
   TimeDomainOptions options_;
   std::unique_ptr<FreeSurfaceGrid> grid_;
@@ -91,6 +113,14 @@ class TimeDomainEngine {
   /// m-terms on the hull (#hull x 6) about the reference point.
   Eigen::MatrixXd mTerms_;
   bool doubleBody_ = false;
+  /// Whether the body frame moves (hasSteadyFlow): steady flow, m-terms and convective terms present.
+  bool moving_ = false;
+  /// The current slow state (u, v, r) [m/s, m/s, rad/s].
+  Eigen::Vector3d slowState_ = Eigen::Vector3d::Zero();
+  /// With variableSlowState: the unit flows of u, v, r (superposed by applySlowState).
+  std::vector<SteadyFlowFields> unitFlows_;
+  /// Largest eigenvalue of the discrete Dirichlet-to-Neumann map [1/m] (stability of a new slow state).
+  double dirichletToNeumannMaximum_ = 0.0;
   ConvectiveForceForm convectiveForce_ = ConvectiveForceForm::PressureIntegral;
   Eigen::MatrixXd normals_;
   Eigen::MatrixXd weightedNormals_;
@@ -113,6 +143,12 @@ class TimeDomainEngine {
   /// (core/basic_flow, straight course: no lift, no trailing sheet), with its m-terms on the hull and
   /// d^2 Phi_B / dz^2 = -(Phi_xx + Phi_yy) on z = 0.
   void prepareSteadyFlow(const SeakeepingBody& body, ProgressSink* progress);
+  /// The steady flow of the motion (u, v, r): the uniform (rotating) stream -V(x), plus the double body
+  /// when flow is given.
+  SteadyFlowFields steadyFlowOf(const SeakeepingBody& body, const basic_flow::BasicFlow* flow, double u,
+                                double v, double r) const;
+  /// Copies the fields into the members the time loop uses.
+  void useSteadyFlow(const SteadyFlowFields& fields);
 };
 
 }  // namespace helmwave::seakeeping::detail

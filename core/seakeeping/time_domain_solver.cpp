@@ -20,6 +20,22 @@
 
 namespace helmwave::seakeeping {
 
+bool hasSteadyFlow(const TimeDomainOptions& options) {
+  return options.speed != 0.0 || options.sway != 0.0 || options.yawRate != 0.0 || options.variableSlowState;
+}
+
+namespace {
+
+/// The curve runs are for a straight course: InputError for a drift angle, yaw rate or changing state.
+void refuseSlowState(const TimeDomainOptions& options, const char* command) {
+  if (options.sway != 0.0 || options.yawRate != 0.0 || options.variableSlowState)
+    throw InputError(
+        std::string(command) +
+        ": frequency curves are computed on a straight course only (no sway velocity or yaw rate)");
+}
+
+}  // namespace
+
 std::string linearisationName(FreeSurfaceLinearisation linearisation) {
   return linearisation == FreeSurfaceLinearisation::NeumannKelvin ? "neumann-kelvin" : "double-body";
 }
@@ -98,7 +114,7 @@ RadiationResult runRadiation(const SeakeepingBody& body, int mode, double omega,
 
   // Steady window from the diagonal impulse (and its convective part at speed), then exact harmonic fits.
   std::vector<std::vector<double>> detection{rhoQ[static_cast<std::size_t>(mode)]};
-  if (options.speed != 0.0) {
+  if (hasSteadyFlow(options)) {
     // The convective part joins the detection only when it matters against the inertial part of the force.
     double impulseSize = 0.0, convectiveSize = 0.0;
     for (std::size_t s = 0; s < result.times.size(); ++s) {
@@ -170,6 +186,7 @@ std::vector<RadiationCurveResult> runRadiationCurves(
       throw InputError("radiation: amplitude must be positive");
   }
   band.validate("radiation");
+  refuseSlowState(options, "radiation");
   const double shortestWave = 2.0 * kPi * kGravity / (band.omegaMax * band.omegaMax);
   const FrequencyBand grid{band.omegaMin, band.omegaMax, band.fineZoneWavelengths * shortestWave};
   // Steps per period of omegaMax (the time estimate counts `periods` periods of omegaMax).
@@ -409,6 +426,7 @@ double waveFrequencyOfEncounter(double omegaE, double speed, double heading) {
 WaveCurveResult runWaveCurve(const SeakeepingBody& body, const WaveCurveOptions& band,
                              const TimeDomainOptions& options, ProgressSink* progress) {
   band.validate("seakeeping");
+  refuseSlowState(options, "seakeeping");
   const double speed = options.speed;
   const double heading = band.heading;
   const double following = speed * std::cos(heading);

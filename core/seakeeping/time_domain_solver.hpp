@@ -77,8 +77,20 @@ std::string convectiveForceFormName(ConvectiveForceForm form);
 struct TimeDomainOptions {
   /// Water density [kg/m^3].
   double rho = 1025.0;
-  /// Forward speed U [m/s] along +x.
+  /// Forward speed U [m/s] along +x (the surge velocity u of the slow maneuvering state).
   double speed = 0.0;
+  /// Sway velocity v [m/s] of the body frame along +y (to port) and yaw rate r [rad/s] (counter-clockwise
+  /// from above) of the slow maneuvering state: the steady flow becomes W = grad Phi_B - (u - r y, v + r x,
+  /// 0), with the lifting double-body flow (trailing vortex sheet) of core/basic_flow and its m-terms
+  /// (method.md section 3). Both 0 on a straight course (the validated case).
+  double sway = 0.0;
+  double yawRate = 0.0;
+  /// Prepare the run for changes of the slow state (u, v, r) while it runs (WaveStepper::setSlowState, the
+  /// direct coupling of a maneuver): the unit flows of u, v and r are solved once and superposed, so that a
+  /// change costs O(N) and no new factorisation; the hull output rows of the Rankine problem then hold one
+  /// block per unit flow (memory: 2 #hull x N more doubles). The automatic time step leaves a margin
+  /// (kSlowStateConvectiveMargin) for a faster relative flow later in the run.
+  bool variableSlowState = false;
   FreeSurfaceLinearisation linearisation = FreeSurfaceLinearisation::DoubleBody;
   /// Evaluation of the convective force term at forward speed.
   ConvectiveForceForm convectiveForce = ConvectiveForceForm::Automatic;
@@ -115,6 +127,14 @@ struct TimeDomainOptions {
   /// available memory is refused with InputError before this call (resource_estimate.hpp).
   std::function<void(const ResourceEstimate&)> estimateReady;
 };
+
+/// Whether the options describe a moving body frame (u, v or r non-zero, or a slow state that may change):
+/// then the steady flow, its m-terms and the convective terms are present.
+bool hasSteadyFlow(const TimeDomainOptions& options);
+
+/// With TimeDomainOptions::variableSlowState the automatic time step is chosen for a convective rate this
+/// many times the initial one [-], so that the turning ship's relative flow may grow by this factor.
+inline constexpr double kSlowStateConvectiveMargin = 1.5;
 
 /// A body prepared for seakeeping: wetted surface, waterline, inertia and restoring.
 struct SeakeepingBody {

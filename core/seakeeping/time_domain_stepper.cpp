@@ -13,10 +13,11 @@ namespace helmwave::seakeeping {
 
 namespace {
 
-/// The wave seen in the frame moving at the run's speed.
-waves::RegularWave waveAtSpeed(const waves::RegularWaveParameters& wave, double speed) {
+/// The wave seen in the frame moving at the run's speed (and sway velocity).
+waves::RegularWave waveAtSpeed(const waves::RegularWaveParameters& wave, const TimeDomainOptions& options) {
   waves::RegularWaveParameters parameters = wave;
-  parameters.speed = speed;
+  parameters.speed = options.speed;
+  parameters.sway = options.sway;
   return waves::RegularWave(parameters);
 }
 
@@ -24,7 +25,7 @@ waves::RegularWave waveAtSpeed(const waves::RegularWaveParameters& wave, double 
 
 WaveStepper::WaveStepper(const SeakeepingBody& body, const waves::RegularWaveParameters& waveParameters,
                          const MotionModes& modes, const TimeDomainOptions& options, ProgressSink* progress)
-    : wave_(waveAtSpeed(waveParameters, options.speed)), modes_(modes), restoring_(body.restoring) {
+    : wave_(waveAtSpeed(waveParameters, options)), modes_(modes), restoring_(body.restoring) {
   const waves::RegularWaveParameters& parameters = wave_.parameters();
   const double omegaE = wave_.encounterFrequency();
   if (!(omegaE > 1e-6 * parameters.omega)) {
@@ -39,7 +40,7 @@ WaveStepper::WaveStepper(const SeakeepingBody& body, const waves::RegularWavePar
   const Eigen::Index nH = engine.nH_;
   const Eigen::Index nF = engine.nF_;
   const double rho = options.rho;
-  const double speed = options.speed;
+  const bool moving = engine.moving_;
 
   // Infinite-frequency potentials psi_j (d psi/dn = n_j, psi = 0 on z = 0), A_inf and the convective matrix.
   psiVertical_.resize(nF, 6);
@@ -54,8 +55,10 @@ WaveStepper::WaveStepper(const SeakeepingBody& body, const waves::RegularWavePar
       psiVertical_.col(j) = solution.freeSurfaceVerticalVelocity;
       psiHull_.col(j) = solution.hullPotential;
       psiStrengths_.col(j) = solution.sourceStrengths;
-      if (speed != 0.0) {
+      if (moving) {
         psiHullConvective_.col(j) = solution.hullPotentialX;
+        if (solution.hullDirectionalDerivatives.cols() > 0)
+          psiDirectional_.push_back(solution.hullDirectionalDerivatives);
         convectiveDamping_.col(j) =
             rho * engine.convectiveIntegral(solution.hullPotential, solution.hullPotentialX);
       }
@@ -67,31 +70,12 @@ WaveStepper::WaveStepper(const SeakeepingBody& body, const waves::RegularWavePar
     if (modes.free[static_cast<std::size_t>(j)])
       free_.push_back(j);
   }
-  const Eigen::Index nFree = static_cast<Eigen::Index>(free_.size());
-  Eigen::MatrixXd inertia(nFree, nFree);
-  for (Eigen::Index a = 0; a < nFree; ++a) {
-    for (Eigen::Index b = 0; b < nFree; ++b) {
-      inertia(a, b) =
-          body.mass(free_[static_cast<std::size_t>(a)], free_[static_cast<std::size_t>(b)]) +
-          infiniteAddedMass_(free_[static_cast<std::size_t>(a)], free_[static_cast<std::size_t>(b)]);
-    }
-  }
-  Matrix6d viscousDamping = Matrix6d::Zero();
+  mass_ = body.mass;
   if (body.rollDampingFraction > 0.0 && body.restoring(3, 3) > 0.0) {
-    viscousDamping(3, 3) = 2.0 * body.rollDampingFraction *
-                           std::sqrt((body.mass(3, 3) + infiniteAddedMass_(3, 3)) * body.restoring(3, 3));
+    viscousDamping_(3, 3) = 2.0 * body.rollDampingFraction *
+                            std::sqrt((body.mass(3, 3) + infiniteAddedMass_(3, 3)) * body.restoring(3, 3));
   }
-  const double dt = engine.dt_;
-  // Velocity-proportional forces (-D xi', D = B_v - K_w) are taken implicitly at the new velocity:
-  // (M + A_inf + dt D) xi'' = F - C xi - D xi'^n, so that strong convective terms at speed stay stable.
-  velocityDamping_ = viscousDamping - convectiveDamping_;
-  for (Eigen::Index a = 0; a < nFree; ++a) {
-    for (Eigen::Index b = 0; b < nFree; ++b) {
-      inertia(a, b) +=
-          dt * velocityDamping_(free_[static_cast<std::size_t>(a)], free_[static_cast<std::size_t>(b)]);
-    }
-  }
-  inertiaSolver_.compute(inertia);
+  factorInertia();
   rampLength_ = options.rampPeriods * 2.0 * kPi / omegaE;
   engine.elevation_ = Eigen::VectorXd::Zero(nF);
   engine.potential_ = Eigen::VectorXd::Zero(nF);
@@ -107,11 +91,54 @@ WaveStepper::~WaveStepper() = default;
 WaveStepper::WaveStepper(WaveStepper&&) noexcept = default;
 WaveStepper& WaveStepper::operator=(WaveStepper&&) noexcept = default;
 
+void WaveStepper::factorInertia() {
+  const Eigen::Index nFree = static_cast<Eigen::Index>(free_.size());
+  // Velocity-proportional forces (-D xi', D = B_v - K_w) are taken implicitly at the new velocity:
+  // (M + A_inf + dt D) xi'' = F - C xi - D xi'^n, so that strong convective terms at speed stay stable.
+  velocityDamping_ = viscousDamping_ - convectiveDamping_;
+  Eigen::MatrixXd inertia(nFree, nFree);
+  for (Eigen::Index a = 0; a < nFree; ++a) {
+    for (Eigen::Index b = 0; b < nFree; ++b) {
+      const int i = free_[static_cast<std::size_t>(a)], j = free_[static_cast<std::size_t>(b)];
+      inertia(a, b) = mass_(i, j) + infiniteAddedMass_(i, j);
+      inertia(a, b) += engine_->dt_ * velocityDamping_(i, j);
+    }
+  }
+  inertiaSolver_.compute(inertia);
+}
+
+void WaveStepper::setSlowState(double u, double v, double r) {
+  detail::TimeDomainEngine& engine = *engine_;
+  engine.applySlowState(u, v, r);
+  const Eigen::Vector3d weights(u, v, r);
+  for (int j = 0; j < 6; ++j) {
+    psiHullConvective_.col(j) = psiDirectional_[static_cast<std::size_t>(j)] * weights;
+    convectiveDamping_.col(j) =
+        engine.options_.rho * engine.convectiveIntegral(psiHull_.col(j), psiHullConvective_.col(j));
+  }
+  factorInertia();
+}
+
+Eigen::Vector3d WaveStepper::slowState() const {
+  return engine_->slowState_;
+}
+
+void WaveStepper::setIncidentWave(const waves::RegularWaveParameters& parameters) {
+  const waves::RegularWaveParameters& current = wave_.parameters();
+  if (parameters.omega != current.omega || parameters.amplitude != current.amplitude ||
+      parameters.depth != current.depth) {
+    throw InputError(
+        "seakeeping: a new incident wave must keep the frequency, amplitude and depth of the run");
+  }
+  wave_ = waves::RegularWave(parameters);
+}
+
 void WaveStepper::evaluate() {
   detail::TimeDomainEngine& engine = *engine_;
   const Eigen::Index nH = engine.nH_;
   const double rho = engine.options_.rho;
-  const double speed = engine.options_.speed;
+  const bool moving = engine.moving_;
+  const basic_flow::Motion frame{engine.slowState_(0), engine.slowState_(1), engine.slowState_(2)};
   const double dt = engine.dt_;
   const int n = step_;
   const double t = n * dt;
@@ -125,13 +152,13 @@ void WaveStepper::evaluate() {
     incidentPressure_(p) = r * wave_.dynamicPressure(x, t, rho);
     if (engine.doubleBody_) {
       // p_I = -rho (d/dt + W.grad) phi_I: the Neumann-Kelvin part is dynamicPressure; the double body adds
-      // -rho grad Phi_B . grad phi_I, grad Phi_B = W + (U, 0, 0).
-      Eigen::Vector3d basicVelocity = engine.hullRelativeVelocity_.row(p).transpose();
-      basicVelocity.x() += speed;
+      // -rho grad Phi_B . grad phi_I, grad Phi_B = W + V(x), V = (u - r y, v + r x, 0).
+      const Eigen::Vector3d basicVelocity =
+          engine.hullRelativeVelocity_.row(p).transpose() + frame.bodyVelocity(x);
       incidentPressure_(p) -= r * rho * basicVelocity.dot(incidentVelocity);
     }
   }
-  if (speed != 0.0)
+  if (moving)
     hullCondition_ += engine.mTerms_ * position_;
   engine.problem_->solve(hullCondition_, engine.potential_, solution_);
   Vector6d p0;
@@ -148,7 +175,7 @@ void WaveStepper::evaluate() {
   }
   Vector6d froudeKrylov = -(engine.weightedNormals_.transpose() * incidentPressure_);
   Vector6d convective = Vector6d::Zero();
-  if (speed != 0.0)
+  if (moving)
     convective = rho * engine.convectiveIntegral(solution_.hullPotential, solution_.hullPotentialX);
   // Hydrodynamic force without the impulsive A_inf xi'' part.
   const Vector6d wetForce = froudeKrylov + impulseRate + convective + convectiveDamping_ * velocity_;
@@ -239,7 +266,7 @@ Eigen::VectorXd WaveStepper::hullPressure() const {
   const double rho = engine_->options_.rho;
   Eigen::VectorXd pressure =
       incidentPressure_ - rho * (hullPotentialTotal_ - previousHullPotentialTotal_) / engine_->dt_;
-  if (engine_->options_.speed != 0.0)
+  if (engine_->moving_)
     pressure -= rho * (solution_.hullPotentialX + psiHullConvective_ * velocity_);
   return pressure;
 }
@@ -300,7 +327,7 @@ RadiationStepper& RadiationStepper::operator=(RadiationStepper&&) noexcept = def
 void RadiationStepper::evaluate() {
   detail::TimeDomainEngine& engine = *engine_;
   const double rho = engine.options_.rho;
-  const double speed = engine.options_.speed;
+  const bool moving = engine.moving_;
   const double dt = engine.dt_;
   const int n = step_;
   const double t = n * dt;
@@ -309,13 +336,13 @@ void RadiationStepper::evaluate() {
   const double velocity =
       amplitude_ * (ramp.rate(t) * std::sin(omega_ * t) + ramp.value(t) * omega_ * std::cos(omega_ * t));
   hullCondition_ = velocity * engine.normals_.col(mode_);
-  if (speed != 0.0)
+  if (moving)
     hullCondition_ += displacement * engine.mTerms_.col(mode_);
   engine.problem_->solve(hullCondition_, engine.potential_, solution_);
   motion_ = displacement;
   const Vector6d convective =
-      speed != 0.0 ? Vector6d(engine.convectiveIntegral(solution_.hullPotential, solution_.hullPotentialX))
-                   : Vector6d::Zero();
+      moving ? Vector6d(engine.convectiveIntegral(solution_.hullPotential, solution_.hullPotentialX))
+             : Vector6d::Zero();
   impulse_[0] = impulse_[1];
   impulse_[1] = impulse_[2];
   for (int i = 0; i < 6; ++i) {

@@ -68,6 +68,23 @@ class WaveStepper {
   /// stepper must not be stepped further then).
   void step();
 
+  /// @name Slow state and incident wave (a maneuvering ship, core/coupling)
+  /// @{
+  /// Changes the slow state (u, v, r) [m/s, m/s, rad/s] of a run prepared with
+  /// TimeDomainOptions::variableSlowState, from the next step on: steady flow, m-terms, upwind operator,
+  /// convective force terms and the implicit motion matrix (a 6 x 6 LU). O(N) work, no assembly or
+  /// factorisation. The incident wave is not changed (setIncidentWave). Throws InputError without
+  /// variableSlowState, for a non-finite state, or when the new relative flow would make the time step
+  /// unstable.
+  void setSlowState(double u, double v, double r);
+  /// The current slow state (u, v, r) [m/s, m/s, rad/s].
+  Eigen::Vector3d slowState() const;
+  /// Replaces the incident wave from the next evaluation on: relative heading, frame speed and sway, phase
+  /// (a ship turning in an earth-fixed wave). The frequency, amplitude and depth must stay those of the run
+  /// (InputError otherwise); the free-surface grid and time step were made for them.
+  void setIncidentWave(const waves::RegularWaveParameters& parameters);
+  /// @}
+
   /// @name Time
   /// @{
   /// Index n of the current step (0 after construction) [-].
@@ -154,6 +171,8 @@ class WaveStepper {
  private:
   /// Solve and forces of the current step (incident forcing, BDF2 impulse rate, free-mode accelerations).
   void evaluate();
+  /// velocityDamping_ and the LU of M + A_inf + dt (B_v - K_w) over the free modes.
+  void factorInertia();
 
   std::unique_ptr<detail::TimeDomainEngine> engine_;
   waves::RegularWave wave_;
@@ -168,6 +187,12 @@ class WaveStepper {
   Eigen::MatrixXd psiHull_;
   Eigen::MatrixXd psiHullConvective_;
   Eigen::MatrixXd psiStrengths_;
+  /// With variableSlowState: D_k . grad psi_j on the hull for the unit flows k = u, v, r (#hull x 3, one
+  /// matrix per mode j).
+  std::vector<Eigen::MatrixXd> psiDirectional_;
+  /// Body mass matrix and linear viscous damping B_v [SI].
+  Matrix6d mass_ = Matrix6d::Zero();
+  Matrix6d viscousDamping_ = Matrix6d::Zero();
   Matrix6d infiniteAddedMass_ = Matrix6d::Zero();
   /// K_w = rho int (W.grad psi_j) n_i dS [kg/s, ...].
   Matrix6d convectiveDamping_ = Matrix6d::Zero();

@@ -14,13 +14,16 @@ RegularWave::RegularWave(const RegularWaveParameters& parameters) : parameters_(
     message << "regular wave: amplitude must be positive and finite, got " << parameters.amplitude << " m";
     throw InputError(message.str());
   }
-  if (!std::isfinite(parameters.speed) || !std::isfinite(parameters.heading)) {
-    throw InputError("regular wave: speed and heading must be finite");
+  if (!std::isfinite(parameters.speed) || !std::isfinite(parameters.heading) ||
+      !std::isfinite(parameters.sway) || !std::isfinite(parameters.phase)) {
+    throw InputError("regular wave: speed, sway, heading and phase must be finite");
   }
   k_ = waves::waveNumber(parameters.omega, parameters.depth);
   omegaE_ = waves::encounterFrequency(parameters.omega, k_, parameters.speed, parameters.heading);
   cosHeading_ = std::cos(parameters.heading);
   sinHeading_ = std::sin(parameters.heading);
+  if (parameters.sway != 0.0)
+    omegaE_ -= k_ * parameters.sway * sinHeading_;
 }
 
 double RegularWave::waveLength() const {
@@ -28,7 +31,7 @@ double RegularWave::waveLength() const {
 }
 
 double RegularWave::phase(double x, double y, double t) const {
-  return omegaE_ * t - k_ * (x * cosHeading_ + y * sinHeading_);
+  return omegaE_ * t - k_ * (x * cosHeading_ + y * sinHeading_) + parameters_.phase;
 }
 
 double RegularWave::depthFactor(double z) const {

@@ -4,10 +4,12 @@
 ///
 /// Frame and signs follow core/common/conventions.hpp: body frame o-xyz (x forward, y to port, z up,
 /// calm water z = 0) moving at constant speed U along +x; relative heading chi = chi0 - psi (pi = head
-/// seas). With phase theta = omega_e t - k (x cos chi + y sin chi):
+/// seas). The frame may also move sideways at the sway speed v along +y (a maneuvering ship frozen over a
+/// maneuvering step, core/coupling). With phase theta = omega_e t - k (x cos chi + y sin chi) + theta_0 and
+/// omega_e = omega - k (U cos chi + v sin chi):
 ///   elevation  zeta_I = A cos(theta)
 ///   potential  phi_I  = -(g A / omega) Z(z) sin(theta),  Z = cosh(k (z + h)) / cosh(k h)  (e^{k z} deep)
-/// so that zeta_I = -(1/g) D phi_I / Dt on z = 0 with D/Dt = d/dt|body - U d/dx the earth-fixed time
+/// so that zeta_I = -(1/g) D phi_I / Dt on z = 0 with D/Dt = d/dt|body - U d/dx - v d/dy the earth-fixed time
 /// derivative, and the linear dynamic pressure is p_I = -rho D phi_I / Dt = rho g A Z(z) cos(theta).
 
 #include <Eigen/Core>
@@ -26,6 +28,11 @@ struct RegularWaveParameters {
   double heading = 3.14159265358979323846;
   /// Forward speed U [m/s] of the body frame along +x.
   double speed = 0.0;
+  /// Sway speed v [m/s] of the body frame along +y (to port); 0 on a straight course.
+  double sway = 0.0;
+  /// Phase offset theta_0 [rad] added to the phase (0: crest at the body-frame origin at t = 0). A
+  /// maneuvering ship sets it from its earth position so that the earth-fixed wave stays continuous.
+  double phase = 0.0;
   /// Water depth h [m]; kInfiniteDepth for deep water.
   double depth = kInfiniteDepth;
 };
@@ -44,7 +51,7 @@ class RegularWave {
   /// Encounter frequency omega_e [rad/s].
   double encounterFrequency() const { return omegaE_; }
 
-  /// Phase theta = omega_e t - k (x cos chi + y sin chi) [rad].
+  /// Phase theta = omega_e t - k (x cos chi + y sin chi) + theta_0 [rad].
   double phase(double x, double y, double t) const;
   /// Elevation zeta_I [m] at (x, y) and time t.
   double elevation(double x, double y, double t) const;

@@ -1,0 +1,208 @@
+// The slow maneuvering state (u, v, r) in the time-domain wave problem (issue 13 item 1, the prerequisite of
+// the direct coupling of issue 14): the unit flows of u, v and r superposed, and WaveStepper::setSlowState.
+//
+// Each test compares two runs that must agree by construction; each fails when one part of the slow-state
+// machinery is left out or has a wrong sign (checked by breaking it, see the comments). About 5 s in all.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/common/conventions.hpp"
+#include "core/common/errors.hpp"
+#include "core/common/parameter_spec.hpp"
+#include "core/mesh/builtin_hulls.hpp"
+#include "core/seakeeping/rigid_body.hpp"
+#include "core/seakeeping/time_domain_stepper.hpp"
+#include "core/waves/regular_wave.hpp"
+
+using namespace helmwave;
+using namespace helmwave::seakeeping;
+
+namespace {
+
+constexpr double kRho = 1000.0;
+
+struct StepperCase {
+  SeakeepingBody body;
+  waves::RegularWaveParameters wave;
+  MotionModes modes;
+  TimeDomainOptions options;
+};
+
+/// The coarse Wigley III of test_wave_stepper.cpp (L 3 m, 200 panels) at Fn 0.3 in head seas of lambda/L
+/// 1.5, heave and pitch free, double body, coarse free surface.
+StepperCase coarseWigleyAtSpeed() {
+  StepperCase setup;
+  mesh::HullMeshOptions meshOptions;
+  meshOptions.targetPanels = 200;
+  const auto hull =
+      mesh::makeBuiltinHull(ParameterSpec::parse("wigley:L=3,B=0.3,T=0.1875,alpha=0"), meshOptions);
+  setup.body.wetted = hull.wetted;
+  setup.body.length = hull.length;
+  setup.body.reference = floatingCentreOfGravity(hull.wetted.mesh, 0.170, hull.draft);
+  const double mass = kRho * computeHydrostatics(hull.wetted.mesh).volume;
+  setup.body.mass = rigidBodyMass(mass, Eigen::Vector3d(0.105, 0.75, 0.75));
+  setup.body.restoring =
+      hydrostaticRestoring(hull.wetted.mesh, kRho, setup.body.reference, setup.body.reference);
+  setup.wave.amplitude = 0.01;
+  setup.wave.omega = waves::frequencyFromWaveLength(1.5 * 3.0);
+  setup.wave.heading = kPi;
+  setup.modes.free[2] = true;
+  setup.modes.free[4] = true;
+  setup.options.rho = kRho;
+  setup.options.speed = 0.3 * std::sqrt(kGravity * 3.0);
+  setup.options.stepsPerPeriod = 120;
+  setup.options.periods = 6;
+  setup.options.grid.panelsPerWavelength = 6.0;
+  setup.options.grid.domainWavelengths = 1.5;
+  setup.options.grid.beachWavelengths = 0.75;
+  return setup;
+}
+
+/// Largest |a - b| over the six components of the motions and forces of two steppers, relative to the
+/// largest |b| of each kind.
+struct Difference {
+  double motion = 0.0;
+  double force = 0.0;
+};
+
+void accumulate(const WaveStepper& a, const WaveStepper& b, Difference& difference, Vector6d& motionSize,
+                Vector6d& forceSize) {
+  motionSize = motionSize.cwiseMax(b.motions().cwiseAbs());
+  forceSize = forceSize.cwiseMax(b.force().cwiseAbs());
+  for (int i = 0; i < 6; ++i) {
+    difference.motion = std::max(difference.motion, std::abs(a.motions()(i) - b.motions()(i)));
+    difference.force = std::max(difference.force, std::abs(a.force()(i) - b.force()(i)));
+  }
+}
+
+}  // namespace
+
+// A run prepared for a changing slow state (three unit flows with the lifting double body, three blocks of
+// hull output rows) at the straight course (u, 0, 0) gives the straight-course run: the surge unit flow of
+// a symmetric hull is the non-lifting one, and the superposition u * (unit flow) is the flow of u. Agreement
+// to 1e-7 of the largest value over 2.5 periods (heave and pitch free, the m-terms and convective damping
+// stepped). Scaling the sway unit flow into the surge one (a wrong weight) or dropping the yaw-rate block
+// from the weights fails it only when v or r are non-zero, which the next test covers.
+TEST(ManeuveringStepper, UnitFlowsAtTheStraightCourseGiveTheStraightRun) {
+  const StepperCase setup = coarseWigleyAtSpeed();
+  WaveStepper straight(setup.body, setup.wave, setup.modes, setup.options);
+  TimeDomainOptions variable = setup.options;
+  variable.variableSlowState = true;
+  WaveStepper superposed(setup.body, setup.wave, setup.modes, variable);
+  ASSERT_EQ(straight.timeStep(), superposed.timeStep());
+  EXPECT_EQ(superposed.slowState(), Eigen::Vector3d(setup.options.speed, 0.0, 0.0));
+  Difference difference;
+  Vector6d motionSize = Vector6d::Zero(), forceSize = Vector6d::Zero();
+  for (int n = 0; n < 300; ++n) {
+    straight.step();
+    superposed.step();
+    accumulate(superposed, straight, difference, motionSize, forceSize);
+  }
+  ASSERT_GT(motionSize(2), 1e-3);
+  EXPECT_LT(difference.motion, 1e-7 * motionSize.maxCoeff());
+  EXPECT_LT(difference.force, 1e-7 * forceSize.maxCoeff());
+}
+
+// setSlowState at the start gives the run built at that state: a Wigley drifting and turning (drift angle
+// 3 deg, r = 0.1 U / L) built so, against one built at (U, 0, 0) and switched before its first step, both
+// with three unit flows and the same time step. The frame speed and the encounter frequency are the same in
+// both (heading pi + beta/2), so the two free-surface grids are the same. They must agree to 1e-9 over 2.5
+// periods. Leaving out any of the updates of setSlowState fails it: the problem's direction weights
+// (W.grad phi on the hull), the convective damping K_w of the psi_j, the m-terms, the upwind operator.
+TEST(ManeuveringStepper, SetSlowStateEqualsTheRunBuiltAtThatState) {
+  StepperCase setup = coarseWigleyAtSpeed();
+  setup.options.variableSlowState = true;
+  const double speed = setup.options.speed;
+  const double beta = degreesToRadians(3.0);
+  const double u = speed * std::cos(beta);
+  const double v = speed * std::sin(beta);
+  const double r = 0.1 * speed / 3.0;
+  setup.wave.heading = kPi + 0.5 * beta;
+  TimeDomainOptions turning = setup.options;
+  turning.speed = u;
+  turning.sway = v;
+  turning.yawRate = r;
+  WaveStepper built(setup.body, setup.wave, setup.modes, turning);
+  WaveStepper switched(setup.body, setup.wave, setup.modes, setup.options);
+  ASSERT_EQ(built.timeStep(), switched.timeStep());
+  ASSERT_NEAR(built.encounterFrequency(), switched.encounterFrequency(), 1e-12);
+  ASSERT_EQ(built.freeSurfaceMesh().panelCount(), switched.freeSurfaceMesh().panelCount());
+  switched.setSlowState(u, v, r);
+  waves::RegularWaveParameters wave = setup.wave;
+  wave.speed = u;
+  wave.sway = v;
+  switched.setIncidentWave(wave);
+  EXPECT_EQ(switched.slowState(), Eigen::Vector3d(u, v, r));
+  Difference difference;
+  Vector6d motionSize = Vector6d::Zero(), forceSize = Vector6d::Zero();
+  for (int n = 0; n < 300; ++n) {
+    built.step();
+    switched.step();
+    accumulate(switched, built, difference, motionSize, forceSize);
+  }
+  ASSERT_GT(motionSize(2), 1e-3);
+  // The drift angle and yaw rate make a sway force and yaw moment on the fixed sway and yaw modes.
+  EXPECT_GT(forceSize(1), 1e-3 * forceSize(2));
+  EXPECT_LT(difference.motion, 1e-9 * motionSize.maxCoeff());
+  EXPECT_LT(difference.force, 1e-9 * forceSize.maxCoeff());
+  // A slow state on a run not prepared for it is refused.
+  WaveStepper fixedState(setup.body, setup.wave, setup.modes, coarseWigleyAtSpeed().options);
+  EXPECT_THROW(fixedState.setSlowState(u, v, r), InputError);
+}
+
+// A vertical cylinder (four-fold symmetric mesh) moving sideways, v = U, in a wave of heading chi + 90 deg
+// is the cylinder moving ahead, u = U, in a wave of heading chi, turned by 90 degrees: the same encounter
+// frequency, and forces F_x(B) = -F_y(A), F_y(B) = F_x(A), heave and yaw moment equal. Neumann-Kelvin, body
+// held fixed, oblique waves (chi = 150 deg), 3 periods. This checks the sway part of the uniform stream,
+// its m-terms in the incident pressure and free-surface conditions, and the sway of the incident wave
+// (encounter frequency omega - k (u cos chi + v sin chi)): dropping the sway from the incident wave's
+// encounter frequency, or from W, fails it by far more than the 1e-6 allowed.
+TEST(ManeuveringStepper, SwayingCylinderIsTheSurgingCylinderTurned) {
+  mesh::HullMeshOptions meshOptions;
+  meshOptions.targetPanels = 160;
+  const auto hull = mesh::makeBuiltinHull(ParameterSpec::parse("cylinder:r=1,draft=2"), meshOptions);
+  SeakeepingBody body;
+  body.wetted = hull.wetted;
+  body.length = hull.length;
+  const double mass = kRho * computeHydrostatics(hull.wetted.mesh).volume;
+  body.mass = rigidBodyMass(mass, Eigen::Vector3d(1.0, 1.0, 1.0));
+  body.restoring = hydrostaticRestoring(hull.wetted.mesh, kRho, body.reference, body.reference);
+  TimeDomainOptions options;
+  options.rho = kRho;
+  options.linearisation = FreeSurfaceLinearisation::NeumannKelvin;
+  options.stepsPerPeriod = 80;
+  options.grid.panelsPerWavelength = 6.0;
+  options.grid.domainWavelengths = 1.5;
+  options.grid.beachWavelengths = 0.75;
+  const double speed = 0.4;
+  waves::RegularWaveParameters wave;
+  wave.amplitude = 0.05;
+  wave.omega = 2.0;
+  wave.heading = degreesToRadians(150.0);
+  TimeDomainOptions ahead = options;
+  ahead.speed = speed;
+  TimeDomainOptions sideways = options;
+  sideways.sway = speed;
+  waves::RegularWaveParameters turned = wave;
+  turned.heading += 0.5 * kPi;
+  const MotionModes fixed;
+  WaveStepper surging(body, wave, fixed, ahead);
+  WaveStepper swaying(body, turned, fixed, sideways);
+  ASSERT_NEAR(swaying.encounterFrequency(), surging.encounterFrequency(), 1e-12);
+  ASSERT_EQ(swaying.timeStep(), surging.timeStep());
+  double size = 0.0, difference = 0.0;
+  for (int n = 0; n < 3 * 80; ++n) {
+    surging.step();
+    swaying.step();
+    const Vector6d& a = surging.force();
+    const Vector6d& b = swaying.force();
+    Vector6d expected;
+    expected << -a(1), a(0), a(2), -a(4), a(3), a(5);
+    size = std::max(size, a.cwiseAbs().maxCoeff());
+    difference = std::max(difference, (b - expected).cwiseAbs().maxCoeff());
+  }
+  ASSERT_GT(size, 1.0);
+  EXPECT_LT(difference, 1e-6 * size);
+}
