@@ -23,7 +23,7 @@ helmwave_core_module(maneuvering DEPENDS helmwave_common nlohmann_json::nlohmann
 helmwave_core_module(seakeeping DEPENDS helmwave_bem helmwave_mesh helmwave_waves
   $<TARGET_NAME_IF_EXISTS:helmwave_basic_flow> $<TARGET_NAME_IF_EXISTS:helmwave_hydrostatics>)
 helmwave_core_module(drift DEPENDS helmwave_seakeeping helmwave_basic_flow)
-# Table coupling needs no drift solver; direct coupling (issue 14) will use helmwave_drift once it exists.
+# Table coupling needs no drift solver; direct coupling (issue 14) runs the seakeeping and drift solvers.
 helmwave_core_module(coupling DEPENDS helmwave_maneuvering helmwave_waves $<TARGET_NAME_IF_EXISTS:helmwave_drift>)
 helmwave_core_module(scenario DEPENDS helmwave_maneuvering nlohmann_json::nlohmann_json)
 # Mesh readers and writers, and the coarsening of mesh files: the only core target that links assimp and

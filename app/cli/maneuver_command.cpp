@@ -13,8 +13,13 @@
 
 #include "app/cli/cli_support.hpp"
 #include "app/cli/command_registry.hpp"
+#include "app/cli/hull_options.hpp"
+#include "app/cli/seakeeping_body.hpp"
+#include "app/cli/time_domain_cli.hpp"
+#include "core/common/atomic_file.hpp"
 #include "core/common/conventions.hpp"
 #include "core/common/errors.hpp"
+#include "core/coupling/direct_coupling.hpp"
 #include "core/coupling/drift_table.hpp"
 #include "core/coupling/earth_wave.hpp"
 #include "core/coupling/table_coupling.hpp"
@@ -53,15 +58,24 @@ struct ManeuverOptions {
   std::optional<double> waveHeading;
   std::optional<std::string> coupling;
   std::optional<std::string> driftTable;
+  /// --coupling direct: the wave problem's hull panels, free-surface and time-step numerics, warm-up.
+  std::optional<int> panels;
+  seakeeping::TimeDomainOptions numerics = timeDomainCliDefaults();
+  double warmUpPeriods = coupling::DirectCouplingOptions{}.warmUpPeriods;
+  /// Which direct-coupling flags the command line gave (refused with table coupling or in calm water).
+  std::vector<std::string> directFlagsGiven;
   bool json = false;
 };
 
-/// The wave of a run in waves and the table-coupled load model (alive during the maneuver).
+/// The wave of a run in waves and its load model, table-coupled or direct (alive during the maneuver).
 struct WaveRun {
   coupling::EarthWave wave;
   std::string mode;
   std::filesystem::path driftTable;
   std::unique_ptr<coupling::TableWaveLoads> loads;
+  std::unique_ptr<coupling::DirectWaveLoads> direct;
+  std::string directHull;
+  double warmUpPeriods = 0.0;
   std::vector<std::string> warnings;
 };
 
@@ -78,10 +92,55 @@ void overrideWith(std::optional<Target>& target, const std::optional<Flag>& flag
   }
 }
 
+/// The direct coupling: the ship file's seakeeping hull and mass distribution, floated and set up as the
+/// wave problem (heave, roll, pitch free, roll damped at 5 % of critical as in the drift tables), warmed up
+/// on the approach course.
+void prepareDirectCoupling(const ManeuverOptions& options, const maneuvering::MmgShip& ship,
+                           double approachSpeed, const scenario::CouplingFields& couplingFields, WaveRun& run,
+                           std::vector<std::string>& warnings) {
+  if (couplingFields.driftTable)
+    throw InputError(
+        "--drift-table applies to --coupling table; --coupling direct computes the loads itself");
+  if (!ship.seakeeping) {
+    throw InputError("--coupling direct: ship '" + ship.name +
+                     "' has no \"seakeeping\" section (hull and mass distribution) in its ship file; use "
+                     "--coupling table --drift-table FILE");
+  }
+  run.warmUpPeriods = options.warmUpPeriods;
+  if (run.wave.amplitude == 0.0)
+    return;  // zero amplitude: exactly the calm-water maneuver, no wave problem to solve
+  const maneuvering::SeakeepingLink& link = *ship.seakeeping;
+  HullOptions hullOptions;
+  hullOptions.spec = link.hull;
+  hullOptions.panels = options.panels;
+  hullOptions.kg = link.kg;
+  const io::LoadedHull hull = hullOptions.load();
+  std::ostringstream radii;
+  radii << std::setprecision(17) << link.rollRadius << ',' << link.pitchRadius << ',' << link.yawRadius;
+  const FloatingBodyOptions bodyOptions{"heave,roll,pitch", radii.str(), 0.05};
+  for (const std::string& text : warnImplausibleLoading(
+           hull, link.kg, Eigen::Vector3d(link.rollRadius, link.pitchRadius, link.yawRadius)))
+    warnings.push_back(text);
+  const seakeeping::SeakeepingBody body = makeFloatingBody(hull, hullOptions, bodyOptions, ship.density);
+  coupling::DirectCouplingOptions direct;
+  direct.numerics = options.numerics;
+  direct.numerics.rho = ship.density;
+  direct.warmUpPeriods = options.warmUpPeriods;
+  direct.modes = parseModes(bodyOptions.dofs);
+  printEstimateOnStderr(direct.numerics);
+  TerminalProgress progress;
+  run.direct = std::make_unique<coupling::DirectWaveLoads>(body, run.wave, approachSpeed, direct, &progress);
+  run.directHull = link.hull;
+  warn(warnings,
+       "warning: --coupling direct: the forward-speed drift loads are not yet validated "
+       "(docs/drift.md); the maneuver's loads are the near-field mean over the last encounter period");
+}
+
 /// Applies the wave flags to the scenario's "waves" and "coupling" sections and, unless the result is calm
 /// water, builds the wave and its load model. Flags that would be silently ignored are errors.
 std::optional<WaveRun> prepareWaves(const ManeuverOptions& options, const scenario::Scenario& input,
-                                    const maneuvering::MmgShip& ship, std::vector<std::string>& warnings) {
+                                    const maneuvering::MmgShip& ship, double approachSpeed,
+                                    std::vector<std::string>& warnings) {
   scenario::WaveFields waves = scenario::readWaveFields(input);
   scenario::CouplingFields couplingFields = scenario::readCouplingFields(input);
   if (options.waveAmplitude) {
@@ -124,6 +183,8 @@ std::optional<WaveRun> prepareWaves(const ManeuverOptions& options, const scenar
                          (waves.calm ? " (the scenario says \"calm\": true)" : ""));
       }
     }
+    if (!options.directFlagsGiven.empty())
+      throw InputError(options.directFlagsGiven.front() + " applies to --coupling direct in waves");
     return std::nullopt;
   }
   if (!waves.amplitudeM) {
@@ -157,9 +218,11 @@ std::optional<WaveRun> prepareWaves(const ManeuverOptions& options, const scenar
   }
   run.mode = couplingFields.mode.value_or("table");
   if (run.mode == "direct") {
-    throw InputError(
-        "--coupling direct: not yet available (issue 13/14); use --coupling table --drift-table FILE");
+    prepareDirectCoupling(options, ship, approachSpeed, couplingFields, run, warnings);
+    return run;
   }
+  if (!options.directFlagsGiven.empty())
+    throw InputError(options.directFlagsGiven.front() + " applies to --coupling direct only");
   if (!couplingFields.driftTable) {
     throw InputError(
         "--coupling table needs a drift table: --drift-table FILE or coupling.drift_table "
@@ -183,6 +246,23 @@ std::optional<WaveRun> prepareWaves(const ManeuverOptions& options, const scenar
   return run;
 }
 
+/// The load refits of a direct-coupled run: time, encounter frequency, relative heading, loads and the
+/// first-order heave, roll and pitch amplitudes over the fitted period.
+void writeDirectCouplingCsv(const coupling::DirectWaveLoads& direct, const std::filesystem::path& path) {
+  std::ostringstream text;
+  text << std::setprecision(10)
+       << "time_s,omega_e_rad_s,chi_deg,X_W_N,Y_W_N,N_W_Nm,heave_amplitude_m,roll_amplitude_deg,"
+          "pitch_amplitude_deg\n";
+  for (const coupling::DirectCouplingRecord& entry : direct.records()) {
+    text << entry.time << ',' << entry.encounterFrequency << ',' << radiansToDegrees(entry.relativeHeading)
+         << ',' << entry.loads.X << ',' << entry.loads.Y << ',' << entry.loads.N << ','
+         << entry.heaveAmplitude << ',' << radiansToDegrees(entry.rollAmplitude) << ','
+         << radiansToDegrees(entry.pitchAmplitude) << '\n';
+  }
+  const std::string contents = text.str();
+  writeFileAtomically(path, [&contents](std::ostream& out) { out << contents; });
+}
+
 nlohmann::json wavesJson(const WaveRun& run, double lpp) {
   const auto& w = run.wave;
   return {{"amplitude_m", w.amplitude},
@@ -198,6 +278,20 @@ nlohmann::json wavesJson(const WaveRun& run, double lpp) {
 }
 
 nlohmann::json couplingJson(const WaveRun& run) {
+  if (run.mode == "direct" && !run.direct)
+    return {{"mode", run.mode}, {"note", "zero wave amplitude: the calm-water maneuver"}};
+  if (run.direct) {
+    const coupling::DirectWaveLoads& direct = *run.direct;
+    return {{"mode", run.mode},
+            {"hull", run.directHull},
+            {"hull_panels", direct.hullPanels()},
+            {"free_surface_panels", direct.freeSurfacePanels()},
+            {"time_step_s", direct.timeStep()},
+            {"steps", direct.steps()},
+            {"seconds_per_step", direct.secondsPerStep()},
+            {"warm_up_periods", run.warmUpPeriods},
+            {"load_updates", direct.records().size()}};
+  }
   const auto& table = run.loads->table();
   return {{"mode", run.mode},
           {"drift_table", run.driftTable.string()},
@@ -245,7 +339,11 @@ void printHuman(const maneuvering::ManeuverResult& result, const std::optional<W
     std::cout << "  waves                     zeta_a " << w.amplitude << " m, lambda " << w.waveLength
               << " m (lambda/L " << w.waveLength / result.lpp << "), omega " << w.omega << " rad/s, heading "
               << radiansToDegrees(w.direction) << " deg; " << run->mode << " coupling ("
-              << run->driftTable.string() << ")\n";
+              << (run->direct ? "hull " + run->directHull + ", " + std::to_string(run->direct->hullPanels()) +
+                                    " hull + " + std::to_string(run->direct->freeSurfacePanels()) +
+                                    " free-surface panels, " + std::to_string(run->direct->steps()) + " steps"
+                              : run->driftTable.string())
+              << ")\n";
   } else {
     std::cout << "  waves                     none (calm water)\n";
   }
@@ -354,8 +452,12 @@ void runManeuver(const ManeuverOptions& options) {
 
   scenario::ResolvedManeuver resolved = scenario::resolveManeuver(input);
   std::vector<std::string> warnings;
-  const std::optional<WaveRun> run = prepareWaves(options, input, resolved.ship, warnings);
-  if (run) {
+  std::optional<WaveRun> run =
+      prepareWaves(options, input, resolved.ship, resolved.settings.approachSpeed, warnings);
+  if (run && run->direct) {
+    resolved.settings.externalLoads = coupling::externalLoadFunction(*run->direct);
+    resolved.settings.onAcceptedStep = coupling::acceptedStepFunction(*run->direct);
+  } else if (run && run->loads) {
     resolved.settings.externalLoads = coupling::externalLoadFunction(*run->loads);
   }
   if (resolved.ship.status.rfind("verified", 0) != 0) {
@@ -376,6 +478,8 @@ void runManeuver(const ManeuverOptions& options) {
   summary["warnings"] = warnings;
   if (input.outputDirectory) {
     maneuvering::writeManeuverOutputs(result, *input.outputDirectory, summary);
+    if (run && run->direct)
+      writeDirectCouplingCsv(*run->direct, *input.outputDirectory / "direct_coupling.csv");
   }
 #ifdef HELMWAVE_HAVE_RENDER
   if (options.figures) {
@@ -441,13 +545,43 @@ void registerManeuverCommand(CLI::App& application) {
   command
       ->add_option("--coupling", options->coupling,
                    "how the wave loads enter: table (interpolated from --drift-table; default) | direct "
-                   "(not yet available)")
+                   "(the time-domain panel method runs inside the maneuver; docs/coupling.md)")
       ->check(CLI::IsMember({"table", "direct"}));
+  struct DirectFlag {
+    CLI::Option* option;
+    const char* name;
+  };
+  const DirectFlag directFlags[] = {
+      {command->add_option("--panels", options->panels,
+                           "--coupling direct: target wetted panels of the ship's seakeeping hull"),
+       "--panels"},
+      {command->add_option("--fs-panels-per-wavelength", options->numerics.grid.panelsPerWavelength,
+                           "--coupling direct: free-surface panels per resolved wave length"),
+       "--fs-panels-per-wavelength"},
+      {command->add_option("--fs-domain", options->numerics.grid.domainWavelengths,
+                           "--coupling direct: free-surface domain radius [radiated wave lengths]"),
+       "--fs-domain"},
+      {command->add_option("--fs-beach", options->numerics.grid.beachWavelengths,
+                           "--coupling direct: damping beach width [radiated wave lengths]"),
+       "--fs-beach"},
+      {command->add_option("--steps-per-period", options->numerics.stepsPerPeriod,
+                           "--coupling direct: time steps per initial encounter period (0 = automatic)"),
+       "--steps-per-period"},
+      {command->add_option("--warm-up-periods", options->warmUpPeriods,
+                           "--coupling direct: encounter periods on the approach course before t = 0"),
+       "--warm-up-periods"}};
+  for (const DirectFlag& flag : directFlags)
+    flag.option->capture_default_str();
   command->add_option(
       "--drift-table", options->driftTable,
       "drift table CSV (C_XW, C_YW, C_NW over speed, heading, wave length...; docs/coupling.md)");
   command->add_flag("--json", options->json, "print the summary as one JSON object (SI units)");
-  command->callback([options]() { runManeuver(*options); });
+  command->callback([options, directFlags]() {
+    for (const DirectFlag& flag : directFlags)
+      if (flag.option->count() > 0)
+        options->directFlagsGiven.push_back(flag.name);
+    runManeuver(*options);
+  });
 }
 
 }  // namespace

@@ -323,6 +323,15 @@ void BasicFlow::findTrailingEdge(const mesh::PanelMesh& hull) {
 }
 
 Eigen::Vector3d BasicFlow::stripGradient(std::size_t k, const Eigen::Vector3d& x) const {
+  // A point in the centreplane, the plane of the sheet (a free-surface panel centroid on y = 0 behind the
+  // stern): the dipole panels' edges at z = 0 (a strip and its image) meet there, and their separately
+  // singular velocities no longer cancel in floating point (the S-175's first free-surface ring gave
+  // 2700 m/s per rad/s of yaw rate). The velocity is continuous across the sheet (its strength does not vary
+  // along x), so the mean of the two sides a small distance away is its value there.
+  if (std::abs(x.y()) < 1e-9 * length_) {
+    const Eigen::Vector3d offset(0.0, 1e-4 * length_, 0.0);
+    return 0.5 * (stripGradient(k, x + offset) + stripGradient(k, x - offset));
+  }
   Eigen::Vector3d gradient = Eigen::Vector3d::Zero();
   for (const auto& [panel, weight] : stripElements_[k]) {
     gradient += weight * bem::dipoleInfluence(panel, x).gradient;
@@ -563,9 +572,26 @@ Eigen::MatrixX3d BasicFlow::velocityAt(const Motion& motion, const Eigen::Matrix
   return inducedGradient(points, {}, s.sigma, s.mu);
 }
 
+Eigen::MatrixX3d BasicFlow::velocityWithoutSheetAt(const Motion& motion,
+                                                   const Eigen::MatrixX3d& points) const {
+  const Strengths s = strengths(motion);
+  return inducedGradient(points, {}, s.sigma, Eigen::VectorXd());
+}
+
+Eigen::Matrix<double, Eigen::Dynamic, 9> BasicFlow::velocityGradientWithoutSheetAt(
+    const Motion& motion, const Eigen::MatrixX3d& points) const {
+  Strengths s = strengths(motion);
+  s.mu.resize(0);
+  return velocityGradientOf(s, points, {});
+}
+
 Eigen::Matrix<double, Eigen::Dynamic, 9> BasicFlow::velocityGradientAt(
     const Motion& motion, const Eigen::MatrixX3d& points, const std::vector<int>& selfIndex) const {
-  const Strengths s = strengths(motion);
+  return velocityGradientOf(strengths(motion), points, selfIndex);
+}
+
+Eigen::Matrix<double, Eigen::Dynamic, 9> BasicFlow::velocityGradientOf(
+    const Strengths& s, const Eigen::MatrixX3d& points, const std::vector<int>& selfIndex) const {
   Eigen::Matrix<double, Eigen::Dynamic, 9> result(points.rows(), 9);
   const Eigen::Index n = panelCount();
   const double step = 1e-6 * length_;

@@ -148,6 +148,14 @@ class BasicFlow {
   /// grad Phi_B at field points #X x 3 [m] off the hull (free-surface points, points in the fluid)
   /// [m/s]. For points that are hull centroids use surfaceVelocity (the self term needs the side).
   Eigen::MatrixX3d velocityAt(const Motion& motion, const Eigen::MatrixX3d& points) const;
+  /// The same without the trailing sheet's induced velocity (sources and images only; the sheet still sets
+  /// the source strengths through the Kutta condition). For the free surface of the wave problem: the
+  /// sheet's piecewise-constant strips put concentrated vortex lines along x at their edges, whose velocity
+  /// on the free surface behind the stern is unbounded on coarse free-surface panels (docs/coupling.md).
+  Eigen::MatrixX3d velocityWithoutSheetAt(const Motion& motion, const Eigen::MatrixX3d& points) const;
+  /// velocityGradientAt without the sheet (as velocityWithoutSheetAt).
+  Eigen::Matrix<double, Eigen::Dynamic, 9> velocityGradientWithoutSheetAt(
+      const Motion& motion, const Eigen::MatrixX3d& points) const;
   /// grad grad Phi_B (symmetric 3x3 per point, row-major in 9 columns: xx xy xz yx ... zz) at field points
   /// #X x 3 [1/s]. selfIndex(i) = panel whose centroid point i is (or -1 / empty vector).
   Eigen::Matrix<double, Eigen::Dynamic, 9> velocityGradientAt(const Motion& motion,
@@ -176,6 +184,10 @@ class BasicFlow {
     Eigen::VectorXd mu;
   };
   Strengths strengths(const Motion& motion) const;
+  /// velocityGradientAt for given strengths (mu empty: without the sheet).
+  Eigen::Matrix<double, Eigen::Dynamic, 9> velocityGradientOf(const Strengths& s,
+                                                              const Eigen::MatrixX3d& points,
+                                                              const std::vector<int>& selfIndex) const;
   /// sum over sources (+images) and strips (+images) of the gradient at points.
   Eigen::MatrixX3d inducedGradient(const Eigen::MatrixX3d& points, const std::vector<int>& selfIndex,
                                    const Eigen::VectorXd& sigma, const Eigen::VectorXd& mu) const;

@@ -339,6 +339,10 @@ const std::array<std::string, 4>& nearFieldTermNames() {
   return names;
 }
 
+double yawMomentAboutOrigin(const Vector6d& loads, const Eigen::Vector3d& reference) {
+  return loads(5) + reference.x() * loads(1) - reference.y() * loads(0);
+}
+
 DriftCoefficients driftCoefficients(double forceX, double forceY, double momentZ, double rho,
                                     double amplitude, double beam, double length) {
   const double forceScale = rho * kGravity * amplitude * amplitude * beam * beam / length;
@@ -356,7 +360,9 @@ MeanDriftLoads computeMeanDrift(const seakeeping::SeakeepingBody& body, const se
   if (fields.sourceStrengths.size() != nH + surface.panelCount() || fields.sourceStrengths.size() == 0)
     throw InputError("drift: the wave run carries no first-order fields for this hull");
   const double speed = waveParameters.speed;
-  const bool forwardSpeed = speed != 0.0;
+  const double sway = waveParameters.sway;
+  const double yawRate = options.yawRate;
+  const bool forwardSpeed = speed != 0.0 || sway != 0.0 || yawRate != 0.0;
   if (forwardSpeed && !fields.doubleBody)
     throw InputError(
         "drift: mean drift loads at forward speed need the double-body linearisation (its steady flow is "
@@ -469,10 +475,11 @@ MeanDriftLoads computeMeanDrift(const seakeeping::SeakeepingBody& body, const se
   const std::vector<std::vector<ExtraPoint>> noExtra(static_cast<std::size_t>(nH));
   if (forwardSpeed) {
     basic_flow::BasicFlowOptions flowOptions;
-    flowOptions.trailingWake = false;  // the solver's straight-course basic flow (time_domain_solver.cpp)
+    // The solver's basic flow (time_domain_engine.cpp): non-lifting on a straight course.
+    flowOptions.trailingWake = sway != 0.0 || yawRate != 0.0;
     flowOptions.antisymmetricModes = false;
     const basic_flow::BasicFlow flow(hull, flowOptions);
-    const basic_flow::Motion motion{speed, 0.0, 0.0};
+    const basic_flow::Motion motion{speed, sway, yawRate};
     const Eigen::MatrixX3d basicVelocity = flow.surfaceVelocity(motion);
     const Eigen::MatrixX3d basicNormalDerivative = flow.normalDerivativeOfVelocity(motion);
     // Each component of grad Phi_B fitted over the surface, with its normal derivative (H n)_c: the rows of
@@ -512,6 +519,12 @@ MeanDriftLoads computeMeanDrift(const seakeeping::SeakeepingBody& body, const se
       if (forwardSpeed) {
         const Eigen::Vector3d steady = fields.hullRelativeVelocity.row(p).transpose();
         pressureGradient += basicHessian[static_cast<std::size_t>(p)].cast<Complex>() * gradient;
+        // W = grad Phi_B - V(x) with V = (u - r y, v + r x, 0): grad W = H_B - grad V adds
+        // -(grad V)^T grad phi = (-r phi_y, r phi_x, 0).
+        if (yawRate != 0.0) {
+          pressureGradient(0) -= yawRate * gradient(1);
+          pressureGradient(1) += yawRate * gradient(0);
+        }
         // (W.grad) grad phi: the incident part by central differences of the analytic field along W, the
         // disturbance part from the surface fit.
         const double speedHere = steady.norm();

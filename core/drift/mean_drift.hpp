@@ -109,6 +109,10 @@ struct MeanDriftOptions {
   /// radiated waves lose a few per cent per wave length on 12 panels per wave length): on the fixed cylinder
   /// at k a = 1, -4.6 % at R = 1.5 a, -6 % at 2.5 a, -11 % at 5.7 a (docs/drift.md).
   double controlRadius = 0.0;
+  /// Yaw rate r [rad/s] of the slow state the run was linearised about (TimeDomainOptions::yawRate); the
+  /// surge and sway velocities are the wave's speed and sway. With a drift angle or yaw rate the double-body
+  /// flow is the lifting one (trailing sheet), as in the run.
+  double yawRate = 0.0;
 };
 
 /// Mean drift loads of a finished wave run (seakeeping::runWave) on body with incident wave `wave` (the
@@ -117,6 +121,10 @@ struct MeanDriftOptions {
 /// first-order fields for this hull, or a forward-speed run that was not linearised about the double body.
 MeanDriftLoads computeMeanDrift(const seakeeping::SeakeepingBody& body, const seakeeping::WaveResult& result,
                                 const waves::RegularWaveParameters& wave, const MeanDriftOptions& options);
+
+/// Yaw moment about the midship point on the waterline (the MMG model's origin) [N m] of generalized loads
+/// about `reference` [m] (body frame): N_0 = N_ref + x_ref F_y - y_ref F_x.
+double yawMomentAboutOrigin(const Vector6d& loads, const Eigen::Vector3d& reference);
 
 /// Drift coefficients of the MMG wave loads (docs/conventions.md): C_XW = X / (rho g zeta_a^2 B^2 / L),
 /// C_YW = Y / (rho g zeta_a^2 B^2 / L), C_NW = N / (rho g zeta_a^2 B^2).

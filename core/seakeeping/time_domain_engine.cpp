@@ -252,9 +252,11 @@ TimeDomainEngine::SteadyFlowFields TimeDomainEngine::steadyFlowOf(const Seakeepi
   fields.basicFlowSurfaceVelocity = Eigen::MatrixX2d::Zero(nF_, 2);
   fields.surfaceStrain = Eigen::VectorXd::Zero(nF_);
   if (flow != nullptr) {
-    const Eigen::MatrixX3d surfaceVelocity = flow->velocityAt(motion, surfacePoints);
+    // On the free surface without the trailing sheet's own induced velocity (BasicFlow::
+    // velocityWithoutSheetAt): its discrete vortex lines make it unbounded behind the stern.
+    const Eigen::MatrixX3d surfaceVelocity = flow->velocityWithoutSheetAt(motion, surfacePoints);
     const Eigen::Matrix<double, Eigen::Dynamic, 9> surfaceGradient =
-        flow->velocityGradientAt(motion, surfacePoints);
+        flow->velocityGradientWithoutSheetAt(motion, surfacePoints);
     fields.surfaceRelativeVelocity += surfaceVelocity.leftCols<2>();
     // Phi_zz = -(Phi_xx + Phi_yy) on z = 0 (Laplace; the double body has Phi_z = 0 there).
     fields.surfaceStrain = -(surfaceGradient.col(0) + surfaceGradient.col(4));

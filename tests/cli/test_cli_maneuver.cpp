@@ -222,6 +222,52 @@ TEST(CliManeuver, ZeroAmplitudeGivesTheCalmWaterResult) {
   ASSERT_EQ(a["drift_per_loop"].size(), b["drift_per_loop"].size());
   EXPECT_EQ(a["drift_per_loop"][0]["distance_m"], b["drift_per_loop"][0]["distance_m"]);
   EXPECT_TRUE(a["drift_per_loop"][0]["direction_deg"].is_null());  // calm water: no wave direction
+  // The same with direct coupling: no wave problem is solved at zero amplitude.
+  const CliRun direct =
+      runManeuverCli(kS175Turning + "--wave-amplitude 0 --wave-length 150 --coupling direct --json");
+  ASSERT_EQ(direct.exitCode, 0) << direct.output;
+  const auto c = nlohmann::json::parse(direct.output);
+  for (const char* key : {"advance_m", "transfer_m", "tactical_diameter_m", "duration_s"}) {
+    EXPECT_EQ(a[key], c[key]) << key;
+  }
+  EXPECT_EQ(c["coupling"]["mode"].get<std::string>(), "direct");
+}
+
+// A short direct-coupled S-175 turning on a coarse wave problem (342 hull + 930 free-surface panels, 3
+// encounter periods of warm-up, 20 s of maneuver): the JSON names the coupling and its discretisation, the
+// wave loads in the CSV are those of the refits (head seas: added resistance, X_W < 0 at the start), and
+// direct_coupling.csv lists every refit. About 3 s.
+TEST(CliManeuver, DirectCouplingRunsTheWaveProblemInsideTheManeuver) {
+  const auto directory = scratchDirectory() / "direct";
+  std::filesystem::remove_all(directory);
+  const CliRun r = runManeuverCli(
+      "--ship s175 --maneuver turning --rudder 35 --froude 0.15 --duration 20 --wave-amplitude 1.75 "
+      "--wave-length-ratio 1 --coupling direct --panels 300 --fs-panels-per-wavelength 6 --fs-domain 1.5 "
+      "--fs-beach 0.75 --warm-up-periods 3 --out " +
+      directory.string() + " --json");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const auto json = nlohmann::json::parse(r.output);
+  const auto& coupling = json["coupling"];
+  EXPECT_EQ(coupling["mode"].get<std::string>(), "direct");
+  EXPECT_EQ(coupling["hull"].get<std::string>(), "s175");
+  EXPECT_GT(coupling["hull_panels"].get<int>(), 250);
+  EXPECT_GT(coupling["free_surface_panels"].get<int>(), 500);
+  EXPECT_GT(coupling["steps"].get<int>(), 100);
+  EXPECT_GT(coupling["load_updates"].get<int>(), 3);
+  std::ifstream records(directory / "direct_coupling.csv");
+  ASSERT_TRUE(records.good());
+  std::string header, first;
+  std::getline(records, header);
+  std::getline(records, first);
+  EXPECT_EQ(header.rfind("time_s,omega_e_rad_s,chi_deg,X_W_N,Y_W_N,N_W_Nm,", 0), 0u) << header;
+  std::stringstream row(first);
+  std::vector<double> values;
+  for (std::string cell; std::getline(row, cell, ',');)
+    values.push_back(std::stod(cell));
+  ASSERT_EQ(values.size(), 9u);
+  EXPECT_EQ(values[0], 0.0);
+  EXPECT_NEAR(values[2], 180.0, 1e-9);
+  EXPECT_LT(values[3], 0.0);
 }
 
 TEST(CliManeuver, BadWaveInputsAreRefusedOrWarned) {
@@ -235,8 +281,11 @@ TEST(CliManeuver, BadWaveInputsAreRefusedOrWarned) {
        "steeper than breaking: H/lambda = 1.14286e+07 > 1/7"},
       {"--wave-amplitude 13 --wave-length 175" + table, "steeper than breaking"},
       {"--wave-amplitude -1 --wave-length 175" + table, "wave amplitude must be >= 0 m, got -1"},
-      {"--wave-amplitude 1 --wave-length-ratio 1 --coupling direct",
-       "--coupling direct: not yet available (issue 13/14)"},
+      {"--wave-amplitude 1 --wave-length-ratio 1 --coupling direct" + table,
+       "--drift-table applies to --coupling table"},
+      {"--wave-amplitude 1 --wave-length-ratio 1 --fs-domain 2" + table,
+       "--fs-domain applies to --coupling direct only"},
+      {"--warm-up-periods 4", "--warm-up-periods applies to --coupling direct in waves"},
       {"--wave-amplitude 1 --wave-length-ratio 1", "--coupling table needs a drift table"},
       {"--wave-amplitude 1", "a run in waves needs the wave length"},
       {"--wave-amplitude 1 --wave-length-ratio -1" + table, "--wave-length-ratio must be > 0, got -1"},
@@ -253,6 +302,11 @@ TEST(CliManeuver, BadWaveInputsAreRefusedOrWarned) {
     EXPECT_NE(r.output.find(c.message), std::string::npos) << c.arguments << "\n" << r.output;
   }
   EXPECT_NE(runManeuverCli("--ship s175 --wave-length 100 --wave-omega 0.5").exitCode, 0);
+  // Direct coupling needs the ship file's seakeeping hull and mass distribution (the KVLCC2 has none).
+  const CliRun noHull =
+      runManeuverCli("--ship kvlcc2_l7 --wave-amplitude 0.01 --wave-length-ratio 1 --coupling direct", true);
+  EXPECT_NE(noHull.exitCode, 0);
+  EXPECT_NE(noHull.output.find("has no \"seakeeping\" section"), std::string::npos) << noHull.output;
   // A table of another ship (the S-175's for the 7 m KVLCC2 model).
   const CliRun other =
       runManeuverCli("--ship kvlcc2_l7 --wave-amplitude 0.01 --wave-length-ratio 1" + table, true);

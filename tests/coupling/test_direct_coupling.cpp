@@ -1,0 +1,135 @@
+// Direct coupling (core/coupling/direct_coupling.hpp): the time-domain wave problem advanced with the
+// maneuver, loads from the near-field drift of the last encounter period.
+//
+// Case: the coarse Wigley III of tests/seakeeping (L 3 m, 200 panels, heave and pitch free, fresh water) at
+// Fn 0.2 in head seas of lambda/L 1.25, double body, coarse free surface (6 panels per wave length, domain
+// 1.5, beach 0.75), 100 steps per encounter period. About 6 s in all.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/common/conventions.hpp"
+#include "core/common/errors.hpp"
+#include "core/common/parameter_spec.hpp"
+#include "core/coupling/direct_coupling.hpp"
+#include "core/drift/mean_drift.hpp"
+#include "core/mesh/builtin_hulls.hpp"
+#include "core/seakeeping/rigid_body.hpp"
+#include "core/seakeeping/time_domain_solver.hpp"
+#include "core/waves/dispersion.hpp"
+
+using namespace helmwave;
+
+namespace {
+
+constexpr double kRho = 1000.0;
+constexpr double kLength = 3.0;
+
+seakeeping::SeakeepingBody coarseWigley() {
+  mesh::HullMeshOptions meshOptions;
+  meshOptions.targetPanels = 200;
+  const auto hull =
+      mesh::makeBuiltinHull(ParameterSpec::parse("wigley:L=3,B=0.3,T=0.1875,alpha=0"), meshOptions);
+  seakeeping::SeakeepingBody body;
+  body.wetted = hull.wetted;
+  body.length = hull.length;
+  body.reference = seakeeping::floatingCentreOfGravity(hull.wetted.mesh, 0.170, hull.draft);
+  const double mass = kRho * seakeeping::computeHydrostatics(hull.wetted.mesh).volume;
+  body.mass = seakeeping::rigidBodyMass(mass, Eigen::Vector3d(0.105, 0.75, 0.75));
+  body.restoring = seakeeping::hydrostaticRestoring(hull.wetted.mesh, kRho, body.reference, body.reference);
+  return body;
+}
+
+coupling::DirectCouplingOptions coarseOptions() {
+  coupling::DirectCouplingOptions options;
+  options.numerics.rho = kRho;
+  options.numerics.stepsPerPeriod = 100;
+  options.numerics.periods = 14;
+  options.numerics.grid.panelsPerWavelength = 6.0;
+  options.numerics.grid.domainWavelengths = 1.5;
+  options.numerics.grid.beachWavelengths = 0.75;
+  options.modes = seakeeping::MotionModes{};
+  options.modes.free[2] = options.modes.free[4] = true;
+  options.warmUpPeriods = 12.0;
+  return options;
+}
+
+}  // namespace
+
+// On a straight course the direct coupling's loads are the drift of the same wave run made by runWave
+// (computeMeanDrift of its steady window), and they stay there while the maneuver advances: at every
+// accepted sample the slow state and the incident wave are frozen again from the pose, and a wrong phase
+// of the earth-fixed wave at the moving ship (e.g. the sign of k X) restarts the response with a transient
+// that moves the loads by far more than the 3 % allowed. The yaw moment about midship is N_G + x_G Y.
+TEST(DirectCoupling, StraightCourseLoadsAreTheDriftOfTheWaveRunAndStayThere) {
+  const seakeeping::SeakeepingBody body = coarseWigley();
+  const double speed = 0.2 * std::sqrt(kGravity * kLength);
+  const coupling::EarthWave wave =
+      coupling::makeEarthWave(0.01, waves::frequencyFromWaveLength(1.25 * kLength), kPi);
+  const coupling::DirectCouplingOptions options = coarseOptions();
+  coupling::DirectWaveLoads direct(body, wave, speed, options);
+
+  waves::RegularWaveParameters parameters;
+  parameters.amplitude = wave.amplitude;
+  parameters.omega = wave.omega;
+  parameters.heading = kPi;
+  parameters.speed = speed;
+  seakeeping::TimeDomainOptions numerics = options.numerics;
+  numerics.speed = speed;
+  const seakeeping::WaveResult result = seakeeping::runWave(body, parameters, options.modes, numerics);
+  ASSERT_TRUE(result.settled);
+  drift::MeanDriftOptions driftOptions;
+  driftOptions.rho = kRho;
+  driftOptions.farField = false;
+  const seakeeping::Vector6d reference =
+      drift::computeMeanDrift(body, result, parameters, driftOptions).nearField.total();
+  ASSERT_LT(reference(0), 0.0);  // added resistance
+  EXPECT_NEAR(direct.loads().X, reference(0), 0.03 * std::abs(reference(0)));
+  EXPECT_NEAR(direct.loads().N, drift::yawMomentAboutOrigin(reference, body.reference),
+              0.03 * std::abs(reference(0)) * kLength);
+
+  // Advance along the straight course for three encounter periods, an accepted sample every T_e / 9.
+  const double period = 2.0 * kPi / result.omegaE;
+  maneuvering::BodyFrameState state;
+  state.u = speed;
+  for (int sample = 1; sample <= 27; ++sample) {
+    state.time = sample * period / 9.0;
+    state.x = speed * state.time;
+    direct.advance(state);
+    EXPECT_NEAR(direct.loads().X, reference(0), 0.03 * std::abs(reference(0))) << "t = " << state.time;
+  }
+  EXPECT_GT(direct.records().size(), 9u);
+  for (const coupling::DirectCouplingRecord& entry : direct.records()) {
+    EXPECT_NEAR(entry.encounterFrequency, result.omegaE, 1e-9);
+    EXPECT_NEAR(entry.relativeHeading, kPi, 1e-12);
+  }
+}
+
+// The frozen wave follows the ship's heading: after a turn to psi = -90 deg (starboard) the head sea of the
+// start comes from port, chi = chi0 - psi = 270 deg, and its encounter frequency is the beam-sea one,
+// omega - k v sin chi with the sway v. A sample earlier than the last one is refused.
+TEST(DirectCoupling, TheFrozenWaveFollowsTheHeading) {
+  const seakeeping::SeakeepingBody body = coarseWigley();
+  const double speed = 0.2 * std::sqrt(kGravity * kLength);
+  const coupling::EarthWave wave =
+      coupling::makeEarthWave(0.01, waves::frequencyFromWaveLength(1.25 * kLength), kPi);
+  coupling::DirectCouplingOptions options = coarseOptions();
+  options.warmUpPeriods = 3.0;
+  options.updateFraction = 0.0;
+  coupling::DirectWaveLoads direct(body, wave, speed, options);
+  maneuvering::BodyFrameState turned;
+  turned.time = 0.05;
+  turned.psi = -0.5 * kPi;
+  turned.u = speed;
+  turned.v = 0.02 * speed;
+  direct.advance(turned);  // freezes the turned state for the next interval
+  turned.time = 0.1;
+  direct.advance(turned);
+  const coupling::DirectCouplingRecord& last = direct.records().back();
+  EXPECT_NEAR(last.relativeHeading, 1.5 * kPi, 1e-12);
+  EXPECT_NEAR(last.encounterFrequency, wave.omega - wave.waveNumber * turned.v * std::sin(1.5 * kPi), 1e-12);
+  turned.time = 0.0;
+  EXPECT_THROW(direct.advance(turned), InputError);
+  EXPECT_THROW(coupling::DirectWaveLoads(body, coupling::makeEarthWave(0.0, wave.omega, kPi), speed, options),
+               InputError);
+}
