@@ -136,7 +136,8 @@ void runDriftTableCommand(const DriftTableOptions& options) {
         {"created_by", "helmwave-cli drift-table"},
         {"dofs", options.body.dofs},
         {"hull_panels", std::to_string(body.wetted.mesh.panelCount())},
-        {"near_field", "Pinkster; forward speed: double body, not yet validated (docs/drift.md)"}};
+        {"near_field", "Pinkster; forward speed: double body, not yet validated (docs/drift.md)"},
+        {"yaw_moment_about", "midship on the waterline (x = 0, the MMG origin)"}};
     table.hasDriftAngle = false;
     table.hasYawRate = false;
     table.extraColumns = {"C_XW_waterline", "C_XW_velocity_squared", "C_XW_motion", "C_XW_rotation"};
@@ -170,8 +171,11 @@ void runDriftTableCommand(const DriftTableOptions& options) {
         driftOptions.rho = options.rho;
         const drift::MeanDriftLoads loads = drift::computeMeanDrift(body, result, wave, driftOptions);
         const seakeeping::Vector6d totalLoads = loads.nearField.total();
+        // The yaw moment about midship on the waterline, the MMG model's origin (the run's moments are about
+        // the centre of gravity).
         const drift::DriftCoefficients c = drift::driftCoefficients(
-            totalLoads(0), totalLoads(1), totalLoads(5), options.rho, options.amplitude, beam, length);
+            totalLoads(0), totalLoads(1), drift::yawMomentAboutOrigin(totalLoads, body.reference),
+            options.rho, options.amplitude, beam, length);
         coupling::DriftTableRow row;
         row.speed = speed;
         row.headingDeg = heading;

@@ -62,6 +62,7 @@ struct ManeuverOptions {
   std::optional<int> panels;
   seakeeping::TimeDomainOptions numerics = timeDomainCliDefaults();
   double warmUpPeriods = coupling::DirectCouplingOptions{}.warmUpPeriods;
+  std::string waveProblemState = "full";
   /// Which direct-coupling flags the command line gave (refused with table coupling or in calm water).
   std::vector<std::string> directFlagsGiven;
   bool json = false;
@@ -126,6 +127,7 @@ void prepareDirectCoupling(const ManeuverOptions& options, const maneuvering::Mm
   direct.numerics = options.numerics;
   direct.numerics.rho = ship.density;
   direct.warmUpPeriods = options.warmUpPeriods;
+  direct.straightCourseWaveProblem = options.waveProblemState == "straight-course";
   direct.modes = parseModes(bodyOptions.dofs);
   printEstimateOnStderr(direct.numerics);
   TerminalProgress progress;
@@ -505,7 +507,8 @@ void registerManeuverCommand(CLI::App& application) {
   CLI::App* command = application.add_subcommand(
       "maneuver",
       "MMG maneuver (turning, zig-zag or rudder schedule) in calm water or in a regular wave whose mean "
-      "loads come from a drift table (docs/coupling.md)");
+      "loads come from a drift table or from the time-domain panel method run inside the maneuver "
+      "(--coupling direct; docs/coupling.md)");
   command->add_option("scenario", options->scenarioFile, "scenario JSON file (docs/scenario-format.md)");
   command->add_option("--ship", options->ship, "built-in ship (kvlcc2_l7, kvlcc2, s175) or ship file .json");
   command->add_option("--maneuver", options->maneuver, "turning | zigzag | schedule")
@@ -569,7 +572,13 @@ void registerManeuverCommand(CLI::App& application) {
        "--steps-per-period"},
       {command->add_option("--warm-up-periods", options->warmUpPeriods,
                            "--coupling direct: encounter periods on the approach course before t = 0"),
-       "--warm-up-periods"}};
+       "--warm-up-periods"},
+      {command
+           ->add_option("--wave-problem-state", options->waveProblemState,
+                        "--coupling direct: full (u, v, r in the wave problem) | straight-course (only the "
+                        "speed and the relative heading, as a drift table without drift angle and yaw rate)")
+           ->check(CLI::IsMember({"full", "straight-course"})),
+       "--wave-problem-state"}};
   for (const DirectFlag& flag : directFlags)
     flag.option->capture_default_str();
   command->add_option(

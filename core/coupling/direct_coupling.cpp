@@ -6,6 +6,7 @@
 #include <complex>
 #include <sstream>
 
+#include "core/basic_flow/basic_flow.hpp"
 #include "core/common/conventions.hpp"
 #include "core/common/errors.hpp"
 #include "core/waves/dispersion.hpp"
@@ -71,6 +72,19 @@ DirectWaveLoads::DirectWaveLoads(const seakeeping::SeakeepingBody& body, const E
   initial.heading = relativeHeading(wave, 0.0);
   initial.speed = approachSpeed;
   stepper_ = std::make_unique<seakeeping::WaveStepper>(body, initial, options.modes, numerics, progress);
+  if (stepper_->doubleBody()) {
+    // The drift's basic flow on the hull (the lifting double body of the run), once per unit motion.
+    basic_flow::BasicFlowOptions flowOptions;
+    flowOptions.trailingWake = true;
+    flowOptions.antisymmetricModes = false;
+    const basic_flow::BasicFlow flow(body.wetted.mesh, flowOptions);
+    for (int k = 0; k < 3; ++k) {
+      basic_flow::Motion unit;
+      (k == 0 ? unit.u : k == 1 ? unit.v : unit.r) = 1.0;
+      unitBasicVelocity_[static_cast<std::size_t>(k)] = flow.surfaceVelocity(unit);
+      unitBasicNormalDerivative_[static_cast<std::size_t>(k)] = flow.normalDerivativeOfVelocity(unit);
+    }
+  }
   const double dt = stepper_->timeStep();
   const int warmUpSteps =
       static_cast<int>(std::ceil(options.warmUpPeriods * stepper_->stepsPerPeriod() - 1e-9));
@@ -96,13 +110,18 @@ DirectWaveLoads::~DirectWaveLoads() = default;
 
 void DirectWaveLoads::freeze(const maneuvering::BodyFrameState& state, double seakeepingTime) {
   frozenState_ = Eigen::Vector3d(state.u, state.v, state.r);
-  stepper_->setSlowState(state.u, state.v, state.r);
+  double heading = relativeHeading(wave_, state.psi);
+  if (options_.straightCourseWaveProblem) {
+    // The table's lookup point (TableWaveLoads::query): speed U along the ship's heading, no drift, no yaw.
+    frozenState_ = Eigen::Vector3d(std::hypot(state.u, state.v), 0.0, 0.0);
+  }
+  stepper_->setSlowState(frozenState_(0), frozenState_(1), frozenState_(2));
   waves::RegularWaveParameters parameters;
   parameters.amplitude = wave_.amplitude;
   parameters.omega = wave_.omega;
-  parameters.heading = relativeHeading(wave_, state.psi);
-  parameters.speed = state.u;
-  parameters.sway = state.v;
+  parameters.heading = heading;
+  parameters.speed = frozenState_(0);
+  parameters.sway = frozenState_(1);
   const waves::RegularWave body(parameters);
   // Earth phase at the midship point: omega t - k (X cos chi0 + Y sin chi0); the body-frame wave has
   // omega_e t + theta_0 there.
@@ -209,6 +228,15 @@ void DirectWaveLoads::refit(double maneuverTime) {
   driftOptions.rho = options_.numerics.rho;
   driftOptions.farField = false;
   driftOptions.yawRate = frozenState_(2);
+  if (s.doubleBody()) {
+    driftOptions.basicFlowVelocity = Eigen::MatrixX3d::Zero(unitBasicVelocity_[0].rows(), 3);
+    driftOptions.basicFlowNormalDerivative = driftOptions.basicFlowVelocity;
+    for (int k = 0; k < 3; ++k) {
+      driftOptions.basicFlowVelocity += frozenState_(k) * unitBasicVelocity_[static_cast<std::size_t>(k)];
+      driftOptions.basicFlowNormalDerivative +=
+          frozenState_(k) * unitBasicNormalDerivative_[static_cast<std::size_t>(k)];
+    }
+  }
   const drift::MeanDriftLoads mean = drift::computeMeanDrift(body_, result, frozenWave_, driftOptions);
   const seakeeping::Vector6d total = mean.nearField.total();
   loads_.X = total(0);

@@ -13,6 +13,7 @@
 /// up about the midship point on the waterline [N m] (the MMG model's origin).
 
 #include <Eigen/Core>
+#include <array>
 #include <deque>
 #include <memory>
 #include <vector>
@@ -41,6 +42,10 @@ struct DirectCouplingOptions {
   /// The loads are refitted at the first accepted maneuvering sample after this fraction of the current
   /// encounter period has passed since the last fit [-] (0: at every accepted sample).
   double updateFraction = 0.25;
+  /// true: the wave problem sees only the speed U = sqrt(u^2 + v^2) and the relative heading of the ship,
+  /// on a straight course (v = r = 0 in the basic flow, the m-terms and the drift), which is what a drift
+  /// table without drift-angle and yaw-rate columns tabulates. For comparisons with such tables.
+  bool straightCourseWaveProblem = false;
   /// Options of the drift evaluation (its density, yaw rate and far field are set by the coupling).
   drift::MeanDriftOptions drift;
 
@@ -130,6 +135,10 @@ class DirectWaveLoads {
   double lastFitTime_ = -1e300;
   maneuvering::BodyFrameLoads loads_;
   std::vector<DirectCouplingRecord> records_;
+  /// grad Phi_B and (grad grad Phi_B) n on the hull for the unit motions u, v, r (the drift's basic flow,
+  /// superposed at each refit).
+  std::array<Eigen::MatrixX3d, 3> unitBasicVelocity_;
+  std::array<Eigen::MatrixX3d, 3> unitBasicNormalDerivative_;
 };
 
 /// An ExternalLoadFunction returning loads.loads() (which must outlive the maneuver), and the

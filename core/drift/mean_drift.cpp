@@ -474,14 +474,18 @@ MeanDriftLoads computeMeanDrift(const seakeeping::SeakeepingBody& body, const se
   std::array<std::array<Eigen::MatrixXcd, 3>, 3> disturbanceGradientJacobian;  // [c][i]: d(grad_c phi_D)/dx_i
   const std::vector<std::vector<ExtraPoint>> noExtra(static_cast<std::size_t>(nH));
   if (forwardSpeed) {
-    basic_flow::BasicFlowOptions flowOptions;
-    // The solver's basic flow (time_domain_engine.cpp): non-lifting on a straight course.
-    flowOptions.trailingWake = sway != 0.0 || yawRate != 0.0;
-    flowOptions.antisymmetricModes = false;
-    const basic_flow::BasicFlow flow(hull, flowOptions);
-    const basic_flow::Motion motion{speed, sway, yawRate};
-    const Eigen::MatrixX3d basicVelocity = flow.surfaceVelocity(motion);
-    const Eigen::MatrixX3d basicNormalDerivative = flow.normalDerivativeOfVelocity(motion);
+    Eigen::MatrixX3d basicVelocity = options.basicFlowVelocity;
+    Eigen::MatrixX3d basicNormalDerivative = options.basicFlowNormalDerivative;
+    if (basicVelocity.rows() != nH || basicNormalDerivative.rows() != nH) {
+      basic_flow::BasicFlowOptions flowOptions;
+      // The solver's basic flow (time_domain_engine.cpp): non-lifting on a straight course.
+      flowOptions.trailingWake = sway != 0.0 || yawRate != 0.0;
+      flowOptions.antisymmetricModes = false;
+      const basic_flow::BasicFlow flow(hull, flowOptions);
+      const basic_flow::Motion motion{speed, sway, yawRate};
+      basicVelocity = flow.surfaceVelocity(motion);
+      basicNormalDerivative = flow.normalDerivativeOfVelocity(motion);
+    }
     // Each component of grad Phi_B fitted over the surface, with its normal derivative (H n)_c: the rows of
     // H.
     const std::array<Eigen::MatrixXcd, 3> rows =

@@ -113,6 +113,11 @@ struct MeanDriftOptions {
   /// surge and sway velocities are the wave's speed and sway. With a drift angle or yaw rate the double-body
   /// flow is the lifting one (trailing sheet), as in the run.
   double yawRate = 0.0;
+  /// At forward speed: the basic flow on the hull, grad Phi_B and (grad grad Phi_B) n at the collocation
+  /// points (#hull x 3 each, BasicFlow::surfaceVelocity and normalDerivativeOfVelocity of the run's motion),
+  /// for a caller that has them already (the direct coupling superposes unit flows); empty: solved here.
+  Eigen::MatrixX3d basicFlowVelocity;
+  Eigen::MatrixX3d basicFlowNormalDerivative;
 };
 
 /// Mean drift loads of a finished wave run (seakeeping::runWave) on body with incident wave `wave` (the
