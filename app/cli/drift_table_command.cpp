@@ -33,6 +33,9 @@ struct DriftTableOptions {
   std::string waveLengths;
   std::string waveLengthRatios;
   double amplitude = 0.0;
+  /// Drift angles beta = atan2(-v, u) [deg] and yaw rates r [rad/s] of the slow state (0: straight course).
+  std::string driftAngles = "0";
+  std::string yawRates = "0";
   /// Maneuvering tables: heave, roll, pitch free (surge, sway, yaw are the maneuvering model's), roll damped
   /// at 5 % of critical (potential flow alone leaves the roll resonance undamped).
   FloatingBodyOptions body{"heave,roll,pitch", "", 0.05};
@@ -78,9 +81,11 @@ std::vector<double> parseList(const std::string& text, const std::string& flag) 
   return values;
 }
 
-bool sameRow(const coupling::DriftTableRow& row, double speed, double heading, double waveLength) {
+bool sameRow(const coupling::DriftTableRow& row, double speed, double heading, double waveLength,
+             double driftAngle, double yawRate) {
   const auto close = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); };
-  return close(row.speed, speed) && close(row.headingDeg, heading) && close(row.waveLength, waveLength);
+  return close(row.speed, speed) && close(row.headingDeg, heading) && close(row.waveLength, waveLength) &&
+         close(row.driftAngleDeg, driftAngle) && std::abs(row.yawRate - yawRate) <= 1e-12;
 }
 
 void runDriftTableCommand(const DriftTableOptions& options) {
@@ -117,6 +122,13 @@ void runDriftTableCommand(const DriftTableOptions& options) {
     if (!(value > 0.0))
       throw InputError("the wave lengths must be positive");
 
+  const std::vector<double> driftAngles = parseList(options.driftAngles, "--drift-angles");
+  const std::vector<double> yawRates = parseList(options.yawRates, "--yaw-rates");
+  for (const double beta : driftAngles)
+    if (std::abs(beta) >= 90.0)
+      throw InputError("--drift-angles: |beta| must be below 90 deg");
+  const bool maneuvering =
+      driftAngles.size() > 1 || driftAngles.front() != 0.0 || yawRates.size() > 1 || yawRates.front() != 0.0;
   coupling::DriftTable table;
   if (options.resume && std::filesystem::exists(out)) {
     table = coupling::readDriftTable(out);
@@ -138,69 +150,87 @@ void runDriftTableCommand(const DriftTableOptions& options) {
         {"hull_panels", std::to_string(body.wetted.mesh.panelCount())},
         {"near_field", "Pinkster; forward speed: double body, not yet validated (docs/drift.md)"},
         {"yaw_moment_about", "midship on the waterline (x = 0, the MMG origin)"}};
-    table.hasDriftAngle = false;
-    table.hasYawRate = false;
+    table.hasDriftAngle = maneuvering;
+    table.hasYawRate = maneuvering;
     table.extraColumns = {"C_XW_waterline", "C_XW_velocity_squared", "C_XW_motion", "C_XW_rotation"};
   }
 
-  const std::size_t total = speeds.size() * lengths.size() * headings.size();
+  const std::size_t total =
+      speeds.size() * lengths.size() * headings.size() * driftAngles.size() * yawRates.size();
   std::size_t done = 0;
   for (const double speed : speeds) {
     for (const double waveLength : lengths) {
-      for (const double heading : headings) {
-        ++done;
-        bool present = false;
-        for (const auto& row : table.rows)
-          present = present || sameRow(row, speed, heading, waveLength);
-        if (present)
-          continue;
-        waves::RegularWaveParameters wave;
-        wave.amplitude = options.amplitude;
-        wave.omega = waves::frequencyFromWaveLength(waveLength);
-        wave.heading = degreesToRadians(heading);
-        wave.speed = speed;
-        seakeeping::TimeDomainOptions settings = options.numerics;
-        settings.rho = options.rho;
-        settings.speed = speed;
-        std::cerr << "drift-table: row " << done << "/" << total << ": U " << speed << " m/s, heading "
-                  << heading << " deg, wave length " << waveLength << " m\n";
-        TerminalProgress progress;
-        const seakeeping::WaveResult result = seakeeping::runWave(body, wave, modes, settings, &progress);
-        warnIfUnsettled(result.settled, settings.periods, "the wave response");
-        drift::MeanDriftOptions driftOptions;
-        driftOptions.rho = options.rho;
-        const drift::MeanDriftLoads loads = drift::computeMeanDrift(body, result, wave, driftOptions);
-        const seakeeping::Vector6d totalLoads = loads.nearField.total();
-        // The yaw moment about midship on the waterline, the MMG model's origin (the run's moments are about
-        // the centre of gravity).
-        const drift::DriftCoefficients c = drift::driftCoefficients(
-            totalLoads(0), totalLoads(1), drift::yawMomentAboutOrigin(totalLoads, body.reference),
-            options.rho, options.amplitude, beam, length);
-        coupling::DriftTableRow row;
-        row.speed = speed;
-        row.headingDeg = heading;
-        row.waveLength = waveLength;
-        row.omega = wave.omega;
-        row.omegaE = result.omegaE;
-        row.amplitude = options.amplitude;
-        row.cxw = c.surge;
-        row.cyw = c.sway;
-        row.cnw = c.yaw;
-        row.settled = result.settled;
-        row.periodSpread = loads.periodSpread;
-        const double forceScale =
-            options.rho * kGravity * options.amplitude * options.amplitude * beam * beam / length;
-        row.extras = {loads.nearField.waterline(0) / forceScale,
-                      loads.nearField.velocitySquared(0) / forceScale, loads.nearField.motion(0) / forceScale,
-                      loads.nearField.rotation(0) / forceScale};
-        row.extras.resize(table.extraColumns.size(), 0.0);
-        table.rows.push_back(row);
-        coupling::writeDriftTable(table,
-                                  out);  // after every row: an interrupted sweep keeps what it finished
-        std::ostringstream line;
-        line << std::setprecision(5) << "drift-table:   C_XW " << c.surge << ", C_YW " << c.sway << ", C_NW "
-             << c.yaw << (result.settled ? "" : " (not settled)") << "\n";
-        std::cerr << line.str();
+      for (const double driftAngle : driftAngles) {
+        for (const double yawRate : yawRates) {
+          for (const double heading : headings) {
+            ++done;
+            bool present = false;
+            for (const auto& row : table.rows)
+              present = present || sameRow(row, speed, heading, waveLength, driftAngle, yawRate);
+            if (present)
+              continue;
+            // The slow state of the row: midship moves at U with the drift angle beta = atan2(-v, u).
+            const double beta = degreesToRadians(driftAngle);
+            const double u = speed * std::cos(beta);
+            const double v = -speed * std::sin(beta);
+            waves::RegularWaveParameters wave;
+            wave.amplitude = options.amplitude;
+            wave.omega = waves::frequencyFromWaveLength(waveLength);
+            wave.heading = degreesToRadians(heading);
+            wave.speed = u;
+            wave.sway = v;
+            seakeeping::TimeDomainOptions settings = options.numerics;
+            settings.rho = options.rho;
+            settings.speed = u;
+            settings.sway = v;
+            settings.yawRate = yawRate;
+            std::cerr << "drift-table: row " << done << "/" << total << ": U " << speed << " m/s, heading "
+                      << heading << " deg, wave length " << waveLength << " m";
+            if (maneuvering)
+              std::cerr << ", drift angle " << driftAngle << " deg, yaw rate " << yawRate << " rad/s";
+            std::cerr << "\n";
+            TerminalProgress progress;
+            const seakeeping::WaveResult result = seakeeping::runWave(body, wave, modes, settings, &progress);
+            warnIfUnsettled(result.settled, settings.periods, "the wave response");
+            drift::MeanDriftOptions driftOptions;
+            driftOptions.rho = options.rho;
+            driftOptions.yawRate = yawRate;
+            const drift::MeanDriftLoads loads = drift::computeMeanDrift(body, result, wave, driftOptions);
+            const seakeeping::Vector6d totalLoads = loads.nearField.total();
+            // The yaw moment about midship on the waterline, the MMG model's origin (the run's moments are
+            // about the centre of gravity).
+            const drift::DriftCoefficients c = drift::driftCoefficients(
+                totalLoads(0), totalLoads(1), drift::yawMomentAboutOrigin(totalLoads, body.reference),
+                options.rho, options.amplitude, beam, length);
+            coupling::DriftTableRow row;
+            row.speed = speed;
+            row.headingDeg = heading;
+            row.waveLength = waveLength;
+            row.driftAngleDeg = driftAngle;
+            row.yawRate = yawRate;
+            row.omega = wave.omega;
+            row.omegaE = result.omegaE;
+            row.amplitude = options.amplitude;
+            row.cxw = c.surge;
+            row.cyw = c.sway;
+            row.cnw = c.yaw;
+            row.settled = result.settled;
+            row.periodSpread = loads.periodSpread;
+            const double forceScale =
+                options.rho * kGravity * options.amplitude * options.amplitude * beam * beam / length;
+            row.extras = {loads.nearField.waterline(0) / forceScale,
+                          loads.nearField.velocitySquared(0) / forceScale,
+                          loads.nearField.motion(0) / forceScale, loads.nearField.rotation(0) / forceScale};
+            row.extras.resize(table.extraColumns.size(), 0.0);
+            table.rows.push_back(row);
+            coupling::writeDriftTable(table,
+                                      out);  // after every row: an interrupted sweep keeps what it finished
+            std::ostringstream line;
+            line << std::setprecision(5) << "drift-table:   C_XW " << c.surge << ", C_YW " << c.sway
+                 << ", C_NW " << c.yaw << (result.settled ? "" : " (not settled)") << "\n";
+            std::cerr << line.str();
+          }
+        }
       }
     }
   }
@@ -234,6 +264,16 @@ void registerDriftTableCommand(CLI::App& application) {
                                      "wave lengths as lambda / L: LIST or START:STOP:STEP");
   lengths->excludes(ratios);
   command->add_option("--amplitude", options->amplitude, "wave amplitude of the runs [m]")->required();
+  command
+      ->add_option("--drift-angles", options->driftAngles,
+                   "drift angles beta = atan2(-v, u) of the slow state [deg] (v to port; a starboard turn "
+                   "has beta < 0): LIST or START:STOP:STEP; symmetric about 0 for a 0-180 deg table")
+      ->capture_default_str();
+  command
+      ->add_option("--yaw-rates", options->yawRates,
+                   "yaw rates r of the slow state [rad/s] (counter-clockwise; a starboard turn has r < 0): "
+                   "LIST or START:STOP:STEP; symmetric about 0 for a 0-180 deg table")
+      ->capture_default_str();
   addFloatingBodyOptions(command, options->body);
   addWaterDensityOption(command, options->rho);
   addTimeDomainNumericsOptions(command, options->numerics, "simulated encounter periods per row");
