@@ -203,21 +203,7 @@ void TimeDomainEngine::prepareSteadyFlow(const SeakeepingBody& body, ProgressSin
       unit(k) = 1.0;
       unitFlows_.push_back(steadyFlowOf(body, flow.get(), unit(0), unit(1), unit(2)));
     }
-    SteadyFlowFields combined = unitFlows_[0];
-    combined.surfaceRelativeVelocity *= slowState_(0);
-    combined.hullRelativeVelocity *= slowState_(0);
-    combined.basicFlowSurfaceVelocity *= slowState_(0);
-    combined.surfaceStrain *= slowState_(0);
-    combined.mTerms *= slowState_(0);
-    for (int k = 1; k < 3; ++k) {
-      const SteadyFlowFields& unitFlow = unitFlows_[static_cast<std::size_t>(k)];
-      combined.surfaceRelativeVelocity += slowState_(k) * unitFlow.surfaceRelativeVelocity;
-      combined.hullRelativeVelocity += slowState_(k) * unitFlow.hullRelativeVelocity;
-      combined.basicFlowSurfaceVelocity += slowState_(k) * unitFlow.basicFlowSurfaceVelocity;
-      combined.surfaceStrain += slowState_(k) * unitFlow.surfaceStrain;
-      combined.mTerms += slowState_(k) * unitFlow.mTerms;
-    }
-    useSteadyFlow(combined);
+    useSteadyFlow(superposedFlow(slowState_));
   } else {
     useSteadyFlow(steadyFlowOf(body, flow.get(), o.speed, o.sway, o.yawRate));
   }
@@ -283,13 +269,7 @@ void TimeDomainEngine::useSteadyFlow(const SteadyFlowFields& fields) {
   weightedMTerms_ = mTerms_.array().colwise() * hull_.areas().array();
 }
 
-void TimeDomainEngine::applySlowState(double u, double v, double r) {
-  if (unitFlows_.size() != 3)
-    throw InputError(
-        "seakeeping: the slow state can change only in a run prepared for it (variableSlowState)");
-  if (!std::isfinite(u) || !std::isfinite(v) || !std::isfinite(r))
-    throw InputError("seakeeping: the slow state (u, v, r) must be finite");
-  const Eigen::Vector3d state(u, v, r);
+TimeDomainEngine::SteadyFlowFields TimeDomainEngine::superposedFlow(const Eigen::Vector3d& state) const {
   SteadyFlowFields combined;
   combined.surfaceRelativeVelocity = Eigen::MatrixX2d::Zero(nF_, 2);
   combined.hullRelativeVelocity = Eigen::MatrixX3d::Zero(nH_, 3);
@@ -304,6 +284,17 @@ void TimeDomainEngine::applySlowState(double u, double v, double r) {
     combined.surfaceStrain += state(k) * unitFlow.surfaceStrain;
     combined.mTerms += state(k) * unitFlow.mTerms;
   }
+  return combined;
+}
+
+void TimeDomainEngine::applySlowState(double u, double v, double r) {
+  if (unitFlows_.size() != 3)
+    throw InputError(
+        "seakeeping: the slow state can change only in a run prepared for it (variableSlowState)");
+  if (!std::isfinite(u) || !std::isfinite(v) || !std::isfinite(r))
+    throw InputError("seakeeping: the slow state (u, v, r) must be finite");
+  const Eigen::Vector3d state(u, v, r);
+  SteadyFlowFields combined = superposedFlow(state);
   Eigen::SparseMatrix<double> convective = grid_->convectiveOperator(combined.surfaceRelativeVelocity);
   double convectiveRate = 0.0;
   for (Eigen::Index p = 0; p < convective.rows(); ++p)

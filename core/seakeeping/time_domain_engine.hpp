@@ -147,6 +147,8 @@ class TimeDomainEngine {
   /// when flow is given.
   SteadyFlowFields steadyFlowOf(const SeakeepingBody& body, const basic_flow::BasicFlow* flow, double u,
                                 double v, double r) const;
+  /// sum_k state_k (unit flow k), state = (u, v, r) (variableSlowState).
+  SteadyFlowFields superposedFlow(const Eigen::Vector3d& state) const;
   /// Copies the fields into the members the time loop uses.
   void useSteadyFlow(const SteadyFlowFields& fields);
 };

@@ -17,6 +17,7 @@
 #include "core/seakeeping/rigid_body.hpp"
 #include "core/seakeeping/time_domain_solver.hpp"
 #include "core/waves/dispersion.hpp"
+#include "tests/seakeeping/wigley_support.hpp"
 
 using namespace helmwave;
 
@@ -26,18 +27,7 @@ constexpr double kRho = 1000.0;
 constexpr double kLength = 3.0;
 
 seakeeping::SeakeepingBody coarseWigley() {
-  mesh::HullMeshOptions meshOptions;
-  meshOptions.targetPanels = 200;
-  const auto hull =
-      mesh::makeBuiltinHull(ParameterSpec::parse("wigley:L=3,B=0.3,T=0.1875,alpha=0"), meshOptions);
-  seakeeping::SeakeepingBody body;
-  body.wetted = hull.wetted;
-  body.length = hull.length;
-  body.reference = seakeeping::floatingCentreOfGravity(hull.wetted.mesh, 0.170, hull.draft);
-  const double mass = kRho * seakeeping::computeHydrostatics(hull.wetted.mesh).volume;
-  body.mass = seakeeping::rigidBodyMass(mass, Eigen::Vector3d(0.105, 0.75, 0.75));
-  body.restoring = seakeeping::hydrostaticRestoring(hull.wetted.mesh, kRho, body.reference, body.reference);
-  return body;
+  return helmwave::testing::coarseWigleyIII(200, kRho);
 }
 
 coupling::DirectCouplingOptions coarseOptions() {

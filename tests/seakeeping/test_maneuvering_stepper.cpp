@@ -15,6 +15,7 @@
 #include "core/seakeeping/rigid_body.hpp"
 #include "core/seakeeping/time_domain_stepper.hpp"
 #include "core/waves/regular_wave.hpp"
+#include "tests/seakeeping/wigley_support.hpp"
 
 using namespace helmwave;
 using namespace helmwave::seakeeping;
@@ -34,17 +35,7 @@ struct StepperCase {
 /// 1.5, heave and pitch free, double body, coarse free surface.
 StepperCase coarseWigleyAtSpeed() {
   StepperCase setup;
-  mesh::HullMeshOptions meshOptions;
-  meshOptions.targetPanels = 200;
-  const auto hull =
-      mesh::makeBuiltinHull(ParameterSpec::parse("wigley:L=3,B=0.3,T=0.1875,alpha=0"), meshOptions);
-  setup.body.wetted = hull.wetted;
-  setup.body.length = hull.length;
-  setup.body.reference = floatingCentreOfGravity(hull.wetted.mesh, 0.170, hull.draft);
-  const double mass = kRho * computeHydrostatics(hull.wetted.mesh).volume;
-  setup.body.mass = rigidBodyMass(mass, Eigen::Vector3d(0.105, 0.75, 0.75));
-  setup.body.restoring =
-      hydrostaticRestoring(hull.wetted.mesh, kRho, setup.body.reference, setup.body.reference);
+  setup.body = helmwave::testing::coarseWigleyIII(200, kRho);
   setup.wave.amplitude = 0.01;
   setup.wave.omega = waves::frequencyFromWaveLength(1.5 * 3.0);
   setup.wave.heading = kPi;
