@@ -24,30 +24,12 @@ namespace {
 
 constexpr double kRho = 1000.0;
 
-struct StepperCase {
-  SeakeepingBody body;
-  waves::RegularWaveParameters wave;
-  MotionModes modes;
-  TimeDomainOptions options;
-};
+using helmwave::testing::StepperCase;
 
-/// The coarse Wigley III of test_wave_stepper.cpp (L 3 m, 200 panels) at Fn 0.3 in head seas of lambda/L
-/// 1.5, heave and pitch free, double body, coarse free surface.
+/// The coarse Wigley III at Fn 0.3 of wigley_support.hpp with a fixed 120 steps per period.
 StepperCase coarseWigleyAtSpeed() {
-  StepperCase setup;
-  setup.body = helmwave::testing::coarseWigleyIII(200, kRho);
-  setup.wave.amplitude = 0.01;
-  setup.wave.omega = waves::frequencyFromWaveLength(1.5 * 3.0);
-  setup.wave.heading = kPi;
-  setup.modes.free[2] = true;
-  setup.modes.free[4] = true;
-  setup.options.rho = kRho;
-  setup.options.speed = 0.3 * std::sqrt(kGravity * 3.0);
+  StepperCase setup = helmwave::testing::coarseWigleyAtSpeed();
   setup.options.stepsPerPeriod = 120;
-  setup.options.periods = 6;
-  setup.options.grid.panelsPerWavelength = 6.0;
-  setup.options.grid.domainWavelengths = 1.5;
-  setup.options.grid.beachWavelengths = 0.75;
   return setup;
 }
 

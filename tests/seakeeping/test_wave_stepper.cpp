@@ -29,30 +29,8 @@ namespace {
 
 constexpr double kRho = 1000.0;
 
-struct StepperCase {
-  SeakeepingBody body;
-  waves::RegularWaveParameters wave;
-  MotionModes modes;
-  TimeDomainOptions options;
-};
-
-StepperCase coarseWigleyAtSpeed() {
-  StepperCase setup;
-  setup.body = helmwave::testing::coarseWigleyIII(200, kRho);
-  setup.wave.amplitude = 0.01;
-  setup.wave.omega = waves::frequencyFromWaveLength(1.5 * 3.0);
-  setup.wave.heading = kPi;
-  setup.modes.free[2] = true;
-  setup.modes.free[4] = true;
-  setup.options.rho = kRho;
-  setup.options.speed = 0.3 * std::sqrt(kGravity * 3.0);
-  setup.options.stepsPerPeriod = 0;
-  setup.options.periods = 6;
-  setup.options.grid.panelsPerWavelength = 6.0;
-  setup.options.grid.domainWavelengths = 1.5;
-  setup.options.grid.beachWavelengths = 0.75;
-  return setup;
-}
+using helmwave::testing::coarseWigleyAtSpeed;
+using helmwave::testing::StepperCase;
 
 /// The largest |value| of component i over a record.
 double largestOf(const std::vector<Vector6d>& record, int i) {
