@@ -27,7 +27,7 @@
 #include "core/maneuvering/maneuver.hpp"
 #include "core/maneuvering/maneuver_output.hpp"
 #include "core/scenario/scenario.hpp"
-#include "core/waves/dispersion.hpp"
+#include "core/scenario/wave_loads.hpp"
 #ifdef HELMWAVE_HAVE_RENDER
 #include "ui/render/maneuver_figures.hpp"
 #endif
@@ -189,32 +189,8 @@ std::optional<WaveRun> prepareWaves(const ManeuverOptions& options, const scenar
       throw InputError(options.directFlagsGiven.front() + " applies to --coupling direct in waves");
     return std::nullopt;
   }
-  if (!waves.amplitudeM) {
-    throw InputError("a run in waves needs the wave amplitude: --wave-amplitude A [m] or waves.amplitude_m");
-  }
-  if (!waves.lengthKey) {
-    throw InputError(
-        "a run in waves needs the wave length: --wave-length M, --wave-length-ratio R (lambda/L) "
-        "or --wave-omega W, or waves.wavelength_m / lambda_over_l / period_s / omega_rad_s");
-  }
-  double omega = 0.0;
-  switch (*waves.lengthKey) {
-    case scenario::WaveLengthKey::Wavelength:
-      omega = waves::frequencyFromWaveLength(waves.lengthValue);
-      break;
-    case scenario::WaveLengthKey::LambdaOverL:
-      omega = waves::frequencyFromWaveLength(waves.lengthValue * ship.lpp);
-      break;
-    case scenario::WaveLengthKey::Period:
-      omega = 2.0 * kPi / waves.lengthValue;
-      break;
-    case scenario::WaveLengthKey::Omega:
-      omega = waves.lengthValue;
-      break;
-  }
   WaveRun run;
-  run.wave = coupling::makeEarthWave(*waves.amplitudeM, omega,
-                                     degreesToRadians(waves.directionDeg.value_or(180.0)), "wave input");
+  run.wave = *scenario::makeScenarioWave(waves, ship);  // a wave is given (checked above)
   if (const auto text = coupling::linearRangeWarning(run.wave)) {
     warn(warnings, *text);
   }
@@ -225,26 +201,11 @@ std::optional<WaveRun> prepareWaves(const ManeuverOptions& options, const scenar
   }
   if (!options.directFlagsGiven.empty())
     throw InputError(options.directFlagsGiven.front() + " applies to --coupling direct only");
-  if (!couplingFields.driftTable) {
-    throw InputError(
-        "--coupling table needs a drift table: --drift-table FILE or coupling.drift_table "
-        "(format: docs/coupling.md)");
-  }
-  run.driftTable = *couplingFields.driftTable;
-  const coupling::DriftTable rows = coupling::readDriftTable(run.driftTable);
-  std::size_t unsettled = 0;
-  for (const auto& row : rows.rows)
-    unsettled += row.settled ? 0 : 1;
-  if (unsettled > 0) {
-    // A row whose wave run did not reach a periodic state carries a transient-biased mean (docs/drift.md).
-    warn(warnings, "warning: drift table " + run.driftTable.string() + ": " + std::to_string(unsettled) +
-                       " of " + std::to_string(rows.rows.size()) +
-                       " rows did not settle (settled = 0); their coefficients are approximate");
-  }
-  coupling::DriftTableInterpolator table(rows, run.driftTable.string());
-  run.loads = std::make_unique<coupling::TableWaveLoads>(
-      std::move(table), run.wave, coupling::LoadScales{ship.lpp, ship.beam, ship.density});
-  run.loads->setWarningSink([&warnings](const std::string& text) { warn(warnings, "warning: " + text); });
+  // The table-coupled loads as the GUI builds them (core/scenario/wave_loads.hpp).
+  scenario::TableWaveLoadModel table = scenario::makeTableWaveLoads(
+      run.wave, couplingFields, ship, [&warnings](const std::string& text) { warn(warnings, text); });
+  run.driftTable = table.driftTable;
+  run.loads = std::move(table.loads);
   return run;
 }
 
