@@ -1,5 +1,7 @@
 # GUI tests (Qt Test, not GoogleTest: they need Qt's event loop and QSignalSpy).
 # - ui.worker: the solver worker thread (progress, cancel within 1 s, error path); no display needed.
+# - ui.run_builder: runs in waves through the CLI's wave-load path, calm-water fallbacks, scenario files'
+#   waves and coupling sections; no display needed.
 # - ui.window, ui.app_smoke: need an X display; they run under xvfb-run through run_with_display.sh, which
 #   exits 77 (reported as SKIPPED by ctest, never as passed) when neither xvfb-run nor a display exists.
 if(NOT TARGET helmwave_gui)
@@ -42,6 +44,7 @@ function(helmwave_ui_test name)
 endfunction()
 
 helmwave_ui_test(worker TIMEOUT 60 SOURCES test_simulation_worker.cpp)
+helmwave_ui_test(run_builder TIMEOUT 60 SOURCES test_run_builder.cpp)
 helmwave_ui_test(window NEEDS_DISPLAY TIMEOUT 120 SOURCES test_main_window.cpp)
 helmwave_ui_test(app_smoke NEEDS_DISPLAY TIMEOUT 120 SOURCES test_app_smoke.cpp)
 if(TARGET helmwave AND TARGET test_ui_app_smoke)

@@ -11,6 +11,12 @@ namespace helmwave::gui {
 /// How the wave length is given in the Waves panel.
 enum class WaveLengthInput { Wavelength, LambdaOverL, Period };
 
+/// How the mean wave loads enter the maneuver (docs/coupling.md).
+enum class WaveCoupling {
+  Table,   ///< X_W, Y_W, N_W interpolated from a drift table (coupling::TableWaveLoads)
+  Direct,  ///< the seakeeping solver inside the maneuver (not yet available)
+};
+
 /// Linearisation of the free-surface conditions of the seakeeping solver (method.md section 4).
 enum class Linearisation { NeumannKelvin, DoubleBody };
 
@@ -32,6 +38,9 @@ struct GuiScenario {
   WaveLengthInput waveLengthInput = WaveLengthInput::LambdaOverL;
   double waveLengthValue = 1.0;     ///< [m], [-] or [s] according to waveLengthInput
   double waveDirectionDeg = 180.0;  ///< chi0, propagation direction, earth frame [deg]
+  WaveCoupling waveCoupling = WaveCoupling::Table;
+  std::string
+      driftTable;  ///< drift table CSV for table coupling (absolute or relative to the cwd); "" = none
 
   // Maneuver
   bool zigzag = false;                           ///< false = turning circle

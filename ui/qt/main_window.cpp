@@ -215,6 +215,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             showResult(lastGoodResult_, true);
           });
   connect(runner_, &SimulationRunner::idle, this, [this](RunOutcome outcome) {
+    if (runWarnings_) {
+      for (const std::string& text : runWarnings_->take())
+        showMessage(Severity::Warning, QString::fromStdString(text));
+      runWarnings_.reset();
+    }
     refreshTimer_->stop();
     pendingPartial_.reset();
     pendingProgress_ = false;
@@ -373,6 +378,7 @@ void MainWindow::createDocks() {
   connect(wavesPanel_, &WavesPanel::changed, this, [this] {
     scenario_ = currentScenario();
     updateWaveView();
+    updateCouplingStatus();
   });
   connect(maneuverPanel_, &ManeuverPanel::changed, this, [this] { scenario_ = currentScenario(); });
   connect(numericsPanel_, &NumericsPanel::changed, this, [this] { scenario_ = currentScenario(); });
@@ -455,6 +461,7 @@ void MainWindow::createActions() {
   viewMenu_->addAction(tr("Isometric view"), sceneView_, &SceneView::viewIsometric);
   viewMenu_->addAction(tr("Top view"), sceneView_, &SceneView::viewTop);
   viewMenu_->addAction(tr("Side view"), sceneView_, &SceneView::viewSide);
+});
 
   auto* helpMenu = menuBar()->addMenu(tr("&Help"));
   helpMenu->addAction(tr("&About Helmwave"), this, [this] {
@@ -691,6 +698,7 @@ void MainWindow::updateShipInfo() {
   try {
     const auto ship = maneuvering::loadShip(scenario_.ship);
     shipLength_ = ship.lpp;
+    ship_ = ship;
     QString html = QStringLiteral("<b>%1</b><br><i>%2</i><table>")
                        .arg(QString::fromStdString(ship.description).toHtmlEscaped(),
                             QString::fromStdString(ship.status).toHtmlEscaped());
@@ -715,9 +723,43 @@ void MainWindow::updateShipInfo() {
     shipPanel_->showProperties(html);
     wavesPanel_->setShipLength(ship.lpp);
   } catch (const std::exception& error) {
+    ship_.reset();
     shipPanel_->showProperties(tr("<i>No ship data.</i>"));
     showMessage(Severity::Error, tr("Cannot read ship data: %1").arg(QString::fromStdString(error.what())));
   }
+  updateCouplingStatus();
+}
+
+void MainWindow::updateCouplingStatus() {
+  if (scenario_.calmWater) {
+    wavesPanel_->showCouplingStatus(QString());
+    return;
+  }
+  if (!ship_) {
+    wavesPanel_->showCouplingStatus(tr("<i>No ship data: choose a ship in the Ship dock.</i>"));
+    return;
+  }
+  if (const auto reason = calmWaterReason(scenario_, *ship_)) {
+    wavesPanel_->showCouplingStatus(
+        tr("<b>Calm-water run:</b> %1.").arg(QString::fromStdString(*reason).toHtmlEscaped()));
+    return;
+  }
+  if (scenario_.waveCoupling == WaveCoupling::Direct) {
+    wavesPanel_->showCouplingStatus(
+        tr("<b>Direct coupling is not yet available</b> (issue 14): a run stops with a message; choose "
+           "Table."));
+    return;
+  }
+  const QFileInfo table(QString::fromStdString(scenario_.driftTable));
+  if (!table.isFile()) {
+    wavesPanel_->showCouplingStatus(tr("<b>Drift table not found:</b> %1 (a run stops with a message).")
+                                        .arg(table.filePath().toHtmlEscaped()));
+    return;
+  }
+  wavesPanel_->showCouplingStatus(
+      tr("<b>Wave loads coupled (table):</b> X_W, Y_W, N_W interpolated from %1 at every Runge-Kutta stage "
+         "(docs/coupling.md).")
+          .arg(table.fileName().toHtmlEscaped()));
 }
 
 void MainWindow::updateWaveView() {
@@ -745,11 +787,16 @@ bool MainWindow::startRun() {
   if (runner_->isRunning())
     return false;
   scenario_ = currentScenario();
-  if (!scenario_.calmWater)
-    showMessage(Severity::Warning,
-                tr("The wave-load (drift force) solver is not connected yet: this run is the "
-                   "calm-water MMG maneuver; the wave field is drawn for orientation only."));
+  updateCouplingStatus();
+  if (!scenario_.calmWater && ship_) {
+    if (const auto reason = calmWaterReason(scenario_, *ship_))
+      showMessage(Severity::Warning, tr("Waves not coupled: %1.").arg(QString::fromStdString(*reason)));
+    else if (scenario_.waveCoupling == WaveCoupling::Table)
+      showMessage(Severity::Info, tr("Run in waves: table coupling, drift table %1")
+                                      .arg(QString::fromStdString(scenario_.driftTable)));
+  }
   auto job = makeManeuverJob(scenario_);
+  runWarnings_ = job->warnings;
   sceneView_->clearResult();
   historyView_->setResult(nullptr);
   result_.reset();
@@ -913,8 +960,21 @@ bool MainWindow::exportReportFigures(const QString& directory) {
     return false;
   }
   const QString scenarioFile = QDir(directory).filePath(QStringLiteral("helmwave-scenario.json"));
-  if (!saveScenario(scenarioFile))
+  scenario_ = currentScenario();
+  if (!scenario_.calmWater && ship_ && calmWaterReason(scenario_, *ship_)) {
+    // The GUI runs this set-up in calm water (the Waves dock says why); the figures must show that run, not
+    // stop at the CLI's "needs a drift table".
+    GuiScenario calm = scenario_;
+    calm.calmWater = true;
+    try {
+      writeScenarioFile(calm, scenarioFile, ship_->lpp, ship_->approachSpeed);
+    } catch (const std::exception& error) {
+      showMessage(Severity::Error, tr("Cannot export figures: %1").arg(QString::fromStdString(error.what())));
+      return false;
+    }
+  } else if (!saveScenario(scenarioFile)) {
     return false;
+  }
   auto* process = new QProcess(this);
   process->setProcessChannelMode(QProcess::SeparateChannels);
   connect(process, QOverload<int, QProcess::ExitStatus>::of(&QProcess::finished), this,
@@ -923,8 +983,7 @@ bool MainWindow::exportReportFigures(const QString& directory) {
             process->deleteLater();
             const bool ok = status == QProcess::NormalExit && code == 0;
             if (ok) {
-              showMessage(Severity::Info,
-                          tr("Wrote report figures trajectory.png and timeseries.png to %1").arg(directory));
+              showMessage(Severity::Info, tr("Wrote the report figures to %1").arg(directory));
             } else {
               showMessage(
                   Severity::Error,

@@ -9,8 +9,10 @@
 #include <QMainWindow>
 #include <QPointer>
 #include <memory>
+#include <optional>
 
 #include "core/io/hull_loader.hpp"
+#include "core/maneuvering/ship_parameters.hpp"
 #include "ui/qt/gui_scenario.hpp"
 #include "ui/qt/simulation_worker.hpp"
 
@@ -82,6 +84,7 @@ class MainWindow : public QMainWindow {
   SceneView* sceneView() const { return sceneView_; }
   TimeHistoryView* timeHistoryView() const { return historyView_; }
   QTableWidget* indicesTable() const { return indicesTable_; }
+  WavesPanel* wavesPanel() const { return wavesPanel_; }
   /// Sets the timeline to sample index of the current result.
   void setTimelineIndex(int index);
 
@@ -111,6 +114,8 @@ class MainWindow : public QMainWindow {
   void updateActions();
   void updateShipInfo();
   void updateWaveView();
+  /// Tells the Waves dock how the next run uses the wave (coupled through which table, or why not).
+  void updateCouplingStatus();
   void showResult(SharedManeuverResult result, bool final);
   void fillIndices(const maneuvering::ManeuverResult& result);
   void onHullLoaded();
@@ -123,6 +128,8 @@ class MainWindow : public QMainWindow {
   SharedManeuverResult lastGoodResult_;
   std::shared_ptr<const io::LoadedHull> hull_;
   double shipLength_ = 0.0;
+  std::optional<maneuvering::MmgShip> ship_;  ///< the ship of scenario_ (empty when it cannot be read)
+  std::shared_ptr<RunWarnings> runWarnings_;  ///< warnings of the running job, shown when it ends
 
   SimulationRunner* runner_ = nullptr;
   QFutureWatcher<LoadedHullInfo>* hullWatcher_ = nullptr;

@@ -4,6 +4,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -11,10 +12,13 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSpinBox>
+#include <QStandardItemModel>
 #include <QVBoxLayout>
 #include <cmath>
+#include <initializer_list>
 
 #include "core/common/conventions.hpp"
+#include "core/common/resources.hpp"
 #include "core/maneuvering/ship_parameters.hpp"
 #include "core/mesh/builtin_hulls.hpp"
 
@@ -249,6 +253,27 @@ WavesPanel::WavesPanel(QWidget* parent) : QWidget(parent) {
                        tr("chi0: direction the wave travels towards, earth frame, from X towards Y; "
                           "180 deg = head seas for the initial course"));
   derived_ = statsLabel();
+  coupling_ = new QComboBox;
+  coupling_->addItem(tr("Table (drift table)"));
+  coupling_->addItem(tr("Direct (seakeeping solver; not yet available)"));
+  coupling_->setToolTip(
+      tr("How the mean wave loads X_W, Y_W, N_W enter the maneuver: interpolated from a drift table "
+         "(fast), or computed by the seakeeping solver during the run (not yet available)"));
+  // Direct coupling is not available yet: shown (so the choice is visible) but not selectable.
+  if (auto* model = qobject_cast<QStandardItemModel*>(coupling_->model()))
+    model->item(1)->setEnabled(false);
+  driftTable_ = new QLineEdit;
+  driftTable_->setPlaceholderText(tr("no drift table: calm water"));
+  driftTable_->setToolTip(
+      tr("Drift table CSV (helmwave-drift-table 1, docs/coupling.md), e.g. "
+         "resources/ships/s175/drift_table_fn015_lambda1.csv"));
+  browseDriftTable_ = new QPushButton(tr("Browse..."));
+  auto* tableRow = new QWidget;
+  auto* tableLayout = new QHBoxLayout(tableRow);
+  tableLayout->setContentsMargins(0, 0, 0, 0);
+  tableLayout->addWidget(driftTable_, 1);
+  tableLayout->addWidget(browseDriftTable_);
+  couplingStatus_ = statsLabel();
   auto* lengthRow = new QWidget;
   auto* rowLayout = new QHBoxLayout(lengthRow);
   rowLayout->setContentsMargins(0, 0, 0, 0);
@@ -259,16 +284,18 @@ WavesPanel::WavesPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Amplitude"), amplitude_);
   form->addRow(tr("Length"), lengthRow);
   form->addRow(tr("Direction chi0"), direction_);
+  form->addRow(tr("Coupling"), coupling_);
+  form->addRow(tr("Drift table"), tableRow);
   auto* layout = new QVBoxLayout(this);
   layout->addLayout(form);
   layout->addWidget(derived_);
+  layout->addWidget(couplingStatus_);
   layout->addStretch(1);
   auto update = [this] {
     const bool waves = !calm_->isChecked();
-    amplitude_->setEnabled(waves);
-    lengthInput_->setEnabled(waves);
-    lengthValue_->setEnabled(waves);
-    direction_->setEnabled(waves);
+    for (QWidget* input : std::initializer_list<QWidget*>{amplitude_, lengthInput_, lengthValue_, direction_,
+                                                          coupling_, driftTable_, browseDriftTable_})
+      input->setEnabled(waves);
     updateDerived();
     emit changed();
   };
@@ -277,7 +304,28 @@ WavesPanel::WavesPanel(QWidget* parent) : QWidget(parent) {
   connect(lengthValue_, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, update);
   connect(direction_, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, update);
   connect(lengthInput_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, update);
+  connect(coupling_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, update);
+  connect(driftTable_, &QLineEdit::editingFinished, this, update);
+  connect(browseDriftTable_, &QPushButton::clicked, this, [this, update] {
+    const QString start = driftTable_->text().isEmpty()
+                              ? QString::fromStdString((resourceDirectory() / "ships").string())
+                              : QFileInfo(driftTable_->text()).absolutePath();
+    const QString file = QFileDialog::getOpenFileName(this, tr("Drift table"), start,
+                                                      tr("Drift tables (*.csv);;All files (*)"));
+    if (file.isEmpty())
+      return;
+    driftTable_->setText(file);
+    update();
+  });
   update();
+}
+
+void WavesPanel::showCouplingStatus(const QString& html) {
+  couplingStatus_->setText(html);
+}
+
+QString WavesPanel::couplingStatus() const {
+  return couplingStatus_->text();
 }
 
 void WavesPanel::setShipLength(double lpp) {
@@ -326,6 +374,8 @@ void WavesPanel::read(GuiScenario& scenario) const {
   scenario.waveLengthInput = static_cast<WaveLengthInput>(lengthInput_->currentIndex());
   scenario.waveLengthValue = lengthValue_->value();
   scenario.waveDirectionDeg = direction_->value();
+  scenario.waveCoupling = coupling_->currentIndex() == 1 ? WaveCoupling::Direct : WaveCoupling::Table;
+  scenario.driftTable = driftTable_->text().trimmed().toStdString();
 }
 
 void WavesPanel::write(const GuiScenario& scenario) {
@@ -334,6 +384,8 @@ void WavesPanel::write(const GuiScenario& scenario) {
   lengthInput_->setCurrentIndex(static_cast<int>(scenario.waveLengthInput));
   lengthValue_->setValue(scenario.waveLengthValue);
   direction_->setValue(scenario.waveDirectionDeg);
+  coupling_->setCurrentIndex(scenario.waveCoupling == WaveCoupling::Direct ? 1 : 0);
+  driftTable_->setText(QString::fromStdString(scenario.driftTable));
 }
 
 // ---------------------------------------------------------------------------------------------------------

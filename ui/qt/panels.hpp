@@ -72,7 +72,8 @@ class ShipPanel : public QWidget {
   QLabel* properties_ = nullptr;
 };
 
-/// Waves: calm water or a regular wave (amplitude, length as wavelength, lambda/L or period, direction).
+/// Waves: calm water or a regular wave (amplitude, length as wavelength, lambda/L or period, direction), how
+/// its mean loads enter the maneuver (table or direct coupling) and the drift table (file chooser).
 class WavesPanel : public QWidget {
   Q_OBJECT
  public:
@@ -81,6 +82,11 @@ class WavesPanel : public QWidget {
   void write(const GuiScenario& scenario);
   /// Ship length used to show the derived wave figures [m].
   void setShipLength(double lpp);
+  /// Shows how the next run uses the wave (rich text): coupled through which table, or why it stays in calm
+  /// water.
+  void showCouplingStatus(const QString& html);
+  /// The text shown by showCouplingStatus (tests).
+  QString couplingStatus() const;
  signals:
   void changed();
 
@@ -91,7 +97,11 @@ class WavesPanel : public QWidget {
   QComboBox* lengthInput_ = nullptr;
   QDoubleSpinBox* lengthValue_ = nullptr;
   QDoubleSpinBox* direction_ = nullptr;
+  QComboBox* coupling_ = nullptr;
+  QLineEdit* driftTable_ = nullptr;
+  QPushButton* browseDriftTable_ = nullptr;
   QLabel* derived_ = nullptr;
+  QLabel* couplingStatus_ = nullptr;
   double lpp_ = 0.0;
 };
 

@@ -5,6 +5,8 @@
 
 #include "core/common/conventions.hpp"
 #include "core/common/errors.hpp"
+#include "core/coupling/earth_wave.hpp"
+#include "core/scenario/wave_loads.hpp"
 
 namespace helmwave::gui {
 
@@ -37,6 +39,47 @@ double waveLength(const GuiScenario& scenario, double lpp) {
       return kGravity * scenario.waveLengthValue * scenario.waveLengthValue / (2.0 * kPi);
   }
   return 0.0;
+}
+
+scenario::WaveFields waveFields(const GuiScenario& scenario) {
+  scenario::WaveFields fields;
+  fields.calm = scenario.calmWater;
+  fields.amplitudeM = scenario.waveAmplitude;
+  fields.directionDeg = scenario.waveDirectionDeg;
+  switch (scenario.waveLengthInput) {
+    case WaveLengthInput::Wavelength:
+      fields.lengthKey = scenario::WaveLengthKey::Wavelength;
+      break;
+    case WaveLengthInput::LambdaOverL:
+      fields.lengthKey = scenario::WaveLengthKey::LambdaOverL;
+      break;
+    case WaveLengthInput::Period:
+      fields.lengthKey = scenario::WaveLengthKey::Period;
+      break;
+  }
+  fields.lengthValue = scenario.waveLengthValue;
+  return fields;
+}
+
+scenario::CouplingFields couplingFields(const GuiScenario& scenario) {
+  scenario::CouplingFields fields;
+  fields.mode = scenario.waveCoupling == WaveCoupling::Direct ? "direct" : "table";
+  if (!scenario.driftTable.empty())
+    fields.driftTable = scenario.driftTable;
+  return fields;
+}
+
+std::optional<std::string> calmWaterReason(const GuiScenario& scenario, const maneuvering::MmgShip& ship) {
+  if (scenario.calmWater)
+    return std::nullopt;
+  if (!ship.seakeeping || ship.seakeeping->hull.empty())
+    return "ship '" + ship.name +
+           "' has no hull mesh linked (its ship file has no \"seakeeping\" section), so no drift table "
+           "exists for it: the run is the calm-water maneuver; the wave field is drawn for orientation only";
+  if (scenario.waveCoupling == WaveCoupling::Table && scenario.driftTable.empty())
+    return "no drift table chosen (Waves dock, \"Drift table\"): the run is the calm-water maneuver; the "
+           "wave field is drawn for orientation only";
+  return std::nullopt;
 }
 
 namespace {
@@ -96,11 +139,22 @@ std::shared_ptr<const SimulationJob> makeManeuverJob(const GuiScenario& scenario
                                         : QStringLiteral("%1 deg turning").arg(scenario.rudderAngleDeg))
                    .arg(scenario.starboard ? QStringLiteral("to starboard") : QStringLiteral("to port"))
                    .arg(QString::fromStdString(scenario.ship));
+  job->warnings = std::make_shared<RunWarnings>();
   const GuiScenario snapshot = scenario;  // the worker computes from this copy only
-  job->compute = [snapshot](ProgressSink& progress, const PartialResultCallback& partial) {
+  job->compute = [snapshot, warnings = job->warnings](ProgressSink& progress,
+                                                      const PartialResultCallback& partial) {
     progress.report(0.0, "reading ship data");
     const maneuvering::MmgShip ship = maneuvering::loadShip(snapshot.ship);
     maneuvering::ManeuverSettings settings = makeManeuverSettings(snapshot, ship);
+    // In waves: the CLI's wave and table-coupled loads (alive until simulateManeuver returns).
+    std::optional<scenario::WaveLoadModel> waves;
+    if (!snapshot.calmWater && !calmWaterReason(snapshot, ship)) {
+      progress.report(0.0, "reading the drift table");
+      waves = scenario::makeWaveLoadModel(waveFields(snapshot), couplingFields(snapshot), ship,
+                                          [warnings](const std::string& text) { warnings->add(text); });
+      if (waves)
+        waves->attachTo(settings);
+    }
     const maneuvering::MmgModel model(ship);
 
     maneuvering::ManeuverResult header;
@@ -115,7 +169,10 @@ std::shared_ptr<const SimulationJob> makeManeuverJob(const GuiScenario& scenario
     settings.onAcceptedStep = [&recorder](const maneuvering::BodyFrameState& state) {
       recorder.record(state);
     };
-    return maneuvering::simulateManeuver(model, settings, &progress);
+    maneuvering::ManeuverResult result = maneuvering::simulateManeuver(model, settings, &progress);
+    if (waves)
+      coupling::fillWaveColumns(waves->wave, result.series);
+    return result;
   };
   return job;
 }

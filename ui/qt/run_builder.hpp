@@ -4,9 +4,12 @@
 /// where the GUI's units (degrees, optional "use the default" values) become the core's SI inputs.
 
 #include <memory>
+#include <optional>
+#include <string>
 
 #include "core/maneuvering/maneuver.hpp"
 #include "core/maneuvering/ship_parameters.hpp"
+#include "core/scenario/scenario.hpp"
 #include "ui/qt/gui_scenario.hpp"
 #include "ui/qt/simulation_worker.hpp"
 
@@ -17,7 +20,21 @@ namespace helmwave::gui {
 maneuvering::ManeuverSettings makeManeuverSettings(const GuiScenario& scenario,
                                                    const maneuvering::MmgShip& ship);
 
+/// The scenario's wave as the core's "waves" section (calm, amplitude, length field, direction chi0).
+scenario::WaveFields waveFields(const GuiScenario& scenario);
+/// The scenario's coupling choice as the core's "coupling" section (no drift table when none is chosen).
+scenario::CouplingFields couplingFields(const GuiScenario& scenario);
+
+/// Why a run of scenario with ship stays in calm water although a wave is set (one sentence for the Waves
+/// dock and the Messages), or nothing when the run is coupled to the wave or calm water was chosen. Table
+/// coupling needs a ship whose ship file links a hull mesh (its "seakeeping" section: without a hull no
+/// drift table can exist for it) and a drift table.
+std::optional<std::string> calmWaterReason(const GuiScenario& scenario, const maneuvering::MmgShip& ship);
+
 /// The job of a run: loads the ship and runs the maneuver on the worker thread from a copy of scenario.
+/// In waves (calmWaterReason empty) the mean wave loads come from scenario::makeWaveLoadModel, the code
+/// path of `helmwave-cli maneuver`, and the result's series carry X_W, Y_W, N_W, chi and omega_e. The
+/// job's warnings receive the wave warnings (linear range, unsettled table rows, clamped lookups).
 /// Partial results are streamed from the integrator's accepted samples (ManeuverSettings::onAcceptedStep,
 /// thinned to one per 0.02 L/U0); the final result replaces them.
 std::shared_ptr<const SimulationJob> makeManeuverJob(const GuiScenario& scenario);

@@ -1,5 +1,7 @@
 #include "ui/qt/scenario_file.hpp"
 
+#include <QDir>
+#include <QFileInfo>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -9,6 +11,7 @@
 #include "core/maneuvering/maneuver.hpp"
 #include "core/maneuvering/ship_parameters.hpp"
 #include "core/scenario/scenario.hpp"
+#include "core/scenario/wave_loads.hpp"
 
 namespace helmwave::gui {
 
@@ -59,24 +62,37 @@ GuiScenario readScenarioFile(const QString& path) {
     if (file.timeStepS)
       s.timeStepFactor = *file.timeStepS * s.approachSpeed.value_or(ship.approachSpeed) / ship.lpp;
   }
-  if (file.waves.is_object()) {
-    s.calmWater = file.waves.contains("calm") && file.waves.at("calm").is_boolean() &&
-                  file.waves.at("calm").get<bool>();
-    if (auto value = number(file.waves, "amplitude_m"))
-      s.waveAmplitude = *value;
-    if (auto value = number(file.waves, "direction_deg"))
-      s.waveDirectionDeg = *value;
-    if (auto value = number(file.waves, "wavelength_m")) {
-      s.waveLengthInput = WaveLengthInput::Wavelength;
-      s.waveLengthValue = *value;
-    } else if (auto ratio = number(file.waves, "lambda_over_l")) {
-      s.waveLengthInput = WaveLengthInput::LambdaOverL;
-      s.waveLengthValue = *ratio;
-    } else if (auto period = number(file.waves, "period_s")) {
-      s.waveLengthInput = WaveLengthInput::Period;
-      s.waveLengthValue = *period;
+  // The core's typed, already validated "waves" and "coupling" sections (the CLI reads the same).
+  const scenario::WaveFields waves = scenario::readWaveFields(file);
+  s.calmWater = !scenario::isWaveRun(waves);
+  if (waves.amplitudeM)
+    s.waveAmplitude = *waves.amplitudeM;
+  if (waves.directionDeg)
+    s.waveDirectionDeg = *waves.directionDeg;
+  if (waves.lengthKey) {
+    switch (*waves.lengthKey) {
+      case scenario::WaveLengthKey::Wavelength:
+        s.waveLengthInput = WaveLengthInput::Wavelength;
+        s.waveLengthValue = waves.lengthValue;
+        break;
+      case scenario::WaveLengthKey::LambdaOverL:
+        s.waveLengthInput = WaveLengthInput::LambdaOverL;
+        s.waveLengthValue = waves.lengthValue;
+        break;
+      case scenario::WaveLengthKey::Period:
+        s.waveLengthInput = WaveLengthInput::Period;
+        s.waveLengthValue = waves.lengthValue;
+        break;
+      case scenario::WaveLengthKey::Omega:  // the GUI shows the period instead
+        s.waveLengthInput = WaveLengthInput::Period;
+        s.waveLengthValue = 2.0 * kPi / waves.lengthValue;
+        break;
     }
   }
+  const scenario::CouplingFields coupling = scenario::readCouplingFields(file);
+  s.waveCoupling = coupling.mode && *coupling.mode == "direct" ? WaveCoupling::Direct : WaveCoupling::Table;
+  // Resolved against the scenario's folder by the reader, as the CLI does.
+  s.driftTable = coupling.driftTable ? coupling.driftTable->string() : std::string();
   if (file.gui.is_object()) {
     const nlohmann::json& hull = member(file.gui, "hull");
     if (hull.contains("spec") && hull["spec"].is_string())
@@ -141,6 +157,15 @@ void writeScenarioFile(const GuiScenario& s, const QString& path, double lpp, do
       break;
   }
   doc["waves"] = waves;
+  nlohmann::json coupling = {{"mode", s.waveCoupling == WaveCoupling::Direct ? "direct" : "table"}};
+  if (!s.driftTable.empty()) {
+    // Relative to the scenario's folder (the reader resolves it against the file), so that a scenario and its
+    // table can move together.
+    const QString table = QString::fromStdString(s.driftTable);
+    coupling["drift_table"] =
+        QFileInfo(path).absoluteDir().relativeFilePath(QFileInfo(table).absoluteFilePath()).toStdString();
+  }
+  doc["coupling"] = coupling;
   nlohmann::json hull = {{"spec", s.hullSpec}, {"scale", s.meshScale}};
   if (s.draft)
     hull["draft_m"] = *s.draft;

@@ -9,6 +9,16 @@
 
 namespace helmwave::gui {
 
+void RunWarnings::add(const std::string& text) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  texts_.push_back(text);
+}
+
+std::vector<std::string> RunWarnings::take() {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return std::exchange(texts_, {});
+}
+
 WorkerProgressSink::WorkerProgressSink(std::shared_ptr<std::atomic<bool>> cancelFlag, ReportFunction forward,
                                        int reportIntervalMs)
     : cancelFlag_(std::move(cancelFlag)), forward_(std::move(forward)), reportIntervalMs_(reportIntervalMs) {

@@ -11,7 +11,9 @@
 #include <atomic>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <vector>
 
 #include "core/common/progress.hpp"
 #include "core/maneuvering/maneuver_result.hpp"
@@ -31,11 +33,25 @@ using PartialResultCallback = std::function<void(const maneuvering::ManeuverResu
 using SimulationFunction =
     std::function<maneuvering::ManeuverResult(ProgressSink& progress, const PartialResultCallback& partial)>;
 
+/// Warnings a computation collects on the worker thread for the GUI to show when the run ends
+/// (thread-safe).
+class RunWarnings {
+ public:
+  void add(const std::string& text);
+  /// The warnings so far, in order; the list is emptied.
+  std::vector<std::string> take();
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::string> texts_;
+};
+
 /// One run: a title for the status bar and the computation, which captures an immutable snapshot of its
-/// inputs (never references to GUI state).
+/// inputs (never references to GUI state), and where it leaves its warnings (may be null).
 struct SimulationJob {
   QString title;
   SimulationFunction compute;
+  std::shared_ptr<RunWarnings> warnings;
 };
 
 /// How a run ended.

@@ -200,7 +200,7 @@ void TimeHistoryView::paintEvent(QPaintEvent*) {
   auto nonZero = [](const std::vector<double>& values) {
     return std::any_of(values.begin(), values.end(), [](double v) { return v != 0.0; });
   };
-  if (nonZero(series.waveSurgeForce) || nonZero(series.waveSwayForce)) {
+  if (nonZero(series.waveSurgeForce) || nonZero(series.waveSwayForce) || nonZero(series.waveYawMoment)) {
     channels.push_back(
         {tr("Mean wave surge force X_W [kN]"), QColor(255, 127, 14), [](const auto& s, std::size_t i) {
            return i < s.waveSurgeForce.size() ? s.waveSurgeForce[i] / 1e3 : NAN;
@@ -209,6 +209,10 @@ void TimeHistoryView::paintEvent(QPaintEvent*) {
         {tr("Mean wave sway force Y_W [kN]"), QColor(140, 86, 75), [](const auto& s, std::size_t i) {
            return i < s.waveSwayForce.size() ? s.waveSwayForce[i] / 1e3 : NAN;
          }});
+    channels.push_back({tr("Mean wave yaw moment N_W [MN m] (+ = to port)"), QColor(23, 190, 207),
+                        [](const auto& s, std::size_t i) {
+                          return i < s.waveYawMoment.size() ? s.waveYawMoment[i] / 1e6 : NAN;
+                        }});
   }
   const int columns = 2;
   const int rows = static_cast<int>((channels.size() + 1) / 2);

@@ -1,0 +1,165 @@
+// The GUI's run set-up without a display: a run in waves goes through the CLI's wave-load code path
+// (scenario::makeWaveLoadModel) and carries the wave loads in its series; a ship without a hull mesh or a
+// set-up without a drift table runs in calm water with the reason; scenario files keep the waves and
+// coupling sections through a save and load.
+
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/common/progress.hpp"
+#include "core/coupling/earth_wave.hpp"
+#include "core/maneuvering/maneuver.hpp"
+#include "core/maneuvering/ship_parameters.hpp"
+#include "core/scenario/scenario.hpp"
+#include "core/scenario/wave_loads.hpp"
+#include "ui/qt/run_builder.hpp"
+#include "ui/qt/scenario_file.hpp"
+
+using namespace helmwave;
+using namespace helmwave::gui;
+
+namespace {
+
+const QString kWaveScenario =
+    QStringLiteral(HELMWAVE_RESOURCE_DIR "/scenarios/s175_turning_35_waves_head.json");
+
+maneuvering::ManeuverResult runJob(const GuiScenario& scenario,
+                                   std::vector<std::string>* warnings = nullptr) {
+  const auto job = makeManeuverJob(scenario);
+  NullProgress progress;
+  maneuvering::ManeuverResult result = job->compute(progress, {});
+  if (warnings && job->warnings)
+    *warnings = job->warnings->take();
+  return result;
+}
+
+bool anyNonZero(const std::vector<double>& values) {
+  return std::any_of(values.begin(), values.end(), [](double value) { return value != 0.0; });
+}
+
+}  // namespace
+
+class RunBuilderTest : public QObject {
+  Q_OBJECT
+ private slots:
+  // The example scenario in the GUI: table-coupled, wave loads in the series, the same loads as the CLI's
+  // code path at every sample.
+  void waveRunIsTableCoupled() {
+    GuiScenario scenario = readScenarioFile(kWaveScenario);
+    QVERIFY(!scenario.calmWater);
+    QCOMPARE(scenario.waveAmplitude, 1.75);
+    QVERIFY(scenario.waveLengthInput == WaveLengthInput::LambdaOverL);
+    QCOMPARE(scenario.waveLengthValue, 1.0);
+    QCOMPARE(scenario.waveDirectionDeg, 180.0);
+    QVERIFY(scenario.waveCoupling == WaveCoupling::Table);
+    QVERIFY2(QFile::exists(QString::fromStdString(scenario.driftTable)), scenario.driftTable.c_str());
+    const maneuvering::MmgShip ship = maneuvering::loadShip(scenario.ship);
+    QVERIFY(!calmWaterReason(scenario, ship).has_value());
+
+    std::vector<std::string> warnings;
+    scenario.duration = 300.0;
+    const maneuvering::ManeuverResult result = runJob(scenario, &warnings);
+    const auto& s = result.series;
+    QVERIFY(s.size() > 100);
+    QVERIFY(anyNonZero(s.waveSurgeForce));
+    QVERIFY(anyNonZero(s.waveSwayForce));
+    QVERIFY(anyNonZero(s.waveYawMoment));
+    QCOMPARE(s.relativeWaveHeading.size(), s.size());
+    QCOMPARE(s.encounterFrequency.size(), s.size());
+    // Head seas at the start: chi = 180 deg and an added resistance (X_W < 0).
+    QVERIFY(std::abs(s.relativeWaveHeading.front() - M_PI) < 1e-9);
+    QVERIFY(s.waveSurgeForce.front() < 0.0);
+    // The recorded loads are the CLI's load model evaluated at the recorded states.
+    const auto model = scenario::makeWaveLoadModel(waveFields(scenario), couplingFields(scenario), ship, {});
+    QVERIFY(model.has_value());
+    for (std::size_t i = 0; i < s.size(); i += 97) {
+      maneuvering::BodyFrameState state;
+      state.time = s.time[i];
+      state.psi = s.psi[i];
+      state.u = s.u[i];
+      state.v = s.v[i];
+      state.r = s.r[i];
+      const auto loads = (*model->loads)(state);
+      QVERIFY(std::abs(loads.X - s.waveSurgeForce[i]) <= 1e-6 * std::abs(loads.X) + 1e-6);
+      QVERIFY(std::abs(loads.N - s.waveYawMoment[i]) <= 1e-6 * std::abs(loads.N) + 1e-6);
+    }
+    const bool unsettledWarned = std::any_of(warnings.begin(), warnings.end(), [](const std::string& text) {
+      return text.find("did not settle") != std::string::npos;
+    });
+    QVERIFY(unsettledWarned);
+  }
+
+  // Calm-water fallbacks say why; calm water chosen says nothing.
+  void calmWaterFallbacksNameTheReason() {
+    GuiScenario scenario = readScenarioFile(kWaveScenario);
+    scenario.duration = 200.0;
+    const maneuvering::MmgShip s175 = maneuvering::loadShip("s175");
+    GuiScenario noTable = scenario;
+    noTable.driftTable.clear();
+    const auto reason = calmWaterReason(noTable, s175);
+    QVERIFY(reason.has_value());
+    QVERIFY2(reason->find("no drift table") != std::string::npos, reason->c_str());
+    QVERIFY(!anyNonZero(runJob(noTable).series.waveSurgeForce));
+
+    GuiScenario kvlcc2 = scenario;
+    kvlcc2.ship = "kvlcc2_l7";
+    const maneuvering::MmgShip model = maneuvering::loadShip("kvlcc2_l7");
+    const auto noHull = calmWaterReason(kvlcc2, model);
+    QVERIFY(noHull.has_value());
+    QVERIFY2(noHull->find("no hull mesh") != std::string::npos, noHull->c_str());
+    QVERIFY(!anyNonZero(runJob(kvlcc2).series.waveSurgeForce));
+
+    GuiScenario calm = scenario;
+    calm.calmWater = true;
+    QVERIFY(!calmWaterReason(calm, s175).has_value());
+  }
+
+  // Save and load through the core reader: waves, coupling mode and drift table survive; the table path is
+  // written relative to the scenario's folder and resolves to the same file.
+  void scenarioFileKeepsWavesAndCoupling() {
+    QTemporaryDir directory;
+    QVERIFY(directory.isValid());
+    GuiScenario scenario = readScenarioFile(kWaveScenario);
+    scenario.waveAmplitude = 1.25;
+    scenario.waveDirectionDeg = 90.0;
+    scenario.waveLengthInput = WaveLengthInput::Period;
+    scenario.waveLengthValue = 9.0;
+    const QString path = directory.filePath(QStringLiteral("sub/saved.json"));
+    QVERIFY(QDir().mkpath(directory.filePath(QStringLiteral("sub"))));
+    writeScenarioFile(scenario, path, 175.0, 6.2);
+
+    std::ifstream in(path.toStdString());
+    const nlohmann::json document = nlohmann::json::parse(in);
+    QCOMPARE(QString::fromStdString(document.at("coupling").at("mode").get<std::string>()),
+             QStringLiteral("table"));
+    const std::string written = document.at("coupling").at("drift_table").get<std::string>();
+    QVERIFY2(!written.empty() && written.front() != '/', written.c_str());  // relative to the file
+
+    const GuiScenario reread = readScenarioFile(path);
+    QVERIFY(!reread.calmWater);
+    QCOMPARE(reread.waveAmplitude, 1.25);
+    QCOMPARE(reread.waveDirectionDeg, 90.0);
+    QVERIFY(reread.waveLengthInput == WaveLengthInput::Period);
+    QCOMPARE(reread.waveLengthValue, 9.0);
+    QVERIFY(reread.waveCoupling == WaveCoupling::Table);
+    QCOMPARE(QFileInfo(QString::fromStdString(reread.driftTable)).canonicalFilePath(),
+             QFileInfo(QString::fromStdString(scenario.driftTable)).canonicalFilePath());
+    // The CLI's reader sees a run in waves with that table.
+    const scenario::Scenario core = scenario::loadScenario(path.toStdString());
+    QVERIFY(scenario::isWaveRun(scenario::readWaveFields(core)));
+
+    GuiScenario calm = scenario;
+    calm.calmWater = true;
+    writeScenarioFile(calm, path, 175.0, 6.2);
+    QVERIFY(readScenarioFile(path).calmWater);
+  }
+};
+
+QTEST_GUILESS_MAIN(RunBuilderTest)
+#include "test_run_builder.moc"
