@@ -2,7 +2,7 @@
 # - ui.worker: the solver worker thread (progress, cancel within 1 s, error path); no display needed.
 # - ui.run_builder: runs in waves through the CLI's wave-load path, calm-water fallbacks, scenario files'
 #   waves and coupling sections; no display needed.
-# - ui.window, ui.app_smoke: need an X display; they run under xvfb-run through run_with_display.sh, which
+# - ui.window, ui.app_smoke, ui.waves_window (the S-175 turning in waves, table-coupled): need an X display; they run under xvfb-run through run_with_display.sh, which
 #   exits 77 (reported as SKIPPED by ctest, never as passed) when neither xvfb-run nor a display exists.
 if(NOT TARGET helmwave_gui)
   message(STATUS "tests/ui skipped: helmwave_gui is not built")
@@ -47,6 +47,7 @@ helmwave_ui_test(worker TIMEOUT 60 SOURCES test_simulation_worker.cpp)
 helmwave_ui_test(run_builder TIMEOUT 60 SOURCES test_run_builder.cpp)
 helmwave_ui_test(window NEEDS_DISPLAY TIMEOUT 120 SOURCES test_main_window.cpp)
 helmwave_ui_test(app_smoke NEEDS_DISPLAY TIMEOUT 120 SOURCES test_app_smoke.cpp)
+helmwave_ui_test(waves_window NEEDS_DISPLAY TIMEOUT 120 SOURCES test_waves_window.cpp)
 if(TARGET helmwave AND TARGET test_ui_app_smoke)
   add_dependencies(test_ui_app_smoke helmwave)
 endif()

@@ -461,7 +461,8 @@ void MainWindow::createActions() {
   viewMenu_->addAction(tr("Isometric view"), sceneView_, &SceneView::viewIsometric);
   viewMenu_->addAction(tr("Top view"), sceneView_, &SceneView::viewTop);
   viewMenu_->addAction(tr("Side view"), sceneView_, &SceneView::viewSide);
-});
+  viewMenu_->addAction(tr("Follow the ship (wave field around the hull)"), sceneView_,
+                       [this] { sceneView_->viewShip(true); });
 
   auto* helpMenu = menuBar()->addMenu(tr("&Help"));
   helpMenu->addAction(tr("&About Helmwave"), this, [this] {

@@ -118,6 +118,10 @@ SceneView::SceneView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
 
 SceneView::~SceneView() = default;
 
+vtkPolyData* SceneView::waterSurface() const {
+  return water_;
+}
+
 vtkGenericOpenGLRenderWindow* SceneView::renderWindowHandle() const {
   return window_;
 }
@@ -260,6 +264,35 @@ void SceneView::updateShipPose() {
     actor->SetPosition(x, y, 0.0);
     actor->SetOrientation(0.0, 0.0, radiansToDegrees(psi));
   }
+  if (followShip_)
+    placeCameraOnShip();
+}
+
+void SceneView::viewShip(bool follow) {
+  followShip_ = follow;
+  placeCameraOnShip();
+  scheduleRender();
+}
+
+void SceneView::placeCameraOnShip() {
+  double x = 0.0, y = 0.0, psi = 0.0;
+  if (result_ && result_->series.size() > 0) {
+    const auto& series = result_->series;
+    const std::size_t i = std::min(replayIndex_.value_or(series.size() - 1), series.size() - 1);
+    x = series.x[i];
+    y = series.y[i];
+    psi = series.psi[i];
+  }
+  // From the starboard quarter (body frame: 1.1 L aft, 1.4 L to starboard, 0.75 L up), turned with the ship.
+  const double length = std::max(hullLength_, 1e-3);
+  const double aft = -1.1 * length, port = -1.4 * length;
+  vtkCamera* camera = renderer_->GetActiveCamera();
+  camera->SetFocalPoint(x + 0.15 * length * std::cos(psi), y + 0.15 * length * std::sin(psi), 0.0);
+  camera->SetPosition(x + aft * std::cos(psi) - port * std::sin(psi),
+                      y + aft * std::sin(psi) + port * std::cos(psi), 0.75 * length);
+  camera->SetViewUp(0.0, 0.0, 1.0);
+  camera->SetViewAngle(30.0);
+  renderer_->ResetCameraClippingRange();
 }
 
 void SceneView::updateWaterPlane() {
@@ -342,6 +375,10 @@ void SceneView::updateWaveElevation(double time) {
 }
 
 void SceneView::frameCamera() {
+  if (followShip_) {
+    placeCameraOnShip();
+    return;
+  }
   renderer_->ResetCamera();
   vtkCamera* camera = renderer_->GetActiveCamera();
   const bool track = result_ && result_->series.size() > 1;
@@ -361,6 +398,7 @@ void SceneView::frameCamera() {
 }
 
 void SceneView::viewIsometric() {
+  followShip_ = false;
   vtkCamera* camera = renderer_->GetActiveCamera();
   camera->SetFocalPoint(0, 0, 0);
   camera->SetPosition(1.0, -1.3, 0.8);
@@ -386,6 +424,7 @@ void SceneView::viewIsometric() {
 }
 
 void SceneView::viewTop() {
+  followShip_ = false;
   vtkCamera* camera = renderer_->GetActiveCamera();
   camera->SetFocalPoint(0, 0, 0);
   camera->SetPosition(0, 0, 1);
@@ -396,6 +435,7 @@ void SceneView::viewTop() {
 }
 
 void SceneView::viewSide() {
+  followShip_ = false;
   vtkCamera* camera = renderer_->GetActiveCamera();
   camera->SetFocalPoint(0, 0, 0);
   camera->SetPosition(0, -1, 0);

@@ -56,10 +56,18 @@ class SceneView : public QVTKOpenGLNativeWidget {
   /// Draws the incident wave field (nullopt = calm water plane).
   void setIncidentWave(std::optional<IncidentWaveView> wave);
   void clearResult();
-  /// Camera presets.
+  /// Camera presets (each ends following the ship).
   void viewIsometric();
   void viewTop();
   void viewSide();
+  /// Camera on the ship: looks at the replayed (or last) pose from the starboard quarter, about two ship
+  /// lengths away, so that the wave field around the hull is seen at a scale where a wave is visible. With
+  /// follow on, the camera moves with the ship during replay until another preset is chosen.
+  void viewShip(bool follow = true);
+  bool followsShip() const { return followShip_; }
+  /// The water surface as drawn (earth frame [m]; in waves the point z are the incident elevations at the
+  /// replayed time). For tests.
+  vtkPolyData* waterSurface() const;
   /// Renders now (used before screenshots); otherwise renders are coalesced to at most ~15 per second.
   void renderNow();
   /// The render window (for PNG export through ui/render's captureImage).
@@ -81,6 +89,8 @@ class SceneView : public QVTKOpenGLNativeWidget {
   void updateShipPose();
   void updateWaveElevation(double time);
   void frameCamera();
+  /// Puts the camera on the ship at its current pose (viewShip).
+  void placeCameraOnShip();
 
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
   vtkSmartPointer<vtkRenderer> renderer_;
@@ -104,6 +114,7 @@ class SceneView : public QVTKOpenGLNativeWidget {
   double gridSpacing_ = 0.0;
   bool hasHull_ = false;
   bool cameraFramedForTrack_ = false;
+  bool followShip_ = false;
 };
 
 }  // namespace helmwave::gui
