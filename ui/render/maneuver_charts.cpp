@@ -223,6 +223,87 @@ LegendCorner emptiestCorner(const std::vector<Series>& lines, const std::vector<
   return chosen;
 }
 
+/// One time-history panel: its axis title, its lines and the values they point to (when computed here).
+struct Panel {
+  std::string yTitle;
+  std::vector<Series> series;
+  std::vector<std::vector<double>> storage;
+};
+
+/// Lays out panels in two columns (an odd last one full width) below a title band and draws them against
+/// time [s]; title centred on top.
+void addPanelGrid(vtkContextScene* scene, const std::vector<Panel>& panels, const std::vector<double>& time,
+                  const vtkRectf& area, int figureHeight, const std::string& titleText) {
+  const int titleFont = style::fontSize(style::TextRole::Title, figureHeight);
+  const float titleBand = 2.4F * static_cast<float>(titleFont);
+  const ChartMargins margins = chartMargins(figureHeight);
+  const float tickMargin =
+      2.2F * static_cast<float>(style::fontSize(style::TextRole::TickLabel, figureHeight));
+  const int columns = 2;
+  const int rows = static_cast<int>((panels.size() + 1) / 2);
+  const float cellWidth = area.GetWidth() / columns;
+  const float cellHeight = (area.GetHeight() - titleBand) / static_cast<float>(rows);
+  const double endTime = time.back();
+  for (std::size_t index = 0; index < panels.size(); ++index) {
+    const int column = static_cast<int>(index) % columns;
+    const int row = static_cast<int>(index) / columns;  // 0 = top
+    // An odd last panel spans the full width.
+    const bool fullWidth = index + 1 == panels.size() && panels.size() % 2 == 1;
+    // Only the lowest chart of each column names the shared time axis; the others need room for tick
+    // labels only.
+    const bool lowest = fullWidth || (panels.size() % 2 == 0 && index + 2 >= panels.size());
+    const float bottomMargin = lowest ? margins.bottom : tickMargin;
+    const float x = area.GetX() + static_cast<float>(column) * cellWidth + margins.left;
+    const float y = area.GetY() + static_cast<float>(rows - 1 - row) * cellHeight + bottomMargin;
+    const float width = (fullWidth ? 2.0F : 1.0F) * cellWidth - margins.left - margins.right;
+    const vtkRectf box(x, y, width, cellHeight - bottomMargin - margins.top);
+    vtkSmartPointer<vtkChartXY> chart =
+        addChart(scene, box, lowest ? "time t [s]" : "", panels[index].yTitle, figureHeight);
+    setFixedAxisRange(chart, vtkAxis::BOTTOM, time.front(), endTime);
+
+    double minimum = std::numeric_limits<double>::infinity();
+    double maximum = -std::numeric_limits<double>::infinity();
+    std::size_t longestLabel = 0;
+    for (const Series& line : panels[index].series) {
+      for (const double value : *line.values) {
+        minimum = std::min(minimum, value);
+        maximum = std::max(maximum, value);
+      }
+      longestLabel = std::max(longestLabel, line.label.size());
+    }
+    const double span = maximum - minimum;
+    const double pad = span > 0.0 ? 0.08 * span : std::max(1e-3, 0.1 * std::abs(maximum));
+    minimum -= pad;
+    maximum += pad;
+    const auto legendSize = estimatedLegendSize(panels[index].series.size(), longestLabel, figureHeight);
+    LegendCorner corner =
+        emptiestCorner(panels[index].series, time, time.front(), endTime, minimum, maximum, box, legendSize);
+    if (corner.coveredSamples > 0) {
+      // No free corner: raise the top of the axis so the curves stay below a top-right legend.
+      const double legendFraction = std::min(0.6, static_cast<double>(legendSize.second / box.GetHeight()));
+      maximum = minimum + (maximum - minimum) / (1.0 - legendFraction - 0.02);
+      corner = LegendCorner{true, true, 0};
+    }
+    setFixedAxisRange(chart, vtkAxis::LEFT, minimum, maximum);
+
+    int seriesIndex = 0;
+    for (const Series& line : panels[index].series) {
+      addLineSeries(chart, time, *line.values, line.label, seriesIndex++, figureHeight);
+    }
+    chart->GetLegend()->SetInline(true);
+    chart->GetLegend()->SetHorizontalAlignment(corner.right ? vtkChartLegend::RIGHT : vtkChartLegend::LEFT);
+    chart->GetLegend()->SetVerticalAlignment(corner.top ? vtkChartLegend::TOP : vtkChartLegend::BOTTOM);
+  }
+
+  auto title = vtkSmartPointer<TextItem>::New();
+  title->set(titleText, area.GetX() + 0.5F * area.GetWidth(),
+             area.GetY() + area.GetHeight() - 0.6F * static_cast<float>(titleFont), style::TextRole::Title,
+             figureHeight);
+  title->textProperty()->SetJustificationToCentered();
+  title->textProperty()->SetVerticalJustificationToTop();
+  scene->AddItem(title);
+}
+
 }  // namespace
 
 void validateManeuverResult(const ManeuverResult& result) {
@@ -305,6 +386,20 @@ void addTrajectoryChart(vtkContextScene* scene, const ManeuverResult& result, co
     trackV.push_back(v);
     bounds.add(h, v);
   }
+  // The calm-water run of the same maneuver, in the same plan frame (both start at the origin on the same
+  // approach course).
+  std::vector<double> calmH;
+  std::vector<double> calmV;
+  if (options.calmWater) {
+    validateManeuverResult(*options.calmWater);
+    const ManeuverTimeSeries& calm = options.calmWater->series;
+    for (std::size_t index = 0; index < calm.size(); ++index) {
+      const auto [h, v] = frame.toPlan(calm.x[index], calm.y[index]);
+      calmH.push_back(h);
+      calmV.push_back(v);
+      bounds.add(h, v);
+    }
+  }
   const double startTime = series.time.front();
   const double duration = series.time.back() - startTime;
   const double interval = duration > 0.0 ? niceStep(duration / 10.0) : 1.0;
@@ -376,7 +471,13 @@ void addTrajectoryChart(vtkContextScene* scene, const ManeuverResult& result, co
     vtkPlot* ship = addLineSeries(chart, outlineH[index], outlineV[index], label, 6, figureHeight);
     ship->GetPen()->SetWidth(0.6F * style::lineWidth(figureHeight));
   }
-  addLineSeries(chart, trackH, trackV, "track (midship)", 0, figureHeight);
+  if (!calmH.empty()) {
+    vtkPlot* calm = addLineSeries(chart, calmH, calmV, "calm water (midship)", 6, figureHeight);
+    calm->GetPen()->SetLineType(vtkPen::DASH_LINE);
+    calm->GetPen()->SetColorF(0.45, 0.45, 0.48);
+  }
+  addLineSeries(chart, trackH, trackV, calmH.empty() ? "track (midship)" : "track in waves (midship)", 0,
+                figureHeight);
 
   vtkPlot* start = chart->AddPlot(vtkChart::POINTS);
   {
@@ -420,6 +521,7 @@ void addTrajectoryChart(vtkContextScene* scene, const ManeuverResult& result, co
           }
         };
         count(trackH, trackV);
+        count(calmH, calmV);
         for (std::size_t ship = 0; ship < outlineH.size(); ++ship) {
           count(outlineH[ship], outlineV[ship]);
         }
@@ -499,11 +601,6 @@ void addTimeSeriesCharts(vtkContextScene* scene, const ManeuverResult& result, c
     drift[index] = radiansToDegrees(std::atan2(series.v[index], series.u[index]));
   }
 
-  struct Panel {
-    std::string yTitle;
-    std::vector<Series> series;
-    std::vector<std::vector<double>> storage;
-  };
   std::vector<Panel> panels;
   panels.reserve(6);
   if (result.maneuverKind == "zigzag") {
@@ -537,74 +634,50 @@ void addTimeSeriesCharts(vtkContextScene* scene, const ManeuverResult& result, c
     panels.push_back(std::move(moment));
   }
 
-  const int titleFont = style::fontSize(style::TextRole::Title, figureHeight);
-  const float titleBand = 2.4F * static_cast<float>(titleFont);
-  const ChartMargins margins = chartMargins(figureHeight);
-  const float tickMargin =
-      2.2F * static_cast<float>(style::fontSize(style::TextRole::TickLabel, figureHeight));
-  const int columns = 2;
-  const int rows = static_cast<int>((panels.size() + 1) / 2);
-  const float cellWidth = area.GetWidth() / columns;
-  const float cellHeight = (area.GetHeight() - titleBand) / static_cast<float>(rows);
-  const double endTime = time.back();
-  for (std::size_t index = 0; index < panels.size(); ++index) {
-    const int column = static_cast<int>(index) % columns;
-    const int row = static_cast<int>(index) / columns;  // 0 = top
-    // An odd last panel spans the full width.
-    const bool fullWidth = index + 1 == panels.size() && panels.size() % 2 == 1;
-    // Only the lowest chart of each column names the shared time axis; the others need room for tick
-    // labels only.
-    const bool lowest = fullWidth || (panels.size() % 2 == 0 && index + 2 >= panels.size());
-    const float bottomMargin = lowest ? margins.bottom : tickMargin;
-    const float x = area.GetX() + static_cast<float>(column) * cellWidth + margins.left;
-    const float y = area.GetY() + static_cast<float>(rows - 1 - row) * cellHeight + bottomMargin;
-    const float width = (fullWidth ? 2.0F : 1.0F) * cellWidth - margins.left - margins.right;
-    const vtkRectf box(x, y, width, cellHeight - bottomMargin - margins.top);
-    vtkSmartPointer<vtkChartXY> chart =
-        addChart(scene, box, lowest ? "time t [s]" : "", panels[index].yTitle, figureHeight);
-    setFixedAxisRange(chart, vtkAxis::BOTTOM, time.front(), endTime);
+  addPanelGrid(scene, panels, time, area, figureHeight, figureTitle(result));
+}
 
-    double minimum = std::numeric_limits<double>::infinity();
-    double maximum = -std::numeric_limits<double>::infinity();
-    std::size_t longestLabel = 0;
-    for (const Series& line : panels[index].series) {
-      for (const double value : *line.values) {
-        minimum = std::min(minimum, value);
-        maximum = std::max(maximum, value);
-      }
-      longestLabel = std::max(longestLabel, line.label.size());
-    }
-    const double span = maximum - minimum;
-    const double pad = span > 0.0 ? 0.08 * span : std::max(1e-3, 0.1 * std::abs(maximum));
-    minimum -= pad;
-    maximum += pad;
-    const auto legendSize = estimatedLegendSize(panels[index].series.size(), longestLabel, figureHeight);
-    LegendCorner corner =
-        emptiestCorner(panels[index].series, time, time.front(), endTime, minimum, maximum, box, legendSize);
-    if (corner.coveredSamples > 0) {
-      // No free corner: raise the top of the axis so the curves stay below a top-right legend.
-      const double legendFraction = std::min(0.6, static_cast<double>(legendSize.second / box.GetHeight()));
-      maximum = minimum + (maximum - minimum) / (1.0 - legendFraction - 0.02);
-      corner = LegendCorner{true, true, 0};
-    }
-    setFixedAxisRange(chart, vtkAxis::LEFT, minimum, maximum);
-
-    int seriesIndex = 0;
-    for (const Series& line : panels[index].series) {
-      addLineSeries(chart, time, *line.values, line.label, seriesIndex++, figureHeight);
-    }
-    chart->GetLegend()->SetInline(true);
-    chart->GetLegend()->SetHorizontalAlignment(corner.right ? vtkChartLegend::RIGHT : vtkChartLegend::LEFT);
-    chart->GetLegend()->SetVerticalAlignment(corner.top ? vtkChartLegend::TOP : vtkChartLegend::BOTTOM);
+void addWaveLoadCharts(vtkContextScene* scene, const ManeuverResult& result, const vtkRectf& area,
+                       int figureHeight) {
+  validateManeuverResult(result);
+  if (!hasWaveLoads(result)) {
+    throw InputError("cannot plot the wave loads of maneuver '" + result.description +
+                     "': its mean wave loads are all zero (calm water)");
   }
-
-  auto title = vtkSmartPointer<TextItem>::New();
-  title->set(figureTitle(result), area.GetX() + 0.5F * area.GetWidth(),
-             area.GetY() + area.GetHeight() - 0.6F * static_cast<float>(titleFont), style::TextRole::Title,
-             figureHeight);
-  title->textProperty()->SetJustificationToCentered();
-  title->textProperty()->SetVerticalJustificationToTop();
-  scene->AddItem(title);
+  const ManeuverTimeSeries& series = result.series;
+  const std::size_t count = series.size();
+  const auto scaled = [count](const std::vector<double>& values, double factor) {
+    std::vector<double> out(count, 0.0);
+    for (std::size_t index = 0; index < values.size() && index < count; ++index) {
+      out[index] = factor * values[index];
+    }
+    return out;
+  };
+  std::vector<Panel> panels;
+  panels.reserve(4);
+  Panel surge{"X_W [kN]", {}, {scaled(series.waveSurgeForce, 1e-3)}};
+  surge.series = {{&surge.storage[0], "mean wave surge force X_W (+ = forward)"}};
+  panels.push_back(std::move(surge));
+  Panel sway{"Y_W [kN]", {}, {scaled(series.waveSwayForce, 1e-3)}};
+  sway.series = {{&sway.storage[0], "mean wave sway force Y_W (+ = to port)"}};
+  panels.push_back(std::move(sway));
+  Panel yaw{"N_W [MN m]", {}, {scaled(series.waveYawMoment, 1e-6)}};
+  yaw.series = {{&yaw.storage[0], "mean wave yaw moment N_W (+ = to port)"}};
+  panels.push_back(std::move(yaw));
+  if (series.relativeWaveHeading.size() == count) {
+    std::vector<double> chi = scaled(series.relativeWaveHeading, 180.0 / kPi);
+    // chi is wrapped to [0, 360): break the line where it wraps (a NaN sample is not drawn) instead of
+    // drawing a vertical stroke across the panel.
+    for (std::size_t index = 1; index < count; ++index) {
+      if (std::abs(series.relativeWaveHeading[index] - series.relativeWaveHeading[index - 1]) > kPi) {
+        chi[index] = std::numeric_limits<double>::quiet_NaN();
+      }
+    }
+    Panel heading{"chi [deg]", {}, {std::move(chi)}};
+    heading.series = {{&heading.storage[0], "relative wave heading chi = chi0 - psi (180 = head seas)"}};
+    panels.push_back(std::move(heading));
+  }
+  addPanelGrid(scene, panels, series.time, area, figureHeight, figureTitle(result) + ": mean wave loads");
 }
 
 vtkSmartPointer<vtkImageData> renderTrajectoryFigure(const ManeuverResult& result, const ImageSize& size,
@@ -625,6 +698,16 @@ vtkSmartPointer<vtkImageData> renderTimeSeriesFigure(const ManeuverResult& resul
   addTimeSeriesCharts(figure.scene(), result,
                       vtkRectf(0.0F, 0.0F, static_cast<float>(size.width), static_cast<float>(size.height)),
                       size.height);
+  return figure.render();
+}
+
+vtkSmartPointer<vtkImageData> renderWaveLoadFigure(const ManeuverResult& result, const ImageSize& size,
+                                                   const OffscreenWindowOptions& window) {
+  validateManeuverResult(result);
+  ChartFigure figure(size, window);
+  addWaveLoadCharts(figure.scene(), result,
+                    vtkRectf(0.0F, 0.0F, static_cast<float>(size.width), static_cast<float>(size.height)),
+                    size.height);
   return figure.render();
 }
 

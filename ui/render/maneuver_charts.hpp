@@ -36,6 +36,16 @@ void addTrajectoryChart(vtkContextScene* scene, const helmwave::maneuvering::Man
 void addTimeSeriesCharts(vtkContextScene* scene, const helmwave::maneuvering::ManeuverResult& result,
                          const vtkRectf& area, int figureHeight);
 
+/// Adds the wave-load panels (X_W, Y_W [kN], N_W [MN m], chi [deg] when recorded) and the figure title into
+/// scene, within area [px]. Throws InputError when the result has no wave loads.
+void addWaveLoadCharts(vtkContextScene* scene, const helmwave::maneuvering::ManeuverResult& result,
+                       const vtkRectf& area, int figureHeight);
+
+/// The wave-load figure rendered offscreen (size [px]).
+vtkSmartPointer<vtkImageData> renderWaveLoadFigure(const helmwave::maneuvering::ManeuverResult& result,
+                                                   const ImageSize& size,
+                                                   const OffscreenWindowOptions& window = {});
+
 /// The trajectory figure rendered offscreen (size [px]).
 vtkSmartPointer<vtkImageData> renderTrajectoryFigure(const helmwave::maneuvering::ManeuverResult& result,
                                                      const ImageSize& size,

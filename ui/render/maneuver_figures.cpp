@@ -1,23 +1,160 @@
 #include "ui/render/maneuver_figures.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "core/common/conventions.hpp"
+#include "core/common/errors.hpp"
 #include "ui/render/image_io.hpp"
 #include "ui/render/maneuver_charts.hpp"
+#include "ui/render/wave_field_scene.hpp"
 
 namespace helmwave::render {
 
 using maneuvering::ManeuverResult;
 
+namespace {
+
+/// Linear interpolation of values at time t (times ascending; clamped at the ends).
+double atTime(const std::vector<double>& times, const std::vector<double>& values, double t) {
+  const auto upper = std::upper_bound(times.begin(), times.end(), t);
+  if (upper == times.begin()) {
+    return values.front();
+  }
+  if (upper == times.end()) {
+    return values.back();
+  }
+  const auto high = static_cast<std::size_t>(upper - times.begin());
+  const double span = times[high] - times[high - 1];
+  const double weight = span > 0.0 ? (t - times[high - 1]) / span : 0.0;
+  return values[high - 1] + weight * (values[high] - values[high - 1]);
+}
+
+/// psi(t_index) - psi(t_0) [rad], continuous across the result's wrapping of psi, for every sample.
+std::vector<double> headingChanges(const maneuvering::ManeuverTimeSeries& series) {
+  std::vector<double> change(series.size(), 0.0);
+  for (std::size_t index = 1; index < series.size(); ++index) {
+    double step = series.psi[index] - series.psi[index - 1];
+    step -= 2.0 * kPi * std::round(step / (2.0 * kPi));
+    change[index] = change[index - 1] + step;
+  }
+  return change;
+}
+
+std::string formatted(const char* format, double value) {
+  char text[64];
+  std::snprintf(text, sizeof(text), format, value);
+  return text;
+}
+
+/// wavefield.png: the incident wave on a 2.5 L x 1.6 L earth-axes grid centred on the ship at time t.
+void writeWaveField(const ManeuverResult& result, const ManeuverFigureOptions& options,
+                    const std::filesystem::path& path) {
+  const IncidentWave& wave = *options.wave;
+  if (!(wave.amplitude > 0.0) || !(wave.waveNumber > 0.0) || !(wave.omega > 0.0)) {
+    throw InputError("wavefield.png: the wave needs amplitude, wave number and frequency > 0 (got zeta_a " +
+                     formatted("%g", wave.amplitude) + " m, k " + formatted("%g", wave.waveNumber) +
+                     " rad/m, omega " + formatted("%g", wave.omega) + " rad/s)");
+  }
+  const auto& series = result.series;
+  const double t = std::clamp(options.waveFieldTime.value_or(waveFieldInstant(result)), series.time.front(),
+                              series.time.back());
+  ShipPose pose;
+  pose.x = atTime(series.time, series.x, t);
+  pose.y = atTime(series.time, series.y, t);
+  pose.heading = series.psi.front() + atTime(series.time, headingChanges(series), t);
+  // About 12 nodes per wave length, at most 161 x 105.
+  const double length = result.lpp;
+  const double spacing = std::max(0.5 * 1.25 * length / 80.0, (2.0 * kPi / wave.waveNumber) / 12.0);
+  const auto nodes = [spacing](double halfWidth) {
+    return std::max<std::size_t>(2, static_cast<std::size_t>(std::ceil(2.0 * halfWidth / spacing)) + 1);
+  };
+  WaveFieldGrid grid;
+  const std::size_t nx = nodes(1.25 * length);
+  const std::size_t ny = nodes(0.8 * length);
+  for (std::size_t i = 0; i < nx; ++i) {
+    grid.x.push_back(pose.x - 1.25 * length +
+                     2.5 * length * static_cast<double>(i) / static_cast<double>(nx - 1));
+  }
+  for (std::size_t j = 0; j < ny; ++j) {
+    grid.y.push_back(pose.y - 0.8 * length +
+                     1.6 * length * static_cast<double>(j) / static_cast<double>(ny - 1));
+  }
+  grid.elevation = incidentElevation(wave, grid.x, grid.y, t);
+
+  WaveFieldSceneOptions scene;
+  scene.elevationRange = std::make_pair(-wave.amplitude, wave.amplitude);
+  scene.verticalExaggeration = options.waveFieldExaggeration;
+  scene.hull = options.hull;
+  scene.pose = pose;
+  const double headingChange = atTime(series.time, headingChanges(series), t);
+  scene.title = (result.shipName.empty() ? std::string("ship") : result.shipName) +
+                ": incident wave at t = " + formatted("%.0f", t) + " s (heading change " +
+                formatted("%.0f", std::abs(radiansToDegrees(headingChange))) + " deg)\nzeta_a " +
+                formatted("%.3g", wave.amplitude) + " m, lambda " +
+                formatted("%.4g", 2.0 * kPi / wave.waveNumber) + " m, chi0 " +
+                formatted("%.0f", radiansToDegrees(wave.direction)) + " deg; vertical scale x" +
+                formatted("%g", options.waveFieldExaggeration);
+  writeWaveFieldPng(grid, scene, {options.waveFieldWidth, options.waveFieldHeight}, path,
+                    OffscreenWindowOptions{options.multiSamples});
+}
+
+}  // namespace
+
+std::vector<double> incidentElevation(const IncidentWave& wave, const std::vector<double>& x,
+                                      const std::vector<double>& y, double t) {
+  std::vector<double> elevation;
+  elevation.reserve(x.size() * y.size());
+  const double cx = std::cos(wave.direction);
+  const double sy = std::sin(wave.direction);
+  for (const double yj : y) {
+    for (const double xi : x) {
+      elevation.push_back(wave.amplitude * std::cos(wave.omega * t - wave.waveNumber * (xi * cx + yj * sy)));
+    }
+  }
+  return elevation;
+}
+
+double waveFieldInstant(const ManeuverResult& result) {
+  const auto& series = result.series;
+  if (series.size() == 0) {
+    return 0.0;
+  }
+  const std::vector<double> change = headingChanges(series);
+  for (std::size_t index = 0; index < series.size(); ++index) {
+    if (std::abs(change[index]) >= kPi) {
+      return series.time[index];
+    }
+  }
+  return 0.5 * (series.time.front() + series.time.back());
+}
+
 void writeManeuverFigures(const ManeuverResult& result, const std::filesystem::path& directory,
                           const ManeuverFigureOptions& options) {
   validateManeuverResult(result);
+  if (options.calmWater) {
+    validateManeuverResult(*options.calmWater);
+  }
   const ImageSize trajectorySize{options.trajectoryWidth, options.trajectoryHeight};
   const ImageSize timeSeriesSize{options.timeSeriesWidth, options.timeSeriesHeight};
+  const ImageSize waveLoadsSize{options.waveLoadsWidth, options.waveLoadsHeight};
   validateImageSize(trajectorySize);
   validateImageSize(timeSeriesSize);
+  validateImageSize(waveLoadsSize);
+  validateImageSize({options.waveFieldWidth, options.waveFieldHeight});
   createFigureDirectory(directory);
   const OffscreenWindowOptions window{options.multiSamples};
   writePng(renderTrajectoryFigure(result, trajectorySize, options, window), directory / "trajectory.png");
   writePng(renderTimeSeriesFigure(result, timeSeriesSize, window), directory / "timeseries.png");
+  if (hasWaveLoads(result)) {
+    writePng(renderWaveLoadFigure(result, waveLoadsSize, window), directory / "waveloads.png");
+  }
+  if (options.wave && options.hull) {
+    writeWaveField(result, options, directory / "wavefield.png");
+  }
 }
 
 void writeManeuverFigures(const ManeuverResult& result, const std::filesystem::path& directory) {

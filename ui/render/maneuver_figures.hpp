@@ -7,10 +7,30 @@
 
 #include <filesystem>
 #include <optional>
+#include <vector>
 
 #include "core/maneuvering/maneuver_result.hpp"
+#include "core/mesh/panel_mesh.hpp"
 
 namespace helmwave::render {
+
+/// The regular incident wave of a maneuver in waves, fixed in the earth frame (docs/conventions.md):
+/// zeta(X, Y, t) = amplitude cos(omega t - k (X cos chi0 + Y sin chi0)), deep water.
+struct IncidentWave {
+  double amplitude = 0.0;   ///< zeta_a [m]
+  double waveNumber = 0.0;  ///< k [rad/m]
+  double omega = 0.0;       ///< omega [rad/s]
+  double direction = 0.0;   ///< chi0 [rad], the direction the wave travels towards, earth frame
+};
+
+/// The incident elevations zeta [m] of wave at time t [s] on the grid x (nx), y (ny) [m, earth frame],
+/// index i + nx * j.
+std::vector<double> incidentElevation(const IncidentWave& wave, const std::vector<double>& x,
+                                      const std::vector<double>& y, double t);
+
+/// The instant of a turning maneuver shown by wavefield.png [s]: the first sample where the heading has
+/// changed by 180 deg (mid-turn, beam-on to the approach course), else the middle of the run.
+double waveFieldInstant(const helmwave::maneuvering::ManeuverResult& result);
 
 /// Optional content and sizes of the maneuver figures.
 struct ManeuverFigureOptions {
@@ -19,6 +39,21 @@ struct ManeuverFigureOptions {
   std::optional<double> waveDirection;
   /// Wave amplitude zeta_a [m], named in the arrow's legend entry when set.
   std::optional<double> waveAmplitude;
+  /// The calm-water run of the same maneuver: drawn as a dashed grey track under the track in waves (same
+  /// start and approach course). Not owned; must outlive the call.
+  const helmwave::maneuvering::ManeuverResult* calmWater = nullptr;
+  /// The incident wave and the hull (closed hull, body frame [m]): with both, writeManeuverFigures also
+  /// writes wavefield.png, the incident wave around the ship at waveFieldTime.
+  std::optional<IncidentWave> wave;
+  std::optional<helmwave::mesh::PanelMesh> hull;
+  /// Instant of wavefield.png [s]; nullopt = waveFieldInstant(result).
+  std::optional<double> waveFieldTime;
+  /// Vertical scale of the wave surface in wavefield.png (the colours give the true elevation) [-].
+  double waveFieldExaggeration = 5.0;
+  int waveLoadsWidth = 1400;    ///< [px]
+  int waveLoadsHeight = 1000;   ///< [px]
+  int waveFieldWidth = 1600;    ///< [px]
+  int waveFieldHeight = 1000;   ///< [px]
   int trajectoryWidth = 1200;   ///< [px]
   int trajectoryHeight = 900;   ///< [px]
   int timeSeriesWidth = 1400;   ///< [px]
@@ -34,7 +69,12 @@ struct ManeuverFigureOptions {
 ///   across it, with true-scale ship outlines at regular intervals, the approach course, the standard
 ///   indices, and the wave direction arrow when options.waveDirection is set;
 /// - timeseries.png: heading change and rudder angle [deg], yaw rate [deg/s], u, v, U [m/s], drift angle
-///   [deg] against time [s], plus the mean wave forces [kN] and moment [kN m] when they are non-zero.
+///   [deg] against time [s], plus the mean wave forces [kN] and moment [kN m] when they are non-zero;
+/// - in waves (wave loads non-zero) waveloads.png: X_W, Y_W [kN], N_W [MN m] and the relative wave heading
+///   chi [deg] against time, the calm-water track under the track in trajectory.png when
+///   options.calmWater is set;
+/// - with options.wave and options.hull, wavefield.png: the incident wave elevation around the ship (2.5 L x
+///   1.6 L, earth axes) at options.waveFieldTime with the hull at its pose, colours by elevation.
 ///
 /// Each file is written atomically (never half-written). Throws InputError when result has fewer than two
 /// samples, inconsistent series lengths or no ship length, FileError (naming the file) when directory cannot
