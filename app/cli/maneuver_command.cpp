@@ -29,6 +29,7 @@
 #include "core/scenario/scenario.hpp"
 #include "core/scenario/wave_loads.hpp"
 #ifdef HELMWAVE_HAVE_RENDER
+#include "core/io/hull_loader.hpp"
 #include "ui/render/maneuver_figures.hpp"
 #endif
 
@@ -342,6 +343,31 @@ void printHuman(const maneuvering::ManeuverResult& result, const std::optional<W
   }
 }
 
+#ifdef HELMWAVE_HAVE_RENDER
+/// The ship's own hull (its ship file's "seakeeping" link, closed hull at the ship's draught, body frame)
+/// for wavefield.png, or nothing (with a warning saying why the figure is not written).
+std::optional<mesh::PanelMesh> figureHull(const maneuvering::MmgShip& ship,
+                                          std::vector<std::string>& warnings) {
+  if (!ship.seakeeping || ship.seakeeping->hull.empty()) {
+    warn(warnings, "warning: wavefield.png not written: ship '" + ship.name +
+                       "' links no hull mesh (no \"seakeeping\" section in its ship file)");
+    return std::nullopt;
+  }
+  try {
+    io::HullLoadOptions hullOptions;
+    if (ship.draft > 0.0) {
+      hullOptions.draft = ship.draft;
+    }
+    io::LoadedHull hull = io::loadHull(ship.seakeeping->hull, hullOptions);
+    return hull.closedHull.empty() ? hull.wetted.mesh : hull.closedHull;
+  } catch (const Error& error) {
+    warn(warnings, std::string("warning: wavefield.png not written: hull '") + ship.seakeeping->hull +
+                       "': " + error.what());
+    return std::nullopt;
+  }
+}
+#endif
+
 void runManeuver(const ManeuverOptions& options) {
   scenario::Scenario input;
   if (!options.scenarioFile.empty()) {
@@ -434,6 +460,24 @@ void runManeuver(const ManeuverOptions& options) {
   }
   const std::vector<coupling::LoopDrift> loops = coupling::driftPerLoop(result.series);
 
+#ifdef HELMWAVE_HAVE_RENDER
+  // The figures' inputs before the summary, so that their warnings are in it.
+  render::ManeuverFigureOptions figureOptions;
+  maneuvering::ManeuverResult calmWater;
+  if (options.figures && run) {
+    // In waves: the calm-water run of the same maneuver under the track (cheap: the MMG model alone), the
+    // wave direction, the wave-load figure and the incident wave around the ship.
+    figureOptions.waveDirection = run->wave.direction;
+    figureOptions.waveAmplitude = run->wave.amplitude;
+    maneuvering::ManeuverSettings calmSettings = resolved.settings;
+    calmSettings.externalLoads = nullptr;
+    calmWater = maneuvering::simulateManeuver(model, calmSettings, nullptr);
+    figureOptions.calmWater = &calmWater;
+    figureOptions.wave =
+        render::IncidentWave{run->wave.amplitude, run->wave.waveNumber, run->wave.omega, run->wave.direction};
+    figureOptions.hull = figureHull(resolved.ship, warnings);
+  }
+#endif
   nlohmann::json summary = maneuvering::maneuverSummaryJson(result);
   summary["waves"] = run ? wavesJson(*run, result.lpp) : nlohmann::json(nullptr);
   summary["coupling"] = run ? couplingJson(*run) : nlohmann::json(nullptr);
@@ -446,7 +490,7 @@ void runManeuver(const ManeuverOptions& options) {
   }
 #ifdef HELMWAVE_HAVE_RENDER
   if (options.figures) {
-    helmwave::render::writeManeuverFigures(result, *options.figures);
+    render::writeManeuverFigures(result, *options.figures, figureOptions);
   }
 #endif
   if (options.json) {
@@ -490,7 +534,9 @@ void registerManeuverCommand(CLI::App& application) {
                       "rudder schedule CSV (time_s,angle_deg) for --maneuver schedule");
   command->add_option("--out", options->out,
                       "write maneuver_timeseries.csv and maneuver_summary.json to DIR");
-  command->add_option("--figures", options->figures, "render trajectory.png and timeseries.png to DIR");
+  command->add_option("--figures", options->figures,
+                      "render trajectory.png and timeseries.png to DIR; in waves also waveloads.png and "
+                      "wavefield.png, and the calm-water track in trajectory.png");
   command->add_option(
       "--wave-amplitude", options->waveAmplitude,
       "regular wave amplitude zeta_a [m] (>= 0; 0 gives the calm-water maneuver); refused "

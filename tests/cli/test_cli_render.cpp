@@ -80,6 +80,22 @@ TEST(CliRender, ManeuverFiguresWithoutDisplay) {
   EXPECT_EQ(pngSize(directory / "timeseries.png"), std::make_pair(std::uint32_t{1400}, std::uint32_t{1100}));
 }
 
+TEST(CliRender, ManeuverFiguresInWavesWithoutDisplay) {
+  // The S-175 turning in head waves (table coupling): trajectory over the calm-water track, wave loads and
+  // the incident wave around the ship (calm water writes neither of the last two: tests/render).
+  const auto directory = scratchDirectory() / "figures-waves";
+  std::filesystem::remove_all(directory);
+  const std::string scenario =
+      (std::filesystem::path(HELMWAVE_RESOURCE_DIR) / "scenarios" / "s175_turning_35_waves_head.json")
+          .string();
+  const CliRun run = runCli("maneuver " + scenario + " --figures " + directory.string());
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_EQ(pngSize(directory / "trajectory.png"), std::make_pair(std::uint32_t{1200}, std::uint32_t{900}));
+  EXPECT_EQ(pngSize(directory / "waveloads.png"), std::make_pair(std::uint32_t{1400}, std::uint32_t{1000}));
+  EXPECT_EQ(pngSize(directory / "wavefield.png"), std::make_pair(std::uint32_t{1600}, std::uint32_t{1000}));
+  EXPECT_EQ(run.output.find("wavefield.png not written"), std::string::npos) << run.output;
+}
+
 TEST(CliRender, AMeshWithAHoleIsDrawnWithTheDefectsMarked) {
   // The loader refuses the file (tests/cli/test_cli_mesh_import.cpp); render draws it so the user can see
   // why.
