@@ -2,7 +2,8 @@
 /// @file scenario_file.hpp
 /// @brief Scenario files for the GUI: read with the core's scenario reader (core/scenario/scenario.hpp, the
 /// same one `helmwave-cli maneuver SCENARIO.json` uses) and written in its format (docs/scenario-format.md),
-/// with the GUI-only settings (hull, free-surface numerics) in its "gui" section and the wave in "waves".
+/// with the GUI-only settings (hull, free-surface numerics) in its "gui" section, the wave in "waves" and the
+/// coupling mode and drift table in "coupling".
 
 #include <QString>
 
