@@ -80,7 +80,8 @@ TableWaveLoadModel makeTableWaveLoads(const coupling::EarthWave& wave, const Cou
 }
 
 std::optional<WaveLoadModel> makeWaveLoadModel(const WaveFields& waves, const CouplingFields& coupling,
-                                               const maneuvering::MmgShip& ship, const WaveWarningSink& warn) {
+                                               const maneuvering::MmgShip& ship,
+                                               const WaveWarningSink& warn) {
   const std::optional<coupling::EarthWave> wave = makeScenarioWave(waves, ship);
   if (!wave) {
     return std::nullopt;

@@ -747,8 +747,8 @@ void MainWindow::updateCouplingStatus() {
   }
   if (scenario_.waveCoupling == WaveCoupling::Direct) {
     wavesPanel_->showCouplingStatus(
-        tr("<b>Direct coupling is not yet available</b> (issue 14): a run stops with a message; choose "
-           "Table."));
+        tr("<b>Direct coupling is not in the GUI yet</b> (helmwave-cli maneuver --coupling direct): a run "
+           "stops with a message; choose Table."));
     return;
   }
   const QFileInfo table(QString::fromStdString(scenario_.driftTable));

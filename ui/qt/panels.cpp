@@ -255,11 +255,12 @@ WavesPanel::WavesPanel(QWidget* parent) : QWidget(parent) {
   derived_ = statsLabel();
   coupling_ = new QComboBox;
   coupling_->addItem(tr("Table (drift table)"));
-  coupling_->addItem(tr("Direct (seakeeping solver; not yet available)"));
+  coupling_->addItem(tr("Direct (seakeeping solver; helmwave-cli only)"));
   coupling_->setToolTip(
       tr("How the mean wave loads X_W, Y_W, N_W enter the maneuver: interpolated from a drift table "
-         "(fast), or computed by the seakeeping solver during the run (not yet available)"));
-  // Direct coupling is not available yet: shown (so the choice is visible) but not selectable.
+         "(fast), or computed by the seakeeping solver during the run (helmwave-cli maneuver --coupling "
+         "direct; not in the GUI yet)"));
+  // Direct coupling is not in the GUI yet: shown (so the choice is visible) but not selectable.
   if (auto* model = qobject_cast<QStandardItemModel*>(coupling_->model()))
     model->item(1)->setEnabled(false);
   driftTable_ = new QLineEdit;

@@ -32,11 +32,11 @@ scenario::CouplingFields couplingFields(const GuiScenario& scenario);
 std::optional<std::string> calmWaterReason(const GuiScenario& scenario, const maneuvering::MmgShip& ship);
 
 /// The job of a run: loads the ship and runs the maneuver on the worker thread from a copy of scenario.
-/// In waves (calmWaterReason empty) the mean wave loads come from scenario::makeWaveLoadModel, the code
-/// path of `helmwave-cli maneuver`, and the result's series carry X_W, Y_W, N_W, chi and omega_e. The
-/// job's warnings receive the wave warnings (linear range, unsettled table rows, clamped lookups).
-/// Partial results are streamed from the integrator's accepted samples (ManeuverSettings::onAcceptedStep,
-/// thinned to one per 0.02 L/U0); the final result replaces them.
+/// In waves (calmWaterReason empty) the mean wave loads come from scenario::makeWaveLoadModel, built on the
+/// functions `helmwave-cli maneuver` calls (makeScenarioWave, makeTableWaveLoads), and the result's series
+/// carry X_W, Y_W, N_W, chi and omega_e. The job's warnings receive the wave warnings (linear range,
+/// unsettled table rows, clamped lookups). Partial results are streamed from the integrator's accepted
+/// samples (ManeuverSettings::onAcceptedStep, thinned to one per 0.02 L/U0); the final result replaces them.
 std::shared_ptr<const SimulationJob> makeManeuverJob(const GuiScenario& scenario);
 
 /// Wavelength [m] of the scenario's wave for a ship of length lpp [m] (deep water for periods).
