@@ -27,8 +27,9 @@
 #include "core/maneuvering/maneuver.hpp"
 #include "core/maneuvering/maneuver_output.hpp"
 #include "core/scenario/scenario.hpp"
-#include "core/waves/dispersion.hpp"
+#include "core/scenario/wave_loads.hpp"
 #ifdef HELMWAVE_HAVE_RENDER
+#include "core/io/hull_loader.hpp"
 #include "ui/render/maneuver_figures.hpp"
 #endif
 
@@ -189,32 +190,8 @@ std::optional<WaveRun> prepareWaves(const ManeuverOptions& options, const scenar
       throw InputError(options.directFlagsGiven.front() + " applies to --coupling direct in waves");
     return std::nullopt;
   }
-  if (!waves.amplitudeM) {
-    throw InputError("a run in waves needs the wave amplitude: --wave-amplitude A [m] or waves.amplitude_m");
-  }
-  if (!waves.lengthKey) {
-    throw InputError(
-        "a run in waves needs the wave length: --wave-length M, --wave-length-ratio R (lambda/L) "
-        "or --wave-omega W, or waves.wavelength_m / lambda_over_l / period_s / omega_rad_s");
-  }
-  double omega = 0.0;
-  switch (*waves.lengthKey) {
-    case scenario::WaveLengthKey::Wavelength:
-      omega = waves::frequencyFromWaveLength(waves.lengthValue);
-      break;
-    case scenario::WaveLengthKey::LambdaOverL:
-      omega = waves::frequencyFromWaveLength(waves.lengthValue * ship.lpp);
-      break;
-    case scenario::WaveLengthKey::Period:
-      omega = 2.0 * kPi / waves.lengthValue;
-      break;
-    case scenario::WaveLengthKey::Omega:
-      omega = waves.lengthValue;
-      break;
-  }
   WaveRun run;
-  run.wave = coupling::makeEarthWave(*waves.amplitudeM, omega,
-                                     degreesToRadians(waves.directionDeg.value_or(180.0)), "wave input");
+  run.wave = *scenario::makeScenarioWave(waves, ship);  // a wave is given (checked above)
   if (const auto text = coupling::linearRangeWarning(run.wave)) {
     warn(warnings, *text);
   }
@@ -225,26 +202,11 @@ std::optional<WaveRun> prepareWaves(const ManeuverOptions& options, const scenar
   }
   if (!options.directFlagsGiven.empty())
     throw InputError(options.directFlagsGiven.front() + " applies to --coupling direct only");
-  if (!couplingFields.driftTable) {
-    throw InputError(
-        "--coupling table needs a drift table: --drift-table FILE or coupling.drift_table "
-        "(format: docs/coupling.md)");
-  }
-  run.driftTable = *couplingFields.driftTable;
-  const coupling::DriftTable rows = coupling::readDriftTable(run.driftTable);
-  std::size_t unsettled = 0;
-  for (const auto& row : rows.rows)
-    unsettled += row.settled ? 0 : 1;
-  if (unsettled > 0) {
-    // A row whose wave run did not reach a periodic state carries a transient-biased mean (docs/drift.md).
-    warn(warnings, "warning: drift table " + run.driftTable.string() + ": " + std::to_string(unsettled) +
-                       " of " + std::to_string(rows.rows.size()) +
-                       " rows did not settle (settled = 0); their coefficients are approximate");
-  }
-  coupling::DriftTableInterpolator table(rows, run.driftTable.string());
-  run.loads = std::make_unique<coupling::TableWaveLoads>(
-      std::move(table), run.wave, coupling::LoadScales{ship.lpp, ship.beam, ship.density});
-  run.loads->setWarningSink([&warnings](const std::string& text) { warn(warnings, "warning: " + text); });
+  // The table-coupled loads as the GUI builds them (core/scenario/wave_loads.hpp).
+  scenario::TableWaveLoadModel table = scenario::makeTableWaveLoads(
+      run.wave, couplingFields, ship, [&warnings](const std::string& text) { warn(warnings, text); });
+  run.driftTable = table.driftTable;
+  run.loads = std::move(table.loads);
   return run;
 }
 
@@ -381,6 +343,31 @@ void printHuman(const maneuvering::ManeuverResult& result, const std::optional<W
   }
 }
 
+#ifdef HELMWAVE_HAVE_RENDER
+/// The ship's own hull (its ship file's "seakeeping" link, closed hull at the ship's draught, body frame)
+/// for wavefield.png, or nothing (with a warning saying why the figure is not written).
+std::optional<mesh::PanelMesh> figureHull(const maneuvering::MmgShip& ship,
+                                          std::vector<std::string>& warnings) {
+  if (!ship.seakeeping || ship.seakeeping->hull.empty()) {
+    warn(warnings, "warning: wavefield.png not written: ship '" + ship.name +
+                       "' links no hull mesh (no \"seakeeping\" section in its ship file)");
+    return std::nullopt;
+  }
+  try {
+    io::HullLoadOptions hullOptions;
+    if (ship.draft > 0.0) {
+      hullOptions.draft = ship.draft;
+    }
+    io::LoadedHull hull = io::loadHull(ship.seakeeping->hull, hullOptions);
+    return hull.closedHull.empty() ? hull.wetted.mesh : hull.closedHull;
+  } catch (const Error& error) {
+    warn(warnings, std::string("warning: wavefield.png not written: hull '") + ship.seakeeping->hull +
+                       "': " + error.what());
+    return std::nullopt;
+  }
+}
+#endif
+
 void runManeuver(const ManeuverOptions& options) {
   scenario::Scenario input;
   if (!options.scenarioFile.empty()) {
@@ -473,6 +460,24 @@ void runManeuver(const ManeuverOptions& options) {
   }
   const std::vector<coupling::LoopDrift> loops = coupling::driftPerLoop(result.series);
 
+#ifdef HELMWAVE_HAVE_RENDER
+  // The figures' inputs before the summary, so that their warnings are in it.
+  render::ManeuverFigureOptions figureOptions;
+  maneuvering::ManeuverResult calmWater;
+  if (options.figures && run) {
+    // In waves: the calm-water run of the same maneuver under the track (cheap: the MMG model alone), the
+    // wave direction, the wave-load figure and the incident wave around the ship.
+    figureOptions.waveDirection = run->wave.direction;
+    figureOptions.waveAmplitude = run->wave.amplitude;
+    maneuvering::ManeuverSettings calmSettings = resolved.settings;
+    calmSettings.externalLoads = nullptr;
+    calmWater = maneuvering::simulateManeuver(model, calmSettings, nullptr);
+    figureOptions.calmWater = &calmWater;
+    figureOptions.wave =
+        render::IncidentWave{run->wave.amplitude, run->wave.waveNumber, run->wave.omega, run->wave.direction};
+    figureOptions.hull = figureHull(resolved.ship, warnings);
+  }
+#endif
   nlohmann::json summary = maneuvering::maneuverSummaryJson(result);
   summary["waves"] = run ? wavesJson(*run, result.lpp) : nlohmann::json(nullptr);
   summary["coupling"] = run ? couplingJson(*run) : nlohmann::json(nullptr);
@@ -485,7 +490,7 @@ void runManeuver(const ManeuverOptions& options) {
   }
 #ifdef HELMWAVE_HAVE_RENDER
   if (options.figures) {
-    helmwave::render::writeManeuverFigures(result, *options.figures);
+    render::writeManeuverFigures(result, *options.figures, figureOptions);
   }
 #endif
   if (options.json) {
@@ -529,7 +534,9 @@ void registerManeuverCommand(CLI::App& application) {
                       "rudder schedule CSV (time_s,angle_deg) for --maneuver schedule");
   command->add_option("--out", options->out,
                       "write maneuver_timeseries.csv and maneuver_summary.json to DIR");
-  command->add_option("--figures", options->figures, "render trajectory.png and timeseries.png to DIR");
+  command->add_option("--figures", options->figures,
+                      "render trajectory.png and timeseries.png to DIR; in waves also waveloads.png and "
+                      "wavefield.png, and the calm-water track in trajectory.png");
   command->add_option(
       "--wave-amplitude", options->waveAmplitude,
       "regular wave amplitude zeta_a [m] (>= 0; 0 gives the calm-water maneuver); refused "
