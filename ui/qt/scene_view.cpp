@@ -24,6 +24,7 @@
 #include <QTimer>
 #include <QUrl>
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/common/conventions.hpp"
@@ -249,15 +250,16 @@ void SceneView::setIncidentWave(std::optional<IncidentWaveView> wave) {
   scheduleRender();
 }
 
+std::array<double, 3> SceneView::replayedPose() const {
+  if (!result_ || result_->series.size() == 0)
+    return {0.0, 0.0, 0.0};
+  const auto& series = result_->series;
+  const std::size_t i = std::min(replayIndex_.value_or(series.size() - 1), series.size() - 1);
+  return {series.x[i], series.y[i], series.psi[i]};
+}
+
 void SceneView::updateShipPose() {
-  double x = 0.0, y = 0.0, psi = 0.0;
-  if (result_ && result_->series.size() > 0) {
-    const auto& series = result_->series;
-    const std::size_t i = std::min(replayIndex_.value_or(series.size() - 1), series.size() - 1);
-    x = series.x[i];
-    y = series.y[i];
-    psi = series.psi[i];
-  }
+  const auto [x, y, psi] = replayedPose();
   for (vtkActor* actor : {wettedActor_.Get(), dryActor_.Get()}) {
     if (!actor)
       continue;
@@ -275,14 +277,7 @@ void SceneView::viewShip(bool follow) {
 }
 
 void SceneView::placeCameraOnShip() {
-  double x = 0.0, y = 0.0, psi = 0.0;
-  if (result_ && result_->series.size() > 0) {
-    const auto& series = result_->series;
-    const std::size_t i = std::min(replayIndex_.value_or(series.size() - 1), series.size() - 1);
-    x = series.x[i];
-    y = series.y[i];
-    psi = series.psi[i];
-  }
+  const auto [x, y, psi] = replayedPose();
   // From the starboard quarter (body frame: 1.1 L aft, 1.4 L to starboard, 0.75 L up), turned with the ship.
   const double length = std::max(hullLength_, 1e-3);
   const double aft = -1.1 * length, port = -1.4 * length;

@@ -9,6 +9,7 @@
 #include <vtkSmartPointer.h>
 #include <QLoggingCategory>
 
+#include <array>
 #include <memory>
 #include <optional>
 
@@ -86,6 +87,9 @@ class SceneView : public QVTKOpenGLNativeWidget {
  private:
   void scheduleRender();
   void updateWaterPlane();
+  /// Earth position x, y [m] and heading psi [rad] of the replayed sample (the last one when not replaying;
+  /// zeros without a result).
+  std::array<double, 3> replayedPose() const;
   void updateShipPose();
   void updateWaveElevation(double time);
   void frameCamera();

@@ -56,22 +56,6 @@ double niceStep(double value) {
   return 10.0 * decade;
 }
 
-/// Linear interpolation of series at time t (times ascending).
-double interpolate(const std::vector<double>& times, const std::vector<double>& values, double t) {
-  const auto upper = std::upper_bound(times.begin(), times.end(), t);
-  if (upper == times.begin()) {
-    return values.front();
-  }
-  if (upper == times.end()) {
-    return values.back();
-  }
-  const auto high = static_cast<std::size_t>(upper - times.begin());
-  const std::size_t low = high - 1;
-  const double span = times[high] - times[low];
-  const double weight = span > 0.0 ? (t - times[low]) / span : 0.0;
-  return values[low] + weight * (values[high] - values[low]);
-}
-
 /// Plan coordinates of the trajectory figure, in ship lengths, from the earth frame: advance a along the
 /// approach course and offset p to port of it, then either course up (h = -p: starboard to the right,
 /// v = a) or course to the right (h = a, v = p: port up). Both are views from above (no mirror image).
@@ -407,9 +391,9 @@ void addTrajectoryChart(vtkContextScene* scene, const ManeuverResult& result, co
   std::vector<std::vector<double>> outlineV;
   const auto outline = shipOutline(result.lpp, result.beam > 0.0 ? result.beam : result.lpp / 6.0);
   for (double t = startTime; t <= series.time.back() + 1e-9 * (1.0 + std::abs(t)); t += interval) {
-    const double x = interpolate(series.time, series.x, t);
-    const double y = interpolate(series.time, series.y, t);
-    const double heading = interpolate(series.time, psi, t);
+    const double x = interpolateAtTime(series.time, series.x, t);
+    const double y = interpolateAtTime(series.time, series.y, t);
+    const double heading = interpolateAtTime(series.time, psi, t);
     std::vector<double> h;
     std::vector<double> v;
     for (const auto& [xb, yb] : outline) {
@@ -709,6 +693,21 @@ vtkSmartPointer<vtkImageData> renderWaveLoadFigure(const ManeuverResult& result,
                     vtkRectf(0.0F, 0.0F, static_cast<float>(size.width), static_cast<float>(size.height)),
                     size.height);
   return figure.render();
+}
+
+double interpolateAtTime(const std::vector<double>& times, const std::vector<double>& values, double t) {
+  const auto upper = std::upper_bound(times.begin(), times.end(), t);
+  if (upper == times.begin()) {
+    return values.front();
+  }
+  if (upper == times.end()) {
+    return values.back();
+  }
+  const auto high = static_cast<std::size_t>(upper - times.begin());
+  const std::size_t low = high - 1;
+  const double span = times[high] - times[low];
+  const double weight = span > 0.0 ? (t - times[low]) / span : 0.0;
+  return values[low] + weight * (values[high] - values[low]);
 }
 
 }  // namespace helmwave::render

@@ -23,6 +23,9 @@ namespace helmwave::render {
 /// lpp <= 0.
 void validateManeuverResult(const helmwave::maneuvering::ManeuverResult& result);
 
+/// Linear interpolation of a time series at time t [s] (times ascending; clamped to the end values).
+double interpolateAtTime(const std::vector<double>& times, const std::vector<double>& values, double t);
+
 /// True when any of the mean wave force series is non-zero.
 bool hasWaveLoads(const helmwave::maneuvering::ManeuverResult& result);
 

@@ -18,21 +18,6 @@ using maneuvering::ManeuverResult;
 
 namespace {
 
-/// Linear interpolation of values at time t (times ascending; clamped at the ends).
-double atTime(const std::vector<double>& times, const std::vector<double>& values, double t) {
-  const auto upper = std::upper_bound(times.begin(), times.end(), t);
-  if (upper == times.begin()) {
-    return values.front();
-  }
-  if (upper == times.end()) {
-    return values.back();
-  }
-  const auto high = static_cast<std::size_t>(upper - times.begin());
-  const double span = times[high] - times[high - 1];
-  const double weight = span > 0.0 ? (t - times[high - 1]) / span : 0.0;
-  return values[high - 1] + weight * (values[high] - values[high - 1]);
-}
-
 /// psi(t_index) - psi(t_0) [rad], continuous across the result's wrapping of psi, for every sample.
 std::vector<double> headingChanges(const maneuvering::ManeuverTimeSeries& series) {
   std::vector<double> change(series.size(), 0.0);
@@ -63,9 +48,9 @@ void writeWaveField(const ManeuverResult& result, const ManeuverFigureOptions& o
   const double t = std::clamp(options.waveFieldTime.value_or(waveFieldInstant(result)), series.time.front(),
                               series.time.back());
   ShipPose pose;
-  pose.x = atTime(series.time, series.x, t);
-  pose.y = atTime(series.time, series.y, t);
-  pose.heading = series.psi.front() + atTime(series.time, headingChanges(series), t);
+  pose.x = interpolateAtTime(series.time, series.x, t);
+  pose.y = interpolateAtTime(series.time, series.y, t);
+  pose.heading = series.psi.front() + interpolateAtTime(series.time, headingChanges(series), t);
   // About 12 nodes per wave length, at most 161 x 105.
   const double length = result.lpp;
   const double spacing = std::max(0.5 * 1.25 * length / 80.0, (2.0 * kPi / wave.waveNumber) / 12.0);
@@ -90,7 +75,7 @@ void writeWaveField(const ManeuverResult& result, const ManeuverFigureOptions& o
   scene.verticalExaggeration = options.waveFieldExaggeration;
   scene.hull = options.hull;
   scene.pose = pose;
-  const double headingChange = atTime(series.time, headingChanges(series), t);
+  const double headingChange = interpolateAtTime(series.time, headingChanges(series), t);
   scene.title = (result.shipName.empty() ? std::string("ship") : result.shipName) +
                 ": incident wave at t = " + formatted("%.0f", t) + " s (heading change " +
                 formatted("%.0f", std::abs(radiansToDegrees(headingChange))) + " deg)\nzeta_a " +
