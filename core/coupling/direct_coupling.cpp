@@ -9,6 +9,7 @@
 #include "core/basic_flow/basic_flow.hpp"
 #include "core/common/conventions.hpp"
 #include "core/common/errors.hpp"
+#include "core/seakeeping/source_field.hpp"
 #include "core/waves/dispersion.hpp"
 
 namespace helmwave::coupling {
@@ -72,6 +73,14 @@ DirectWaveLoads::DirectWaveLoads(const seakeeping::SeakeepingBody& body, const E
   initial.heading = relativeHeading(wave, 0.0);
   initial.speed = approachSpeed;
   stepper_ = std::make_unique<seakeeping::WaveStepper>(body, initial, options.modes, numerics, progress);
+  hullPoints_ =
+      seakeeping::SourceField(stepper_->hullMesh(), stepper_->freeSurfaceMesh()).hullCollocationPoints();
+  const int around = stepper_->freeSurfaceGrid().around();
+  waterlinePoints_.resize(around, 3);
+  for (int i = 0; i < around; ++i)
+    waterlinePoints_.row(i) =
+        0.5 *
+        (stepper_->freeSurfaceMesh().corner(i, 0) + stepper_->freeSurfaceMesh().corner(i, 1)).transpose();
   if (stepper_->doubleBody()) {
     // The drift's basic flow on the hull (the lifting double body of the run), once per unit motion.
     basic_flow::BasicFlowOptions flowOptions;
@@ -143,6 +152,30 @@ void DirectWaveLoads::record() {
   sample.waterlineElevation = s.freeSurfaceElevation().head(ring);
   sample.motions = s.motions();
   sample.forces = s.force();
+  // The incident wave as the drift needs it, at this instant (so that it is fitted over the same period as
+  // the disturbance, also while chi changes in a turn).
+  const waves::RegularWave& wave = s.incidentWave();
+  const double t = s.time();
+  const Eigen::MatrixX3d& steady = s.hullRelativeVelocity();
+  const double step = 1e-4 * wave.waveLength();
+  sample.incidentVelocity.resize(hullPoints_.rows(), 3);
+  sample.incidentConvectedVelocity = Eigen::MatrixX3d::Zero(hullPoints_.rows(), 3);
+  for (Eigen::Index p = 0; p < hullPoints_.rows(); ++p) {
+    const Eigen::Vector3d x = hullPoints_.row(p).transpose();
+    sample.incidentVelocity.row(p) = wave.velocity(x, t).transpose();
+    const Eigen::Vector3d w = steady.row(p).transpose();
+    const double speed = w.norm();
+    if (speed > 0.0) {
+      const Eigen::Vector3d direction = w / speed;
+      sample.incidentConvectedVelocity.row(p) =
+          (speed * (wave.velocity(x + step * direction, t) - wave.velocity(x - step * direction, t)) /
+           (2.0 * step))
+              .transpose();
+    }
+  }
+  sample.incidentWaterlineElevation.resize(waterlinePoints_.rows());
+  for (Eigen::Index i = 0; i < waterlinePoints_.rows(); ++i)
+    sample.incidentWaterlineElevation(i) = wave.elevation(waterlinePoints_(i, 0), waterlinePoints_(i, 1), t);
   history_.push_back(std::move(sample));
   while (history_.size() > historyLength_)
     history_.pop_front();
@@ -167,7 +200,8 @@ void DirectWaveLoads::advance(const maneuvering::BodyFrameState& state) {
   const double period = 2.0 * kPi / waves::RegularWave(frozenWave_).encounterFrequency();
   if (stepper_->time() - lastFitTime_ >= options_.updateFraction * period - 1e-9)
     refit(state.time);
-  freeze(state, stepper_->time());
+  // The pose belongs to the sample's time, which the step grid meets only to within half a step.
+  freeze(state, target);
 }
 
 void DirectWaveLoads::refit(double maneuverTime) {
@@ -187,6 +221,9 @@ void DirectWaveLoads::refit(double maneuverTime) {
   Eigen::VectorXcd ringElevation = Eigen::VectorXcd::Zero(last.waterlineElevation.size());
   Eigen::Matrix<Complex, 6, 1> motions = Eigen::Matrix<Complex, 6, 1>::Zero();
   Eigen::Matrix<Complex, 6, 1> forces = Eigen::Matrix<Complex, 6, 1>::Zero();
+  Eigen::MatrixX3cd incidentVelocity = Eigen::MatrixX3cd::Zero(hullPoints_.rows(), 3);
+  Eigen::MatrixX3cd incidentConvected = Eigen::MatrixX3cd::Zero(hullPoints_.rows(), 3);
+  Eigen::VectorXcd incidentElevation = Eigen::VectorXcd::Zero(waterlinePoints_.rows());
   for (std::size_t k = 0; k < periodSamples; ++k) {
     const Sample& sample = history_[history_.size() - periodSamples + k];
     const Eigen::Index index = static_cast<Eigen::Index>(k);
@@ -194,6 +231,9 @@ void DirectWaveLoads::refit(double maneuverTime) {
     ringElevation += weights(index) * sample.waterlineElevation.cast<Complex>();
     motions += trendWeights(index) * sample.motions.cast<Complex>();
     forces += weights(index) * sample.forces.cast<Complex>();
+    incidentVelocity += weights(index) * sample.incidentVelocity.cast<Complex>();
+    incidentConvected += weights(index) * sample.incidentConvectedVelocity.cast<Complex>();
+    incidentElevation += weights(index) * sample.incidentWaterlineElevation.cast<Complex>();
   }
   for (int j = 0; j < 6; ++j)
     if (!options_.modes.free[static_cast<std::size_t>(j)])
@@ -228,6 +268,9 @@ void DirectWaveLoads::refit(double maneuverTime) {
   driftOptions.rho = options_.numerics.rho;
   driftOptions.farField = false;
   driftOptions.yawRate = frozenState_(2);
+  driftOptions.incidentVelocity = incidentVelocity;
+  driftOptions.incidentConvectedVelocity = incidentConvected;
+  driftOptions.incidentWaterlineElevation = incidentElevation;
   if (s.doubleBody()) {
     driftOptions.basicFlowVelocity = Eigen::MatrixX3d::Zero(unitBasicVelocity_[0].rows(), 3);
     driftOptions.basicFlowNormalDerivative = driftOptions.basicFlowVelocity;

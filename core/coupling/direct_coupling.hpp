@@ -112,6 +112,11 @@ class DirectWaveLoads {
     Eigen::VectorXd waterlineElevation;  ///< the first two free-surface rings
     seakeeping::Vector6d motions;
     seakeeping::Vector6d forces;
+    /// The incident wave's drift terms at this instant: grad phi_I and (W.grad) grad phi_I at the hull
+    /// collocation points (#hull x 3 each), zeta_I at the grid's waterline midpoints (#around).
+    Eigen::MatrixX3d incidentVelocity;
+    Eigen::MatrixX3d incidentConvectedVelocity;
+    Eigen::VectorXd incidentWaterlineElevation;
   };
   /// Freezes (u, v, r) and chi of the state for the next steps (pose at seakeeping time t).
   void freeze(const maneuvering::BodyFrameState& state, double seakeepingTime);
@@ -137,6 +142,10 @@ class DirectWaveLoads {
   std::vector<DirectCouplingRecord> records_;
   /// grad Phi_B and (grad grad Phi_B) n on the hull for the unit motions u, v, r (the drift's basic flow,
   /// superposed at each refit).
+  /// Where the drift evaluates the incident wave: the hull collocation points and the midpoints of the grid's
+  /// waterline segments [m] (body frame).
+  Eigen::MatrixX3d hullPoints_;
+  Eigen::MatrixX3d waterlinePoints_;
   std::array<Eigen::MatrixX3d, 3> unitBasicVelocity_;
   std::array<Eigen::MatrixX3d, 3> unitBasicNormalDerivative_;
 };

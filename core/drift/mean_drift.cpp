@@ -457,13 +457,20 @@ MeanDriftLoads computeMeanDrift(const seakeeping::SeakeepingBody& body, const se
   }
 
   // Incident wave at the points (independent of the period).
+  const bool fittedIncident = options.incidentVelocity.rows() == nH &&
+                              options.incidentConvectedVelocity.rows() == nH &&
+                              options.incidentWaterlineElevation.size() == nW;
   std::vector<Vector3cd> incidentGradient(static_cast<std::size_t>(nH));
   for (Eigen::Index p = 0; p < nH; ++p)
-    incidentGradient[static_cast<std::size_t>(p)] = incidentVelocity(wave, points.row(p).transpose(), omega);
+    incidentGradient[static_cast<std::size_t>(p)] =
+        fittedIncident ? Vector3cd(options.incidentVelocity.row(p).transpose())
+                       : incidentVelocity(wave, points.row(p).transpose(), omega);
   Eigen::VectorXcd incidentElevation(nW);
   for (Eigen::Index s = 0; s < nW; ++s) {
     const double x = waterline.midpoints(s, 0), y = waterline.midpoints(s, 1);
-    incidentElevation(s) = complexAmplitude([&](double t) { return wave.elevation(x, y, t); }, omega);
+    incidentElevation(s) = fittedIncident
+                               ? options.incidentWaterlineElevation(s)
+                               : complexAmplitude([&](double t) { return wave.elevation(x, y, t); }, omega);
   }
   const Eigen::MatrixXd normals = seakeeping::generalizedNormals(hull, reference);
 
@@ -532,7 +539,9 @@ MeanDriftLoads computeMeanDrift(const seakeeping::SeakeepingBody& body, const se
         // (W.grad) grad phi: the incident part by central differences of the analytic field along W, the
         // disturbance part from the surface fit.
         const double speedHere = steady.norm();
-        if (speedHere > 0.0) {
+        if (fittedIncident) {
+          pressureGradient += options.incidentConvectedVelocity.row(p).transpose();
+        } else if (speedHere > 0.0) {
           const double step = 1e-4 * wave.waveLength();
           const Eigen::Vector3d direction = steady / speedHere;
           pressureGradient += speedHere *

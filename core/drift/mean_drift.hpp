@@ -118,6 +118,14 @@ struct MeanDriftOptions {
   /// for a caller that has them already (the direct coupling superposes unit flows); empty: solved here.
   Eigen::MatrixX3d basicFlowVelocity;
   Eigen::MatrixX3d basicFlowNormalDerivative;
+  /// Complex amplitudes of the incident wave's terms, for a caller that fits them from the same samples as
+  /// the first-order fields (the direct coupling, whose relative heading changes over the fitted period);
+  /// empty: evaluated from the analytic wave. grad phi_I at the hull collocation points (#hull x 3) [m/s],
+  /// (W.grad) grad phi_I there (#hull x 3) [1/s m/s], and zeta_I at the waterline segment midpoints of the
+  /// grid's first ring (#around) [m].
+  Eigen::MatrixX3cd incidentVelocity;
+  Eigen::MatrixX3cd incidentConvectedVelocity;
+  Eigen::VectorXcd incidentWaterlineElevation;
 };
 
 /// Mean drift loads of a finished wave run (seakeeping::runWave) on body with incident wave `wave` (the

@@ -50,7 +50,9 @@ coupling::DirectCouplingOptions coarseOptions() {
 // (computeMeanDrift of its steady window), and they stay there while the maneuver advances: at every
 // accepted sample the slow state and the incident wave are frozen again from the pose, and a wrong phase
 // of the earth-fixed wave at the moving ship (e.g. the sign of k X) restarts the response with a transient
-// that moves the loads by far more than the 3 % allowed. The yaw moment about midship is N_G + x_G Y.
+// that moves the loads by far more than the 0.5 % allowed (14 %; found 0.04 %; a phase taken at the step
+// grid's time instead of the sample's, up to half a step off, gave 0.5 %). The yaw moment about midship is
+// N_G + x_G Y.
 TEST(DirectCoupling, StraightCourseLoadsAreTheDriftOfTheWaveRunAndStayThere) {
   const seakeeping::SeakeepingBody body = coarseWigley();
   const double speed = 0.2 * std::sqrt(kGravity * kLength);
@@ -74,9 +76,9 @@ TEST(DirectCoupling, StraightCourseLoadsAreTheDriftOfTheWaveRunAndStayThere) {
   const seakeeping::Vector6d reference =
       drift::computeMeanDrift(body, result, parameters, driftOptions).nearField.total();
   ASSERT_LT(reference(0), 0.0);  // added resistance
-  EXPECT_NEAR(direct.loads().X, reference(0), 0.03 * std::abs(reference(0)));
+  EXPECT_NEAR(direct.loads().X, reference(0), 0.005 * std::abs(reference(0)));
   EXPECT_NEAR(direct.loads().N, drift::yawMomentAboutOrigin(reference, body.reference),
-              0.03 * std::abs(reference(0)) * kLength);
+              0.005 * std::abs(reference(0)) * kLength);
 
   // Advance along the straight course for three encounter periods, an accepted sample every T_e / 9.
   const double period = 2.0 * kPi / result.omegaE;
@@ -86,7 +88,7 @@ TEST(DirectCoupling, StraightCourseLoadsAreTheDriftOfTheWaveRunAndStayThere) {
     state.time = sample * period / 9.0;
     state.x = speed * state.time;
     direct.advance(state);
-    EXPECT_NEAR(direct.loads().X, reference(0), 0.03 * std::abs(reference(0))) << "t = " << state.time;
+    EXPECT_NEAR(direct.loads().X, reference(0), 0.005 * std::abs(reference(0))) << "t = " << state.time;
   }
   EXPECT_GT(direct.records().size(), 9u);
   for (const coupling::DirectCouplingRecord& entry : direct.records()) {
