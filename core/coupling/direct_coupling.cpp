@@ -154,28 +154,11 @@ void DirectWaveLoads::record() {
   sample.forces = s.force();
   // The incident wave as the drift needs it, at this instant (so that it is fitted over the same period as
   // the disturbance, also while chi changes in a turn).
-  const waves::RegularWave& wave = s.incidentWave();
-  const double t = s.time();
-  const Eigen::MatrixX3d& steady = s.hullRelativeVelocity();
-  const double step = 1e-4 * wave.waveLength();
-  sample.incidentVelocity.resize(hullPoints_.rows(), 3);
-  sample.incidentConvectedVelocity = Eigen::MatrixX3d::Zero(hullPoints_.rows(), 3);
-  for (Eigen::Index p = 0; p < hullPoints_.rows(); ++p) {
-    const Eigen::Vector3d x = hullPoints_.row(p).transpose();
-    sample.incidentVelocity.row(p) = wave.velocity(x, t).transpose();
-    const Eigen::Vector3d w = steady.row(p).transpose();
-    const double speed = w.norm();
-    if (speed > 0.0) {
-      const Eigen::Vector3d direction = w / speed;
-      sample.incidentConvectedVelocity.row(p) =
-          (speed * (wave.velocity(x + step * direction, t) - wave.velocity(x - step * direction, t)) /
-           (2.0 * step))
-              .transpose();
-    }
-  }
-  sample.incidentWaterlineElevation.resize(waterlinePoints_.rows());
-  for (Eigen::Index i = 0; i < waterlinePoints_.rows(); ++i)
-    sample.incidentWaterlineElevation(i) = wave.elevation(waterlinePoints_(i, 0), waterlinePoints_(i, 1), t);
+  drift::IncidentDriftTerms incident = drift::incidentDriftTerms(
+      s.incidentWave(), hullPoints_, s.hullRelativeVelocity(), waterlinePoints_, s.time());
+  sample.incidentVelocity = std::move(incident.velocity);
+  sample.incidentConvectedVelocity = std::move(incident.convectedVelocity);
+  sample.incidentWaterlineElevation = std::move(incident.waterlineElevation);
   history_.push_back(std::move(sample));
   while (history_.size() > historyLength_)
     history_.pop_front();

@@ -339,6 +339,33 @@ const std::array<std::string, 4>& nearFieldTermNames() {
   return names;
 }
 
+IncidentDriftTerms incidentDriftTerms(const waves::RegularWave& wave, const Eigen::MatrixX3d& hullPoints,
+                                      const Eigen::MatrixX3d& relativeVelocity,
+                                      const Eigen::MatrixX3d& waterlinePoints, double time) {
+  IncidentDriftTerms terms;
+  const double step = 1e-4 * wave.waveLength();
+  terms.velocity.resize(hullPoints.rows(), 3);
+  terms.convectedVelocity = Eigen::MatrixX3d::Zero(hullPoints.rows(), 3);
+  for (Eigen::Index p = 0; p < hullPoints.rows(); ++p) {
+    const Eigen::Vector3d x = hullPoints.row(p).transpose();
+    terms.velocity.row(p) = wave.velocity(x, time).transpose();
+    const Eigen::Vector3d w = relativeVelocity.row(p).transpose();
+    const double speed = w.norm();
+    if (speed > 0.0) {
+      // Central differences of the analytic field along W.
+      const Eigen::Vector3d direction = w / speed;
+      terms.convectedVelocity.row(p) =
+          (speed * (wave.velocity(x + step * direction, time) - wave.velocity(x - step * direction, time)) /
+           (2.0 * step))
+              .transpose();
+    }
+  }
+  terms.waterlineElevation.resize(waterlinePoints.rows());
+  for (Eigen::Index s = 0; s < waterlinePoints.rows(); ++s)
+    terms.waterlineElevation(s) = wave.elevation(waterlinePoints(s, 0), waterlinePoints(s, 1), time);
+  return terms;
+}
+
 double yawMomentAboutOrigin(const Vector6d& loads, const Eigen::Vector3d& reference) {
   return loads(5) + reference.x() * loads(1) - reference.y() * loads(0);
 }
@@ -456,21 +483,28 @@ MeanDriftLoads computeMeanDrift(const seakeeping::SeakeepingBody& body, const se
       velocity[static_cast<std::size_t>(c)].topRows(nH) = fitted[static_cast<std::size_t>(c)];
   }
 
-  // Incident wave at the points (independent of the period).
+  // Incident wave at the points (independent of the period): the caller's fitted amplitudes, or the analytic
+  // wave's, q(0) - i q(T/4) of the same instantaneous terms (incidentDriftTerms).
   const bool fittedIncident = options.incidentVelocity.rows() == nH &&
                               options.incidentConvectedVelocity.rows() == nH &&
                               options.incidentWaterlineElevation.size() == nW;
-  std::vector<Vector3cd> incidentGradient(static_cast<std::size_t>(nH));
-  for (Eigen::Index p = 0; p < nH; ++p)
-    incidentGradient[static_cast<std::size_t>(p)] =
-        fittedIncident ? Vector3cd(options.incidentVelocity.row(p).transpose())
-                       : incidentVelocity(wave, points.row(p).transpose(), omega);
-  Eigen::VectorXcd incidentElevation(nW);
-  for (Eigen::Index s = 0; s < nW; ++s) {
-    const double x = waterline.midpoints(s, 0), y = waterline.midpoints(s, 1);
-    incidentElevation(s) = fittedIncident
-                               ? options.incidentWaterlineElevation(s)
-                               : complexAmplitude([&](double t) { return wave.elevation(x, y, t); }, omega);
+  Eigen::MatrixX3cd incidentGradientAmplitude = options.incidentVelocity;
+  Eigen::MatrixX3cd incidentConvectedAmplitude = options.incidentConvectedVelocity;
+  Eigen::VectorXcd incidentElevation = options.incidentWaterlineElevation;
+  if (!fittedIncident) {
+    const Eigen::MatrixX3d steady = fields.hullRelativeVelocity.rows() == nH && forwardSpeed
+                                        ? Eigen::MatrixX3d(fields.hullRelativeVelocity)
+                                        : Eigen::MatrixX3d::Zero(nH, 3);
+    const IncidentDriftTerms atZero =
+        incidentDriftTerms(wave, points.topRows(nH), steady, waterline.midpoints, 0.0);
+    const IncidentDriftTerms atQuarter =
+        incidentDriftTerms(wave, points.topRows(nH), steady, waterline.midpoints, 0.5 * kPi / omega);
+    const Complex i(0.0, 1.0);
+    incidentGradientAmplitude = atZero.velocity.cast<Complex>() - i * atQuarter.velocity.cast<Complex>();
+    incidentConvectedAmplitude =
+        atZero.convectedVelocity.cast<Complex>() - i * atQuarter.convectedVelocity.cast<Complex>();
+    incidentElevation =
+        atZero.waterlineElevation.cast<Complex>() - i * atQuarter.waterlineElevation.cast<Complex>();
   }
   const Eigen::MatrixXd normals = seakeeping::generalizedNormals(hull, reference);
 
@@ -518,7 +552,7 @@ MeanDriftLoads computeMeanDrift(const seakeeping::SeakeepingBody& body, const se
     NearFieldTerms terms;
     for (Eigen::Index p = 0; p < nH; ++p) {
       const Eigen::Vector3d x = points.row(p).transpose();
-      Vector3cd gradient = incidentGradient[static_cast<std::size_t>(p)];
+      Vector3cd gradient = incidentGradientAmplitude.row(p).transpose();
       for (int c = 0; c < 3; ++c)
         gradient(c) += velocity[static_cast<std::size_t>(c)](p, column);
       double squared = 0.0;
@@ -536,19 +570,9 @@ MeanDriftLoads computeMeanDrift(const seakeeping::SeakeepingBody& body, const se
           pressureGradient(0) -= yawRate * gradient(1);
           pressureGradient(1) += yawRate * gradient(0);
         }
-        // (W.grad) grad phi: the incident part by central differences of the analytic field along W, the
-        // disturbance part from the surface fit.
-        const double speedHere = steady.norm();
-        if (fittedIncident) {
-          pressureGradient += options.incidentConvectedVelocity.row(p).transpose();
-        } else if (speedHere > 0.0) {
-          const double step = 1e-4 * wave.waveLength();
-          const Eigen::Vector3d direction = steady / speedHere;
-          pressureGradient += speedHere *
-                              (incidentVelocity(wave, x + step * direction, omega) -
-                               incidentVelocity(wave, x - step * direction, omega)) /
-                              (2.0 * step);
-        }
+        // (W.grad) grad phi: the incident part from incidentDriftTerms, the disturbance part from the surface
+        // fit.
+        pressureGradient += incidentConvectedAmplitude.row(p).transpose();
         for (int c = 0; c < 3; ++c) {
           Complex convected = 0.0;
           for (int i = 0; i < 3; ++i)

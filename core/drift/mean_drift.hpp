@@ -135,6 +135,21 @@ struct MeanDriftOptions {
 MeanDriftLoads computeMeanDrift(const seakeeping::SeakeepingBody& body, const seakeeping::WaveResult& result,
                                 const waves::RegularWaveParameters& wave, const MeanDriftOptions& options);
 
+/// The incident wave's terms of the near-field drift at one instant t [s] (real values, body frame): grad
+/// phi_I at the hull points (#points x 3) [m/s], (W.grad) grad phi_I there for the relative velocity W per
+/// point
+/// (#points x 3, central differences along W; zero where W = 0) [1/s m/s], and zeta_I at the waterline points
+/// (#waterline) [m]. computeMeanDrift takes their complex amplitudes from t = 0 and a quarter period; the
+/// direct coupling fits them over its samples.
+struct IncidentDriftTerms {
+  Eigen::MatrixX3d velocity;
+  Eigen::MatrixX3d convectedVelocity;
+  Eigen::VectorXd waterlineElevation;
+};
+IncidentDriftTerms incidentDriftTerms(const waves::RegularWave& wave, const Eigen::MatrixX3d& hullPoints,
+                                      const Eigen::MatrixX3d& relativeVelocity,
+                                      const Eigen::MatrixX3d& waterlinePoints, double time);
+
 /// Yaw moment about the midship point on the waterline (the MMG model's origin) [N m] of generalized loads
 /// about `reference` [m] (body frame): N_0 = N_ref + x_ref F_y - y_ref F_x.
 double yawMomentAboutOrigin(const Vector6d& loads, const Eigen::Vector3d& reference);
