@@ -194,11 +194,9 @@ void prepareDirectCoupling(const ManeuverOptions& options, const maneuvering::Mm
   const scenario::ShipWaveBody body =
       scenario::shipWaveProblemBody(ship, couplingFields.waveProblem.panels, "--coupling direct");
   warnShipLoading(ship, body.hull, warnings);
-  coupling::DirectCouplingOptions direct;
-  direct.numerics = scenario::waveProblemNumerics(couplingFields.waveProblem, ship.density);
-  direct.warmUpPeriods = options.warmUpPeriods;
-  direct.straightCourseWaveProblem = options.waveProblemState == "straight-course";
-  direct.modes = scenario::shipWaveProblemModes();
+  coupling::DirectCouplingOptions direct =
+      scenario::shipDirectCouplingOptions(couplingFields.waveProblem, ship.density, options.warmUpPeriods,
+                                          options.waveProblemState == "straight-course");
   printEstimateOnStderr(direct.numerics);
   TerminalProgress progress;
   run.direct =
@@ -207,6 +205,32 @@ void prepareDirectCoupling(const ManeuverOptions& options, const maneuvering::Mm
   warn(warnings,
        "warning: --coupling direct: the forward-speed drift loads are not yet validated "
        "(docs/drift.md); the maneuver's loads are the near-field mean over the last encounter period");
+}
+
+/// After the direct coupling's warm-up, what the maneuver will cost, measured rather than estimated: the
+/// warm-up's steps and time per step, and the maneuver's steps from the seakeeping time step and the ship
+/// time of the calm-water run of the same maneuver (the MMG model alone: a fraction of a second). The
+/// estimate printed before the set-up is that of one wave run; it cannot know the maneuver's length.
+void printDirectCouplingProjection(const coupling::DirectWaveLoads& direct,
+                                   const scenario::ResolvedManeuver& resolved) {
+  maneuvering::ManeuverSettings calm = resolved.settings;
+  calm.externalLoads = nullptr;
+  calm.onAcceptedStep = nullptr;
+  const maneuvering::ManeuverResult calmRun =
+      maneuvering::simulateManeuver(maneuvering::MmgModel(resolved.ship), calm, nullptr);
+  const double shipTime = calmRun.series.time.empty() ? 0.0 : calmRun.series.time.back();
+  const double steps = shipTime / direct.timeStep();
+  const double seconds = steps * direct.secondsPerStep();
+  std::ostringstream line;
+  line << std::setprecision(3) << "helmwave-cli: direct coupling: warm-up done, " << direct.steps()
+       << " seakeeping steps of " << direct.timeStep() << " s at " << 1e3 * direct.secondsPerStep()
+       << " ms a step; the maneuver (about " << std::lround(shipTime)
+       << " s of ship time in calm water) needs about " << std::llround(steps) << " more steps: about ";
+  if (seconds < 120.0)
+    line << std::lround(seconds) << " s";
+  else
+    line << std::lround(seconds / 60.0) << " min";
+  std::cerr << line.str() << std::endl;
 }
 
 /// The drift table of a table-coupled run without a table file: made on demand from the ship's wave problem
@@ -615,6 +639,7 @@ void runManeuver(const ManeuverOptions& options) {
   std::optional<WaveRun> run =
       prepareWaves(options, input, resolved.ship, resolved.settings.approachSpeed, warnings);
   if (run && run->direct) {
+    printDirectCouplingProjection(*run->direct, resolved);
     resolved.settings.externalLoads = coupling::externalLoadFunction(*run->direct);
     resolved.settings.onAcceptedStep = coupling::acceptedStepFunction(*run->direct);
   } else if (run && run->loads) {

@@ -34,6 +34,12 @@ std::vector<std::string> driftTableTermColumns() {
   return {"C_XW_waterline", "C_XW_velocity_squared", "C_XW_motion", "C_XW_rotation"};
 }
 
+seakeeping::ConvectiveForceForm tableConvectiveForce(const DriftTableRunSettings& settings,
+                                                     bool maneuvering) {
+  return seakeeping::resolvedConvectiveForceForm(settings.numerics.convectiveForce,
+                                                 settings.numerics.linearisation, maneuvering);
+}
+
 DriftTable emptyDriftTable(const std::string& hullSpec, const seakeeping::SeakeepingBody& body,
                            const DriftTableRunSettings& settings, bool maneuvering,
                            const std::string& createdBy) {
@@ -53,6 +59,7 @@ DriftTable emptyDriftTable(const std::string& hullSpec, const seakeeping::Seakee
       {"dofs", dofs.empty() ? "none" : dofs},
       {"hull_panels", std::to_string(body.wetted.mesh.panelCount())},
       {"near_field", "Pinkster; forward speed: double body, not yet validated (docs/drift.md)"},
+      {"convective_force", seakeeping::convectiveForceFormName(tableConvectiveForce(settings, maneuvering))},
       {"yaw_moment_about", "midship on the waterline (x = 0, the MMG origin)"}};
   table.hasDriftAngle = maneuvering;
   table.hasYawRate = maneuvering;
@@ -122,6 +129,11 @@ void fillDriftTable(DriftTable& table, const seakeeping::SeakeepingBody& body,
                     const DriftTableRunSettings& settings, const DriftTableGrid& grid,
                     const DriftTableFillEvents& events) {
   const std::vector<DriftTableRowRequest> requests = grid.rows();
+  // One force form for every row, the straight-course rows of a maneuvering table included, so that the
+  // interpolation between them does not jump from one form to the other.
+  DriftTableRunSettings rowSettings = settings;
+  rowSettings.numerics.convectiveForce =
+      tableConvectiveForce(settings, table.hasDriftAngle || grid.maneuvering());
   if (events.filling) {
     const auto missing = std::count_if(requests.begin(), requests.end(), [&table](const auto& request) {
       return !containsRow(table, request);
@@ -135,7 +147,7 @@ void fillDriftTable(DriftTable& table, const seakeeping::SeakeepingBody& body,
     if (events.rowStarting)
       events.rowStarting(request, index + 1, requests.size());
     DriftTableRow row =
-        computeDriftTableRow(body, settings, request, events.rowProgress ? events.rowProgress() : nullptr);
+        computeDriftTableRow(body, rowSettings, request, events.rowProgress ? events.rowProgress() : nullptr);
     row.extras.resize(table.extraColumns.size(), 0.0);
     table.rows.push_back(std::move(row));
     if (events.rowAdded)

@@ -54,11 +54,16 @@ struct DriftTableRunSettings {
 std::vector<std::string> driftTableTermColumns();
 
 /// A table with no rows and the metadata and columns of rows made with these settings: hull spec, L, B,
-/// density, g, and "created_by", "dofs", "hull_panels", "near_field", "yaw_moment_about" (the yaw moment is
-/// about midship on the waterline, the MMG origin).
+/// density, g, and "created_by", "dofs", "hull_panels", "near_field", "convective_force"
+/// (tableConvectiveForce), "yaw_moment_about" (the yaw moment is about midship on the waterline, the MMG
+/// origin).
 DriftTable emptyDriftTable(const std::string& hullSpec, const seakeeping::SeakeepingBody& body,
                            const DriftTableRunSettings& settings, bool maneuvering,
                            const std::string& createdBy);
+
+/// The convective force form of every row of a table (seakeeping::resolvedConvectiveForceForm): the pressure
+/// integral for a maneuvering table (drift angle or yaw rate tabulated) unless the settings name a form.
+seakeeping::ConvectiveForceForm tableConvectiveForce(const DriftTableRunSettings& settings, bool maneuvering);
 
 /// One row: the wave run (body floating in the modes of settings, slow state of the request) and its mean
 /// near-field loads, C_NW about midship. Throws what runWave and computeMeanDrift throw (InputError,

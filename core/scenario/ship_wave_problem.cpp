@@ -66,6 +66,18 @@ seakeeping::TimeDomainOptions waveProblemNumerics(const WaveProblemFields& field
   return numerics;
 }
 
+coupling::DirectCouplingOptions shipDirectCouplingOptions(const WaveProblemFields& fields, double rho,
+                                                          const std::optional<double>& warmUpPeriods,
+                                                          bool straightCourseWaveProblem) {
+  coupling::DirectCouplingOptions options;
+  options.numerics = waveProblemNumerics(fields, rho);
+  if (warmUpPeriods)
+    options.warmUpPeriods = *warmUpPeriods;
+  options.straightCourseWaveProblem = straightCourseWaveProblem;
+  options.modes = shipWaveProblemModes();
+  return options;
+}
+
 void requireOnDemandSpeeds(const std::vector<double>& speeds, const std::string& where) {
   for (const double speed : speeds)
     if (!(speed >= 0.0) || !std::isfinite(speed))

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/coupling/direct_coupling.hpp"
 #include "core/coupling/drift_table_builder.hpp"
 #include "core/io/hull_loader.hpp"
 #include "core/maneuvering/ship_parameters.hpp"
@@ -64,6 +65,14 @@ ShipWaveBody shipWaveProblemBody(const maneuvering::MmgShip& ship, const std::op
 /// The wave-run numerics of the ship's wave problem: TimeDomainOptions with the time step chosen
 /// automatically (stepsPerPeriod 0), the fields given applied, rho the water density [kg/m^3].
 seakeeping::TimeDomainOptions waveProblemNumerics(const WaveProblemFields& fields, double rho);
+
+/// The direct coupling's options of the ship's wave problem (helmwave-cli maneuver --coupling direct and the
+/// GUI): waveProblemNumerics(fields, rho), the free modes of shipWaveProblemModes, warmUpPeriods encounter
+/// periods on the approach course (empty: coupling::DirectCouplingOptions' default) and
+/// straightCourseWaveProblem (only U and chi in the wave problem).
+coupling::DirectCouplingOptions shipDirectCouplingOptions(const WaveProblemFields& fields, double rho,
+                                                          const std::optional<double>& warmUpPeriods,
+                                                          bool straightCourseWaveProblem);
 
 /// Throws InputError "<where>: the speeds must be >= 0 m/s" unless every speed [m/s] is finite and >= 0.
 void requireOnDemandSpeeds(const std::vector<double>& speeds, const std::string& where);

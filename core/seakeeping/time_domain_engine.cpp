@@ -191,7 +191,8 @@ TimeDomainEngine::TimeDomainEngine(const SeakeepingBody& body, double omegaE, do
   report_.matrixBytes = problem_->memoryBytes();
   report_.linearisation = linearisationName(options.linearisation);
   report_.solvePrecision = options.solvePrecision == bem::SolvePrecision::Single ? "single" : "double";
-  convectiveForce_ = resolvedConvectiveForceForm(options.convectiveForce, options.linearisation);
+  convectiveForce_ =
+      resolvedConvectiveForceForm(options.convectiveForce, options.linearisation, isManeuveringRun(options));
   report_.convectiveForce = convectiveForceFormName(convectiveForce_);
   report_.setupSeconds = secondsSince(start);
 }

@@ -53,11 +53,16 @@ std::string convectiveForceFormName(ConvectiveForceForm form) {
 }
 
 ConvectiveForceForm resolvedConvectiveForceForm(ConvectiveForceForm form,
-                                                FreeSurfaceLinearisation linearisation) {
+                                                FreeSurfaceLinearisation linearisation, bool maneuvering) {
   if (form != ConvectiveForceForm::Automatic)
     return form;
-  return linearisation == FreeSurfaceLinearisation::DoubleBody ? ConvectiveForceForm::TuckMTerms
-                                                               : ConvectiveForceForm::PressureIntegral;
+  return linearisation == FreeSurfaceLinearisation::DoubleBody && !maneuvering
+             ? ConvectiveForceForm::TuckMTerms
+             : ConvectiveForceForm::PressureIntegral;
+}
+
+bool isManeuveringRun(const TimeDomainOptions& options) {
+  return options.variableSlowState || options.sway != 0.0 || options.yawRate != 0.0;
 }
 
 double stableTimeStep(double lambdaMax, double maximumConvectiveRate) {

@@ -55,8 +55,10 @@ std::string linearisationName(FreeSurfaceLinearisation linearisation);
 /// How the convective part rho int (W.grad phi) n_i dS of the hydrodynamic force is evaluated at forward
 /// speed.
 enum class ConvectiveForceForm {
-  /// TuckMTerms with the double body, PressureIntegral with Neumann-Kelvin (the validated pairs,
-  /// docs/seakeeping.md).
+  /// TuckMTerms with the double body on a straight course, PressureIntegral with Neumann-Kelvin (the
+  /// validated pairs, docs/seakeeping.md) and in every maneuvering run (isManeuveringRun: a drift angle, a
+  /// yaw rate or a slow state that changes while the run goes), where the m-term form makes roll unstable
+  /// on fine hull meshes (docs/coupling.md, "The convective force of a maneuvering ship").
   Automatic,
   /// Tuck's theorem: int (W.grad phi) n_i dS = -int m_i phi dS (Ogilvie & Tuck 1969), with the m-terms of the
   /// body condition. Exact for the double body (W.n = 0 on the hull, W along the waterline), and the form for
@@ -67,9 +69,14 @@ enum class ConvectiveForceForm {
   PressureIntegral
 };
 
-/// The form actually used for a linearisation (resolves Automatic).
+/// The form actually used for a linearisation and a run that is or is not a maneuvering one (resolves
+/// Automatic).
 ConvectiveForceForm resolvedConvectiveForceForm(ConvectiveForceForm form,
-                                                FreeSurfaceLinearisation linearisation);
+                                                FreeSurfaceLinearisation linearisation, bool maneuvering);
+
+struct TimeDomainOptions;
+/// True for a run of a maneuvering ship: sway or yaw rate in the slow state, or variableSlowState.
+bool isManeuveringRun(const TimeDomainOptions& options);
 
 /// Name used in outputs ("automatic", "tuck-m-terms", "pressure-integral").
 std::string convectiveForceFormName(ConvectiveForceForm form);

@@ -268,6 +268,20 @@ TEST(CliManeuver, DirectCouplingRunsTheWaveProblemInsideTheManeuver) {
   EXPECT_EQ(values[0], 0.0);
   EXPECT_NEAR(values[2], 180.0, 1e-9);
   EXPECT_LT(values[3], 0.0);
+
+  // After the warm-up, stderr says what the maneuver will cost, from the measured step and the calm-water
+  // run's length (here 20 s of ship time at the step of the JSON).
+  const CliRun told = runManeuverCli(
+      "--ship s175 --maneuver turning --rudder 35 --froude 0.15 --duration 20 --wave-amplitude 1.75 "
+      "--wave-length-ratio 1 --coupling direct --panels 300 --fs-panels-per-wavelength 6 --fs-domain 1.5 "
+      "--fs-beach 0.75 --warm-up-periods 1",
+      true);
+  ASSERT_EQ(told.exitCode, 0) << told.output;
+  const std::string expected =
+      "s of ship time in calm water) needs about " +
+      std::to_string(std::lround(20.0 / coupling["time_step_s"].get<double>())) + " more steps: about ";
+  EXPECT_NE(told.output.find("direct coupling: warm-up done, "), std::string::npos) << told.output;
+  EXPECT_NE(told.output.find(expected), std::string::npos) << told.output;
 }
 
 // Table coupling without a table file makes the table on demand from the ship file's seakeeping hull on

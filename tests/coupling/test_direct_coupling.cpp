@@ -12,6 +12,7 @@
 #include "core/common/errors.hpp"
 #include "core/common/parameter_spec.hpp"
 #include "core/coupling/direct_coupling.hpp"
+#include "core/coupling/drift_table_builder.hpp"
 #include "core/drift/mean_drift.hpp"
 #include "core/mesh/builtin_hulls.hpp"
 #include "core/seakeeping/rigid_body.hpp"
@@ -68,8 +69,11 @@ TEST(DirectCoupling, StraightCourseLoadsAreTheDriftOfTheWaveRunAndStayThere) {
   parameters.speed = speed;
   seakeeping::TimeDomainOptions numerics = options.numerics;
   numerics.speed = speed;
+  // The direct coupling is a maneuvering run: its automatic convective force is the pressure integral.
+  numerics.convectiveForce = seakeeping::ConvectiveForceForm::PressureIntegral;
   const seakeeping::WaveResult result = seakeeping::runWave(body, parameters, options.modes, numerics);
   ASSERT_TRUE(result.settled);
+  EXPECT_EQ(result.discretisation.convectiveForce, "pressure-integral");
   drift::MeanDriftOptions driftOptions;
   driftOptions.rho = kRho;
   driftOptions.farField = false;
@@ -124,4 +128,49 @@ TEST(DirectCoupling, TheFrozenWaveFollowsTheHeading) {
   EXPECT_THROW(direct.advance(turned), InputError);
   EXPECT_THROW(coupling::DirectWaveLoads(body, coupling::makeEarthWave(0.0, wave.omega, kPi), speed, options),
                InputError);
+}
+
+// The automatic convective force of a maneuvering ship is the pressure integral (docs/coupling.md, "The
+// convective force of a maneuvering ship"): in the direct coupling, in every row of a table that tabulates
+// drift angle or yaw rate (its straight-course rows too, so that the interpolation does not cross from one
+// form to the other), and in a run with sway or yaw rate; a straight-course run and a straight-course table
+// keep Tuck's m-term form, and a form the user names is kept.
+TEST(DirectCoupling, AManeuveringShipsConvectiveForceIsThePressureIntegral) {
+  using seakeeping::ConvectiveForceForm;
+  seakeeping::TimeDomainOptions straight;
+  straight.speed = 1.0;
+  EXPECT_FALSE(seakeeping::isManeuveringRun(straight));
+  seakeeping::TimeDomainOptions drifting = straight;
+  drifting.sway = 0.1;
+  seakeeping::TimeDomainOptions yawing = straight;
+  yawing.yawRate = -0.01;
+  seakeeping::TimeDomainOptions variable = straight;
+  variable.variableSlowState = true;
+  for (const auto& options : {drifting, yawing, variable}) {
+    EXPECT_TRUE(seakeeping::isManeuveringRun(options));
+    EXPECT_EQ(seakeeping::resolvedConvectiveForceForm(options.convectiveForce, options.linearisation, true),
+              ConvectiveForceForm::PressureIntegral);
+  }
+  EXPECT_EQ(seakeeping::resolvedConvectiveForceForm(ConvectiveForceForm::Automatic,
+                                                    seakeeping::FreeSurfaceLinearisation::DoubleBody, false),
+            ConvectiveForceForm::TuckMTerms);
+  EXPECT_EQ(seakeeping::resolvedConvectiveForceForm(ConvectiveForceForm::TuckMTerms,
+                                                    seakeeping::FreeSurfaceLinearisation::DoubleBody, true),
+            ConvectiveForceForm::TuckMTerms);
+
+  const seakeeping::SeakeepingBody body = coarseWigley();
+  coupling::DriftTableRunSettings settings;
+  settings.length = kLength;
+  settings.beam = 0.3;
+  const auto form = [&](bool maneuvering) {
+    const coupling::DriftTable table =
+        coupling::emptyDriftTable("wigley", body, settings, maneuvering, "test");
+    for (const auto& [key, value] : table.metadata.other) {
+      if (key == "convective_force")
+        return value;
+    }
+    return std::string("(missing)");
+  };
+  EXPECT_EQ(form(true), "pressure-integral");
+  EXPECT_EQ(form(false), "tuck-m-terms");
 }

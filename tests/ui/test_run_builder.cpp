@@ -40,6 +40,35 @@ maneuvering::ManeuverResult runJob(const GuiScenario& scenario,
   return result;
 }
 
+/// Records the reports; cancels once a stage names `cancelAt`.
+struct RecordingProgress final : ProgressSink {
+  std::vector<std::pair<double, std::string>> reports;
+  std::string cancelAt;
+  bool cancel = false;
+  void report(double fraction, const std::string& stage) override {
+    reports.emplace_back(fraction, stage);
+    if (!cancelAt.empty() && stage.find(cancelAt) != std::string::npos)
+      cancel = true;
+  }
+  bool cancelRequested() const override { return cancel; }
+  bool anyStage(const std::string& text) const {
+    return std::any_of(reports.begin(), reports.end(),
+                       [&text](const auto& entry) { return entry.second.find(text) != std::string::npos; });
+  }
+};
+
+/// Runs the job with a progress sink that cancels once a stage names cancelAt; true when it stopped with
+/// CancelledError. The reports go to progress.
+bool stopsWhenCancelled(const SimulationJob& job, RecordingProgress& progress, const std::string& cancelAt) {
+  progress.cancelAt = cancelAt;
+  try {
+    job.compute(progress, {});
+  } catch (const CancelledError&) {
+    return true;
+  }
+  return false;
+}
+
 bool anyNonZero(const std::vector<double>& values) {
   return std::any_of(values.begin(), values.end(), [](double value) { return value != 0.0; });
 }
@@ -201,23 +230,6 @@ class RunBuilderTest : public QObject {
     scenario.onDemandTable.speedsMS = std::vector<double>{6.2};
     scenario.onDemandTable.headingsDeg = std::vector<double>{0, 180};
 
-    /// Records the reports; cancels once a stage names `cancelAt`.
-    struct RecordingProgress final : ProgressSink {
-      std::vector<std::pair<double, std::string>> reports;
-      std::string cancelAt;
-      bool cancel = false;
-      void report(double fraction, const std::string& stage) override {
-        reports.emplace_back(fraction, stage);
-        if (!cancelAt.empty() && stage.find(cancelAt) != std::string::npos)
-          cancel = true;
-      }
-      bool cancelRequested() const override { return cancel; }
-      bool anyStage(const std::string& text) const {
-        return std::any_of(reports.begin(), reports.end(), [&text](const auto& entry) {
-          return entry.second.find(text) != std::string::npos;
-        });
-      }
-    };
     const auto notesOf = [](const SimulationJob& job) {
       std::string text;
       for (const std::string& note : job.notes->take())
@@ -227,14 +239,7 @@ class RunBuilderTest : public QObject {
 
     const auto interrupted = makeManeuverJob(scenario);
     RecordingProgress first;
-    first.cancelAt = "row 2/2";
-    bool cancelled = false;
-    try {
-      interrupted->compute(first, {});
-    } catch (const CancelledError&) {
-      cancelled = true;
-    }
-    QVERIFY(cancelled);
+    QVERIFY(stopsWhenCancelled(*interrupted, first, "row 2/2"));
     QVERIFY(first.anyStage("drift table made on demand, row 1/2 (U 6.2 m/s, heading 0 deg)"));
     const std::string interruptedNotes = notesOf(*interrupted);
     QVERIFY2(interruptedNotes.find("interrupted with 1 of 2 rows") != std::string::npos,
@@ -267,6 +272,46 @@ class RunBuilderTest : public QObject {
     QVERIFY(a.series.waveSurgeForce == b.series.waveSurgeForce);
     QVERIFY(a.series.x == b.series.x);
     qunsetenv("HELMWAVE_CACHE_DIR");
+  }
+
+  // Direct coupling in the GUI (coarse wave problem): the job builds the ship's wave problem as helmwave-cli
+  // maneuver --coupling direct does, warms it up with progress, advances it with the maneuver and records the
+  // loads (head seas at the start: added resistance), with a note naming the wave problem; a drift table in
+  // the scenario is not used; a cancel during the warm-up stops the run.
+  void directCouplingRunsInTheGui() {
+    GuiScenario scenario = readScenarioFile(kWaveScenario);
+    scenario.waveCoupling = WaveCoupling::Direct;  // the scenario's drift table stays set and is not read
+    scenario.duration = 40.0;
+    scenario.waveProblem.panels = 300;
+    scenario.waveProblem.fsPanelsPerWavelength = 6.0;
+    scenario.waveProblem.fsDomain = 1.5;
+    scenario.waveProblem.fsBeach = 0.75;
+    const maneuvering::MmgShip ship = maneuvering::loadShip(scenario.ship);
+    QVERIFY(!calmWaterReason(scenario, ship).has_value());
+    QVERIFY(!couplingFields(scenario).driftTable.has_value());
+
+    const auto job = makeManeuverJob(scenario);
+    RecordingProgress progress;
+    const maneuvering::ManeuverResult result = job->compute(progress, {});
+    const auto& s = result.series;
+    QVERIFY(s.size() > 10);
+    QVERIFY(anyNonZero(s.waveSwayForce) || anyNonZero(s.waveYawMoment));
+    QVERIFY(s.waveSurgeForce.front() < 0.0);  // head seas at the start: added resistance
+    QCOMPARE(s.encounterFrequency.size(), s.size());
+    QVERIFY(progress.anyStage("direct coupling: loading the seakeeping hull"));
+    std::string notes;
+    for (const std::string& note : job->notes->take())
+      notes += note + "\n";
+    QVERIFY2(notes.find("direct coupling: 342 hull + ") != std::string::npos, notes.c_str());
+    std::string warnings;
+    for (const std::string& warning : job->warnings->take())
+      warnings += warning + "\n";
+    QVERIFY2(warnings.find("direct coupling: the forward-speed drift loads are not yet validated") !=
+                 std::string::npos,
+             warnings.c_str());
+
+    RecordingProgress cancelling;
+    QVERIFY(stopsWhenCancelled(*makeManeuverJob(scenario), cancelling, "direct coupling: loading"));
   }
 };
 

@@ -16,7 +16,7 @@ enum class WaveLengthInput { Wavelength, LambdaOverL, Period };
 /// How the mean wave loads enter the maneuver (docs/coupling.md).
 enum class WaveCoupling {
   Table,   ///< X_W, Y_W, N_W interpolated from a drift table (coupling::TableWaveLoads)
-  Direct,  ///< the seakeeping solver inside the maneuver (helmwave-cli only so far; the GUI refuses it)
+  Direct,  ///< the seakeeping solver inside the maneuver (coupling::DirectWaveLoads; driftTable unused)
 };
 
 /// Linearisation of the free-surface conditions of the seakeeping solver (method.md section 4).

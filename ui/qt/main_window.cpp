@@ -754,9 +754,10 @@ void MainWindow::updateCouplingStatus() {
     return;
   }
   if (scenario_.waveCoupling == WaveCoupling::Direct) {
-    wavesPanel_->showCouplingStatus(
-        tr("<b>Direct coupling is not in the GUI yet</b> (helmwave-cli maneuver --coupling direct): a run "
-           "stops with a message; choose Table."));
+    wavesPanel_->showCouplingStatus(tr(
+        "<b>Wave loads coupled (direct):</b> the seakeeping solver runs with the maneuver on the ship's "
+        "seakeeping hull, with its speed, drift angle and yaw rate (docs/coupling.md). Slow: minutes on "
+        "coarse wave-problem numerics, up to an hour at the defaults; progress and Cancel as for any run."));
     return;
   }
   if (scenario_.driftTable.empty()) {

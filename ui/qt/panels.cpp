@@ -12,7 +12,6 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSpinBox>
-#include <QStandardItemModel>
 #include <QVBoxLayout>
 #include <cmath>
 #include <initializer_list>
@@ -255,14 +254,12 @@ WavesPanel::WavesPanel(QWidget* parent) : QWidget(parent) {
   derived_ = statsLabel();
   coupling_ = new QComboBox;
   coupling_->addItem(tr("Table (drift table)"));
-  coupling_->addItem(tr("Direct (seakeeping solver; helmwave-cli only)"));
+  coupling_->addItem(tr("Direct (seakeeping solver in the maneuver)"));
   coupling_->setToolTip(
       tr("How the mean wave loads X_W, Y_W, N_W enter the maneuver: interpolated from a drift table "
-         "(fast), or computed by the seakeeping solver during the run (helmwave-cli maneuver --coupling "
-         "direct; not in the GUI yet)"));
-  // Direct coupling is not in the GUI yet: shown (so the choice is visible) but not selectable.
-  if (auto* model = qobject_cast<QStandardItemModel*>(coupling_->model()))
-    model->item(1)->setEnabled(false);
+         "(fast once the table exists), or computed by the seakeeping solver running with the maneuver, "
+         "with the ship's drift angle and yaw rate in the wave problem (as helmwave-cli maneuver --coupling "
+         "direct; minutes to an hour at the default numerics, see the Numerics dock; docs/coupling.md)"));
   driftTable_ = new QLineEdit;
   driftTable_->setPlaceholderText(tr("made on demand (cached)"));
   driftTable_->setClearButtonEnabled(true);
@@ -301,6 +298,10 @@ WavesPanel::WavesPanel(QWidget* parent) : QWidget(parent) {
     for (QWidget* input : std::initializer_list<QWidget*>{amplitude_, lengthInput_, lengthValue_, direction_,
                                                           coupling_, driftTable_, browseDriftTable_})
       input->setEnabled(waves);
+    // The direct coupling computes the loads itself: no drift table.
+    const bool table = coupling_->currentIndex() == 0;
+    driftTable_->setEnabled(waves && table);
+    browseDriftTable_->setEnabled(waves && table);
     updateDerived();
     emit changed();
   };

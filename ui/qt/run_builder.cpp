@@ -8,6 +8,7 @@
 
 #include "core/common/conventions.hpp"
 #include "core/common/errors.hpp"
+#include "core/coupling/direct_coupling.hpp"
 #include "core/coupling/earth_wave.hpp"
 #include "core/scenario/drift_table_cache.hpp"
 #include "core/scenario/ship_wave_problem.hpp"
@@ -69,7 +70,7 @@ scenario::WaveFields waveFields(const GuiScenario& scenario) {
 scenario::CouplingFields couplingFields(const GuiScenario& scenario) {
   scenario::CouplingFields fields;
   fields.mode = scenario.waveCoupling == WaveCoupling::Direct ? "direct" : "table";
-  if (!scenario.driftTable.empty()) {
+  if (scenario.waveCoupling == WaveCoupling::Table && !scenario.driftTable.empty()) {
     fields.driftTable = scenario.driftTable;
     return fields;
   }
@@ -84,8 +85,11 @@ std::optional<std::string> calmWaterReason(const GuiScenario& scenario, const ma
     return std::nullopt;
   if (!ship.seakeeping || ship.seakeeping->hull.empty())
     return "ship '" + ship.name +
-           "' has no hull mesh linked (its ship file has no \"seakeeping\" section), so no drift table "
-           "exists for it: the run is the calm-water maneuver; the wave field is drawn for orientation only";
+           "' has no hull mesh linked (its ship file has no \"seakeeping\" section), so " +
+           (scenario.waveCoupling == WaveCoupling::Direct
+                ? std::string("no wave problem can be solved for it")
+                : std::string("no drift table exists for it")) +
+           ": the run is the calm-water maneuver; the wave field is drawn for orientation only";
   return std::nullopt;
 }
 
@@ -225,6 +229,27 @@ std::filesystem::path onDemandDriftTable(const maneuvering::MmgShip& ship, doubl
   }
 }
 
+/// The direct coupling of a run in waves, as helmwave-cli maneuver --coupling direct builds it (the ship's
+/// wave problem, scenario::shipDirectCouplingOptions, warmed up on the approach course with progress and
+/// cancel). The warning on the unvalidated forward-speed loads goes to warnings.
+std::unique_ptr<coupling::DirectWaveLoads> makeDirectCoupling(const maneuvering::MmgShip& ship,
+                                                              double approachSpeed,
+                                                              const coupling::EarthWave& wave,
+                                                              const scenario::CouplingFields& section,
+                                                              ProgressSink& progress, RunWarnings& warnings) {
+  progress.report(0.0, "direct coupling: loading the seakeeping hull");
+  const scenario::ShipWaveBody body =
+      scenario::shipWaveProblemBody(ship, section.waveProblem.panels, "direct coupling");
+  const coupling::DirectCouplingOptions options =
+      scenario::shipDirectCouplingOptions(section.waveProblem, ship.density, std::nullopt, false);
+  auto direct =
+      std::make_unique<coupling::DirectWaveLoads>(body.body, wave, approachSpeed, options, &progress);
+  warnings.add(
+      "warning: direct coupling: the forward-speed drift loads are not yet validated (docs/drift.md); the "
+      "maneuver's loads are the near-field mean over the last encounter period");
+  return direct;
+}
+
 }  // namespace
 
 std::shared_ptr<const SimulationJob> makeManeuverJob(const GuiScenario& scenario) {
@@ -244,15 +269,21 @@ std::shared_ptr<const SimulationJob> makeManeuverJob(const GuiScenario& scenario
     progress.report(0.0, "reading ship data");
     const maneuvering::MmgShip ship = maneuvering::loadShip(snapshot.ship);
     maneuvering::ManeuverSettings settings = makeManeuverSettings(snapshot, ship);
-    // In waves: the CLI's wave and table-coupled loads (alive until simulateManeuver returns).
+    // In waves: the CLI's wave and table-coupled or direct loads (alive until simulateManeuver returns).
     std::optional<scenario::WaveLoadModel> waves;
+    std::optional<coupling::EarthWave> directWave;
+    std::unique_ptr<coupling::DirectWaveLoads> direct;
     if (!snapshot.calmWater && !calmWaterReason(snapshot, ship)) {
       const scenario::WaveFields wave = waveFields(snapshot);
       scenario::CouplingFields section = couplingFields(snapshot);
       // The wave's checks before a table is made; zero amplitude is exactly the calm-water maneuver.
       const std::optional<coupling::EarthWave> earthWave = scenario::makeScenarioWave(wave, ship);
       const bool onDemand = section.mode.value_or("table") == "table" && !section.driftTable;
-      if (earthWave && earthWave->amplitude > 0.0) {
+      if (earthWave && earthWave->amplitude > 0.0 && section.mode == "direct") {
+        direct = makeDirectCoupling(ship, settings.approachSpeed, *earthWave, section, progress, *warnings);
+        directWave = earthWave;
+        settings.externalLoads = coupling::externalLoadFunction(*direct);
+      } else if (earthWave && earthWave->amplitude > 0.0) {
         if (onDemand)
           section.driftTable = onDemandDriftTable(ship, settings.approachSpeed, earthWave->waveLength,
                                                   section, progress, *notes);
@@ -274,12 +305,26 @@ std::shared_ptr<const SimulationJob> makeManeuverJob(const GuiScenario& scenario
     // One preview point per 2 % of L/U0 keeps the copies the worker makes small.
     const double spacing = 0.02 * ship.lpp / std::max(settings.approachSpeed, 1e-6);
     PreviewRecorder recorder(header, spacing, partial);
-    settings.onAcceptedStep = [&recorder](const maneuvering::BodyFrameState& state) {
+    // The direct coupling's wave problem advances with every accepted sample, before the preview sees it.
+    const maneuvering::AcceptedStepFunction advanceWaveProblem =
+        direct ? coupling::acceptedStepFunction(*direct) : maneuvering::AcceptedStepFunction{};
+    settings.onAcceptedStep = [&recorder, &advanceWaveProblem](const maneuvering::BodyFrameState& state) {
+      if (advanceWaveProblem)
+        advanceWaveProblem(state);
       recorder.record(state);
     };
     maneuvering::ManeuverResult result = maneuvering::simulateManeuver(model, settings, &progress);
     if (waves)
       coupling::fillWaveColumns(waves->wave, result.series);
+    if (direct) {
+      coupling::fillWaveColumns(*directWave, result.series);
+      std::ostringstream note;
+      note << "direct coupling: " << direct->hullPanels() << " hull + " << direct->freeSurfacePanels()
+           << " free-surface panels, " << direct->steps() << " seakeeping steps of " << direct->timeStep()
+           << " s (" << 1e3 * direct->secondsPerStep() << " ms a step), " << direct->records().size()
+           << " load refits";
+      notes->add(note.str());
+    }
     return result;
   };
   return job;

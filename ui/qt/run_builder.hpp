@@ -23,7 +23,7 @@ maneuvering::ManeuverSettings makeManeuverSettings(const GuiScenario& scenario,
 /// The scenario's wave as the core's "waves" section (calm, amplitude, length field, direction chi0).
 scenario::WaveFields waveFields(const GuiScenario& scenario);
 /// The scenario's coupling choice as the core's "coupling" section: the drift table chosen, or without one
-/// the wave problem and grid of the table made on demand (table mode).
+/// the wave problem and grid of the table made on demand (table mode); direct mode: the wave problem.
 scenario::CouplingFields couplingFields(const GuiScenario& scenario);
 
 /// Why a run of scenario with ship stays in calm water although a wave is set (one sentence for the Waves
@@ -41,7 +41,10 @@ std::optional<std::string> calmWaterReason(const GuiScenario& scenario, const ma
 /// row in the stage, cancel between time steps (the finished rows stay cached; the next run resumes), a
 /// cached table at once; the job's notes receive "drift table: made on demand, N rows, cached in FILE" or
 /// "drift table: cached table reused (...)". The job's warnings receive the wave warnings (linear range,
-/// unsettled table rows, clamped lookups). Partial results are streamed from the integrator's accepted
+/// unsettled table rows, clamped lookups). Direct coupling builds the wave problem as helmwave-cli maneuver
+/// --coupling direct does (scenario::shipWaveProblemBody, scenario::shipDirectCouplingOptions), warms it up
+/// with progress and cancel, advances it with every accepted sample and notes "direct coupling: N hull + M
+/// free-surface panels, ...". Partial results are streamed from the integrator's accepted
 /// samples (ManeuverSettings::onAcceptedStep, thinned to one per 0.02 L/U0); the final result replaces them.
 std::shared_ptr<const SimulationJob> makeManeuverJob(const GuiScenario& scenario);
 
