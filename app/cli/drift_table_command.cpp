@@ -92,6 +92,9 @@ void runDriftTableCommand(const DriftTableOptions& options) {
   grid.driftAnglesDeg = driftAngles;
   grid.yawRates = yawRates;
   const bool maneuvering = grid.maneuvering();
+  if (maneuvering)
+    std::cerr << "helmwave-cli: warning: --drift-angles/--yaw-rates: "
+              << coupling::kManeuveringDriftLoadsWarning << "\n";
   coupling::DriftTableRunSettings settings;
   settings.modes = modes;
   settings.numerics = options.numerics;

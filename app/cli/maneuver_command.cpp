@@ -70,7 +70,7 @@ struct ManeuverOptions {
   std::optional<int> panels;
   seakeeping::TimeDomainOptions numerics = timeDomainCliDefaults();
   double warmUpPeriods = coupling::DirectCouplingOptions{}.warmUpPeriods;
-  std::string waveProblemState = "full";
+  std::string waveProblemState = "straight-course";
   /// The drift table made on demand (table coupling without --drift-table): speeds [m/s] (default: fractions
   /// scenario::kOnDemandSpeedFractions of the approach speed), relative headings [deg], slow states, cache
   /// directory.
@@ -205,6 +205,9 @@ void prepareDirectCoupling(const ManeuverOptions& options, const maneuvering::Mm
   warn(warnings,
        "warning: --coupling direct: the forward-speed drift loads are not yet validated "
        "(docs/drift.md); the maneuver's loads are the near-field mean over the last encounter period");
+  if (!direct.straightCourseWaveProblem)
+    warn(warnings,
+         std::string("warning: --wave-problem-state full: ") + coupling::kManeuveringDriftLoadsWarning);
 }
 
 /// After the direct coupling's warm-up, what the maneuver will cost, measured rather than estimated: the
@@ -252,6 +255,9 @@ std::filesystem::path onDemandDriftTable(const ManeuverOptions& options, const m
   warnShipLoading(ship, inputs.ship.hull, warnings);
   const coupling::DriftTableGrid& grid = inputs.grid;
   const seakeeping::SeakeepingBody& body = inputs.ship.body;
+  if (grid.maneuvering())
+    warn(warnings,
+         std::string("warning: --table-slow-state maneuvering: ") + coupling::kManeuveringDriftLoadsWarning);
 
   const std::filesystem::path directory = scenario::driftTableCacheDirectory(
       options.cacheDir ? std::optional<std::filesystem::path>(*options.cacheDir) : std::nullopt);
@@ -792,9 +798,12 @@ void registerManeuverCommand(CLI::App& application) {
                            "--coupling direct: encounter periods on the approach course before t = 0"),
        "--warm-up-periods"},
       {command
-           ->add_option("--wave-problem-state", options->waveProblemState,
-                        "--coupling direct: full (u, v, r in the wave problem) | straight-course (only the "
-                        "speed and the relative heading, as a drift table without drift angle and yaw rate)")
+           ->add_option(
+               "--wave-problem-state", options->waveProblemState,
+               "--coupling direct: straight-course (the default: only the speed and the relative "
+               "heading, as the drift table made on demand) | full (u, v, r in the wave problem: the "
+               "drift loads of a drifting, turning ship, not yet converged with the hull mesh, "
+               "docs/coupling.md)")
            ->check(CLI::IsMember({"full", "straight-course"})),
        "--wave-problem-state"}};
   for (const DirectFlag& flag : directFlags)

@@ -66,6 +66,7 @@ DirectWaveLoads::DirectWaveLoads(const seakeeping::SeakeepingBody& body, const E
   numerics.sway = 0.0;
   numerics.yawRate = 0.0;
   numerics.variableSlowState = true;
+  numerics.surgeOnlySlowState = options.straightCourseWaveProblem;
   numerics.estimateReady = options.numerics.estimateReady;
   waves::RegularWaveParameters initial;
   initial.amplitude = wave.amplitude;

@@ -42,10 +42,12 @@ struct DirectCouplingOptions {
   /// The loads are refitted at the first accepted maneuvering sample after this fraction of the current
   /// encounter period has passed since the last fit [-] (0: at every accepted sample).
   double updateFraction = 0.25;
-  /// true: the wave problem sees only the speed U = sqrt(u^2 + v^2) and the relative heading of the ship,
-  /// on a straight course (v = r = 0 in the basic flow, the m-terms and the drift), which is what a drift
-  /// table without drift-angle and yaw-rate columns tabulates. For comparisons with such tables.
-  bool straightCourseWaveProblem = false;
+  /// true (the default since 24 Dec): the wave problem sees only the speed U = sqrt(u^2 + v^2) and the
+  /// relative heading of the ship, on a straight course (v = r = 0 in the basic flow, the m-terms and the
+  /// drift), which is what a drift table without drift-angle and yaw-rate columns tabulates (the table made
+  /// on demand). false: the full slow state (u, v, r), whose drift loads are not yet converged with the
+  /// hull mesh (docs/coupling.md, "The convective force of a maneuvering ship").
+  bool straightCourseWaveProblem = true;
   /// Options of the drift evaluation (its density, yaw rate and far field are set by the coupling).
   drift::MeanDriftOptions drift;
 

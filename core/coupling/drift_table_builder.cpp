@@ -131,9 +131,16 @@ void fillDriftTable(DriftTable& table, const seakeeping::SeakeepingBody& body,
   const std::vector<DriftTableRowRequest> requests = grid.rows();
   // One force form for every row, the straight-course rows of a maneuvering table included, so that the
   // interpolation between them does not jump from one form to the other.
+  // A table being resumed keeps the form its metadata records.
   DriftTableRunSettings rowSettings = settings;
-  rowSettings.numerics.convectiveForce =
-      tableConvectiveForce(settings, table.hasDriftAngle || grid.maneuvering());
+  rowSettings.numerics.convectiveForce = tableConvectiveForce(settings, grid.maneuvering());
+  for (const auto& [key, value] : table.metadata.other) {
+    if (key == "convective_force" &&
+        settings.numerics.convectiveForce == seakeeping::ConvectiveForceForm::Automatic)
+      rowSettings.numerics.convectiveForce = value == "tuck-m-terms"
+                                                 ? seakeeping::ConvectiveForceForm::TuckMTerms
+                                                 : seakeeping::ConvectiveForceForm::PressureIntegral;
+  }
   if (events.filling) {
     const auto missing = std::count_if(requests.begin(), requests.end(), [&table](const auto& request) {
       return !containsRow(table, request);

@@ -61,6 +61,14 @@ DriftTable emptyDriftTable(const std::string& hullSpec, const seakeeping::Seakee
                            const DriftTableRunSettings& settings, bool maneuvering,
                            const std::string& createdBy);
 
+/// The warning of every table with drift angle or yaw rate, and of the direct coupling's full slow state:
+/// their drift loads are not converged with the hull mesh (docs/coupling.md, "The convective force of a
+/// maneuvering ship").
+inline constexpr const char* kManeuveringDriftLoadsWarning =
+    "the drift loads with drift angle and yaw rate are not converged with the hull mesh (the trailing "
+    "sheet's "
+    "vortex lines at the keel; docs/coupling.md, \"The convective force of a maneuvering ship\")";
+
 /// The convective force form of every row of a table (seakeeping::resolvedConvectiveForceForm): the pressure
 /// integral for a maneuvering table (drift angle or yaw rate tabulated) unless the settings name a form.
 seakeeping::ConvectiveForceForm tableConvectiveForce(const DriftTableRunSettings& settings, bool maneuvering);

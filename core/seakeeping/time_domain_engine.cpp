@@ -137,9 +137,10 @@ TimeDomainEngine::TimeDomainEngine(const SeakeepingBody& body, double omegaE, do
   constexpr double kBeachLimit = 0.9;
   int steps = options.stepsPerPeriod;
   if (steps == 0) {
-    const double automaticRate = options.variableSlowState && unitFlows_.size() == 3
-                                     ? std::max(convectiveRate, slowStateEnvelopeRate(body.length))
-                                     : convectiveRate;
+    const double automaticRate =
+        options.variableSlowState && !options.surgeOnlySlowState && unitFlows_.size() == 3
+            ? std::max(convectiveRate, slowStateEnvelopeRate(body.length))
+            : convectiveRate;
     // The weak short-wave instability grows with the convective Courant number at the gravity-wave limit,
     // C0 = 2 R / sqrt(g lambda_max): the automatic fraction goes from stabilityFactor at C0 = 0 (so that
     // U -> 0 gives the zero-speed step) to forwardSpeedStepFraction from C0 = 0.1 on.
@@ -208,7 +209,8 @@ void TimeDomainEngine::prepareSteadyFlow(const SeakeepingBody& body, ProgressSin
       progress->report(0.02, "double-body basic flow");
     basic_flow::BasicFlowOptions flowOptions;
     // A straight course (u only) of a symmetric hull has no lift; drift and yaw shed the trailing sheet.
-    flowOptions.trailingWake = o.sway != 0.0 || o.yawRate != 0.0 || o.variableSlowState;
+    flowOptions.trailingWake =
+        o.sway != 0.0 || o.yawRate != 0.0 || (o.variableSlowState && !o.surgeOnlySlowState);
     flowOptions.antisymmetricModes = false;
     flow = std::make_unique<basic_flow::BasicFlow>(hull_, flowOptions);
   }
@@ -329,6 +331,9 @@ void TimeDomainEngine::applySlowState(double u, double v, double r) {
         "seakeeping: the slow state can change only in a run prepared for it (variableSlowState)");
   if (!std::isfinite(u) || !std::isfinite(v) || !std::isfinite(r))
     throw InputError("seakeeping: the slow state (u, v, r) must be finite");
+  if (options_.surgeOnlySlowState && (v != 0.0 || r != 0.0))
+    throw InputError("seakeeping: the run was prepared for a straight course (surgeOnlySlowState): v = " +
+                     std::to_string(v) + " m/s, r = " + std::to_string(r) + " rad/s refused");
   const Eigen::Vector3d state(u, v, r);
   SteadyFlowFields combined = superposedFlow(state);
   Eigen::SparseMatrix<double> convective = grid_->convectiveOperator(combined.surfaceRelativeVelocity);

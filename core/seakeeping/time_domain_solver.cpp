@@ -62,7 +62,8 @@ ConvectiveForceForm resolvedConvectiveForceForm(ConvectiveForceForm form,
 }
 
 bool isManeuveringRun(const TimeDomainOptions& options) {
-  return options.variableSlowState || options.sway != 0.0 || options.yawRate != 0.0;
+  return (options.variableSlowState && !options.surgeOnlySlowState) || options.sway != 0.0 ||
+         options.yawRate != 0.0;
 }
 
 double stableTimeStep(double lambdaMax, double maximumConvectiveRate) {

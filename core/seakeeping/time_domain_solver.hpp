@@ -75,7 +75,8 @@ ConvectiveForceForm resolvedConvectiveForceForm(ConvectiveForceForm form,
                                                 FreeSurfaceLinearisation linearisation, bool maneuvering);
 
 struct TimeDomainOptions;
-/// True for a run of a maneuvering ship: sway or yaw rate in the slow state, or variableSlowState.
+/// True for a run of a maneuvering ship: sway or yaw rate in the slow state, or variableSlowState without
+/// surgeOnlySlowState.
 bool isManeuveringRun(const TimeDomainOptions& options);
 
 /// Name used in outputs ("automatic", "tuck-m-terms", "pressure-integral").
@@ -100,6 +101,11 @@ struct TimeDomainOptions {
   /// envelope of maneuvering slow states (kSlowStateSwayFraction, kSlowStateYawRateFactor) with a margin
   /// (kSlowStateConvectiveMargin).
   bool variableSlowState = false;
+  /// With variableSlowState: the slow state changes in u only, v = r = 0 throughout (the straight-course
+  /// wave problem of the direct coupling, coupling::DirectCouplingOptions::straightCourseWaveProblem). No
+  /// trailing sheet, the automatic step covers u up to its initial value (with the margin, no sway and yaw
+  /// envelope), the convective force is that of a straight course, and a sway or yaw rate is refused.
+  bool surgeOnlySlowState = false;
   FreeSurfaceLinearisation linearisation = FreeSurfaceLinearisation::DoubleBody;
   /// Evaluation of the convective force term at forward speed.
   ConvectiveForceForm convectiveForce = ConvectiveForceForm::Automatic;

@@ -277,9 +277,9 @@ TEST(CliManeuver, DirectCouplingRunsTheWaveProblemInsideTheManeuver) {
       "--fs-beach 0.75 --warm-up-periods 1",
       true);
   ASSERT_EQ(told.exitCode, 0) << told.output;
-  const std::string expected =
-      "s of ship time in calm water) needs about " +
-      std::to_string(std::lround(20.0 / coupling["time_step_s"].get<double>())) + " more steps: about ";
+  const std::string expected = "s of ship time in calm water) needs about " +
+                               std::to_string(std::lround(20.0 / coupling["time_step_s"].get<double>())) +
+                               " more steps: about ";
   EXPECT_NE(told.output.find("direct coupling: warm-up done, "), std::string::npos) << told.output;
   EXPECT_NE(told.output.find(expected), std::string::npos) << told.output;
 }

@@ -53,13 +53,15 @@ coupling::DirectCouplingOptions coarseOptions() {
 // of the earth-fixed wave at the moving ship (e.g. the sign of k X) restarts the response with a transient
 // that moves the loads by far more than the 0.5 % allowed (14 %; found 0.04 %; a phase taken at the step
 // grid's time instead of the sample's, up to half a step off, gave 0.5 %). The yaw moment about midship is
-// N_G + x_G Y.
-TEST(DirectCoupling, StraightCourseLoadsAreTheDriftOfTheWaveRunAndStayThere) {
+// N_G + x_G Y. Both wave-problem states: the straight-course one (the default: the convective force of a
+// straight course) and the full slow state (the pressure integral of a maneuvering run).
+void expectStraightCourseLoadsOfTheWaveRun(bool straightCourseWaveProblem) {
   const seakeeping::SeakeepingBody body = coarseWigley();
   const double speed = 0.2 * std::sqrt(kGravity * kLength);
   const coupling::EarthWave wave =
       coupling::makeEarthWave(0.01, waves::frequencyFromWaveLength(1.25 * kLength), kPi);
-  const coupling::DirectCouplingOptions options = coarseOptions();
+  coupling::DirectCouplingOptions options = coarseOptions();
+  options.straightCourseWaveProblem = straightCourseWaveProblem;
   coupling::DirectWaveLoads direct(body, wave, speed, options);
 
   waves::RegularWaveParameters parameters;
@@ -69,11 +71,11 @@ TEST(DirectCoupling, StraightCourseLoadsAreTheDriftOfTheWaveRunAndStayThere) {
   parameters.speed = speed;
   seakeeping::TimeDomainOptions numerics = options.numerics;
   numerics.speed = speed;
-  // The direct coupling is a maneuvering run: its automatic convective force is the pressure integral.
-  numerics.convectiveForce = seakeeping::ConvectiveForceForm::PressureIntegral;
+  // The full slow state is a maneuvering run: its automatic convective force is the pressure integral.
+  if (!straightCourseWaveProblem)
+    numerics.convectiveForce = seakeeping::ConvectiveForceForm::PressureIntegral;
   const seakeeping::WaveResult result = seakeeping::runWave(body, parameters, options.modes, numerics);
   ASSERT_TRUE(result.settled);
-  EXPECT_EQ(result.discretisation.convectiveForce, "pressure-integral");
   drift::MeanDriftOptions driftOptions;
   driftOptions.rho = kRho;
   driftOptions.farField = false;
@@ -101,6 +103,14 @@ TEST(DirectCoupling, StraightCourseLoadsAreTheDriftOfTheWaveRunAndStayThere) {
   }
 }
 
+TEST(DirectCoupling, StraightCourseLoadsAreTheDriftOfTheWaveRunAndStayThere) {
+  expectStraightCourseLoadsOfTheWaveRun(true);
+}
+
+TEST(DirectCoupling, StraightCourseLoadsOfTheFullSlowStateAreThoseOfTheWaveRunToo) {
+  expectStraightCourseLoadsOfTheWaveRun(false);
+}
+
 // The frozen wave follows the ship's heading: after a turn to psi = -90 deg (starboard) the head sea of the
 // start comes from port, chi = chi0 - psi = 270 deg, and its encounter frequency is the beam-sea one,
 // omega - k v sin chi with the sway v. A sample earlier than the last one is refused.
@@ -112,6 +122,7 @@ TEST(DirectCoupling, TheFrozenWaveFollowsTheHeading) {
   coupling::DirectCouplingOptions options = coarseOptions();
   options.warmUpPeriods = 3.0;
   options.updateFraction = 0.0;
+  options.straightCourseWaveProblem = false;  // the sway velocity enters the encounter frequency
   coupling::DirectWaveLoads direct(body, wave, speed, options);
   maneuvering::BodyFrameState turned;
   turned.time = 0.05;
@@ -146,6 +157,9 @@ TEST(DirectCoupling, AManeuveringShipsConvectiveForceIsThePressureIntegral) {
   yawing.yawRate = -0.01;
   seakeeping::TimeDomainOptions variable = straight;
   variable.variableSlowState = true;
+  seakeeping::TimeDomainOptions surgeOnly = variable;  // the straight-course wave problem of a maneuver
+  surgeOnly.surgeOnlySlowState = true;
+  EXPECT_FALSE(seakeeping::isManeuveringRun(surgeOnly));
   for (const auto& options : {drifting, yawing, variable}) {
     EXPECT_TRUE(seakeeping::isManeuveringRun(options));
     EXPECT_EQ(seakeeping::resolvedConvectiveForceForm(options.convectiveForce, options.linearisation, true),

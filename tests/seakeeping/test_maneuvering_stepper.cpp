@@ -59,23 +59,29 @@ void accumulate(const WaveStepper& a, const WaveStepper& b, Difference& differen
 // stepped). Scaling the sway unit flow into the surge one (a wrong weight) or dropping the yaw-rate block
 // from the weights fails it only when v or r are non-zero, which the next test covers.
 TEST(ManeuveringStepper, UnitFlowsAtTheStraightCourseGiveTheStraightRun) {
-  const StepperCase setup = coarseWigleyAtSpeed();
-  WaveStepper straight(setup.body, setup.wave, setup.modes, setup.options);
-  TimeDomainOptions variable = setup.options;
-  variable.variableSlowState = true;
-  WaveStepper superposed(setup.body, setup.wave, setup.modes, variable);
-  ASSERT_EQ(straight.timeStep(), superposed.timeStep());
-  EXPECT_EQ(superposed.slowState(), Eigen::Vector3d(setup.options.speed, 0.0, 0.0));
-  Difference difference;
-  Vector6d motionSize = Vector6d::Zero(), forceSize = Vector6d::Zero();
-  for (int n = 0; n < 300; ++n) {
-    straight.step();
-    superposed.step();
-    accumulate(superposed, straight, difference, motionSize, forceSize);
+  // Both convective force forms (a changing slow state's automatic one is the pressure integral; the straight
+  // course's the m-term form), each the same in the two runs.
+  for (const ConvectiveForceForm form :
+       {ConvectiveForceForm::TuckMTerms, ConvectiveForceForm::PressureIntegral}) {
+    StepperCase setup = coarseWigleyAtSpeed();
+    setup.options.convectiveForce = form;
+    WaveStepper straight(setup.body, setup.wave, setup.modes, setup.options);
+    TimeDomainOptions variable = setup.options;
+    variable.variableSlowState = true;
+    WaveStepper superposed(setup.body, setup.wave, setup.modes, variable);
+    ASSERT_EQ(straight.timeStep(), superposed.timeStep());
+    EXPECT_EQ(superposed.slowState(), Eigen::Vector3d(setup.options.speed, 0.0, 0.0));
+    Difference difference;
+    Vector6d motionSize = Vector6d::Zero(), forceSize = Vector6d::Zero();
+    for (int n = 0; n < 300; ++n) {
+      straight.step();
+      superposed.step();
+      accumulate(superposed, straight, difference, motionSize, forceSize);
+    }
+    ASSERT_GT(motionSize(2), 1e-3);
+    EXPECT_LT(difference.motion, 1e-7 * motionSize.maxCoeff()) << convectiveForceFormName(form);
+    EXPECT_LT(difference.force, 1e-7 * forceSize.maxCoeff()) << convectiveForceFormName(form);
   }
-  ASSERT_GT(motionSize(2), 1e-3);
-  EXPECT_LT(difference.motion, 1e-7 * motionSize.maxCoeff());
-  EXPECT_LT(difference.force, 1e-7 * forceSize.maxCoeff());
 }
 
 // setSlowState at the start gives the run built at that state: a Wigley drifting and turning (drift angle

@@ -182,11 +182,14 @@ class TableRowProgress final : public ProgressSink {
 /// leaves the finished rows cached (the next run resumes).
 std::filesystem::path onDemandDriftTable(const maneuvering::MmgShip& ship, double approachSpeed,
                                          double waveLength, const scenario::CouplingFields& section,
-                                         ProgressSink& progress, RunWarnings& notes) {
+                                         ProgressSink& progress, RunWarnings& notes, RunWarnings& warnings) {
   progress.report(0.0, "drift table made on demand: loading the seakeeping hull");
   const scenario::OnDemandDriftTableInputs inputs =
       scenario::onDemandDriftTableInputs(ship, approachSpeed, waveLength, section.waveProblem, section.table,
                                          "table coupling without a drift table");
+  if (inputs.grid.maneuvering())
+    warnings.add(std::string("warning: drift table made on demand with the maneuvering slow state: ") +
+                 coupling::kManeuveringDriftLoadsWarning);
   const std::filesystem::path directory = scenario::driftTableCacheDirectory(std::nullopt);
   TableRowProgress rows(progress);
   std::size_t total = 0;
@@ -241,7 +244,8 @@ std::unique_ptr<coupling::DirectWaveLoads> makeDirectCoupling(const maneuvering:
   const scenario::ShipWaveBody body =
       scenario::shipWaveProblemBody(ship, section.waveProblem.panels, "direct coupling");
   const coupling::DirectCouplingOptions options =
-      scenario::shipDirectCouplingOptions(section.waveProblem, ship.density, std::nullopt, false);
+      scenario::shipDirectCouplingOptions(section.waveProblem, ship.density, std::nullopt,
+                                          coupling::DirectCouplingOptions{}.straightCourseWaveProblem);
   auto direct =
       std::make_unique<coupling::DirectWaveLoads>(body.body, wave, approachSpeed, options, &progress);
   warnings.add(
@@ -286,7 +290,7 @@ std::shared_ptr<const SimulationJob> makeManeuverJob(const GuiScenario& scenario
       } else if (earthWave && earthWave->amplitude > 0.0) {
         if (onDemand)
           section.driftTable = onDemandDriftTable(ship, settings.approachSpeed, earthWave->waveLength,
-                                                  section, progress, *notes);
+                                                  section, progress, *notes, *warnings);
         progress.report(0.0, "reading the drift table");
         waves = scenario::makeWaveLoadModel(wave, section, ship,
                                             [warnings](const std::string& text) { warnings->add(text); });
