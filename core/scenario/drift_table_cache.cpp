@@ -1,5 +1,6 @@
 #include "core/scenario/drift_table_cache.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -141,6 +142,45 @@ std::filesystem::path driftTableCacheDirectory(const std::optional<std::filesyst
       "--cache-dir DIR, or give a table file with --drift-table FILE");
 }
 
+namespace {
+
+/// The cached table at file when its key is key; nothing for a missing, unreadable (e.g. truncated by hand)
+/// or foreign file, which is then computed again.
+std::optional<coupling::DriftTable> readCachedTable(const std::filesystem::path& file,
+                                                    const std::string& key) {
+  std::error_code error;
+  if (!std::filesystem::exists(file, error))
+    return std::nullopt;
+  try {
+    coupling::DriftTable table = coupling::readDriftTable(file);
+    if (metadataValue(table, "cache_key") == key)
+      return table;
+  } catch (const Error&) {
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+DriftTableCacheStatus driftTableCacheStatus(const std::filesystem::path& directory,
+                                            const std::string& hullSpec,
+                                            const seakeeping::SeakeepingBody& body,
+                                            const coupling::DriftTableRunSettings& settings,
+                                            const coupling::DriftTableGrid& grid) {
+  const std::string key = driftTableCacheKey(hullSpec, body, settings, grid);
+  DriftTableCacheStatus status;
+  status.file = directory / driftTableCacheFileName(key);
+  const std::vector<coupling::DriftTableRowRequest> requests = grid.rows();
+  status.rows = requests.size();
+  if (const std::optional<coupling::DriftTable> table = readCachedTable(status.file, key)) {
+    status.rowsCached = static_cast<std::size_t>(std::count_if(
+        requests.begin(), requests.end(), [&table](const coupling::DriftTableRowRequest& request) {
+          return coupling::containsRow(*table, request);
+        }));
+  }
+  return status;
+}
+
 CachedDriftTable cachedDriftTable(const std::filesystem::path& directory, const std::string& hullSpec,
                                   const seakeeping::SeakeepingBody& body,
                                   const coupling::DriftTableRunSettings& settings,
@@ -156,17 +196,11 @@ CachedDriftTable cachedDriftTable(const std::filesystem::path& directory, const 
     throw FileError(directory.string() +
                     ": cannot create the drift-table cache directory: " + error.message());
 
+  std::optional<coupling::DriftTable> stored = readCachedTable(cached.file, key);
   coupling::DriftTable table;
-  bool usable = false;
-  if (std::filesystem::exists(cached.file)) {
-    try {
-      table = coupling::readDriftTable(cached.file);
-      usable = metadataValue(table, "cache_key") == key;
-    } catch (const Error&) {
-      usable = false;  // unreadable (e.g. truncated by hand): computed again
-    }
-  }
-  if (!usable) {
+  if (stored) {
+    table = std::move(*stored);
+  } else {
     table = coupling::emptyDriftTable(hullSpec, body, settings, grid.maneuvering(),
                                       "helmwave table coupling, made on demand (docs/coupling.md)");
     table.metadata.other.emplace_back("cache_key", key);

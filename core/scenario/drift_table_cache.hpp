@@ -55,4 +55,19 @@ CachedDriftTable cachedDriftTable(const std::filesystem::path& directory, const 
                                   const coupling::DriftTableGrid& grid,
                                   const coupling::DriftTableFillEvents& events = {});
 
+/// What the cache holds for an on-demand request, without computing anything.
+struct DriftTableCacheStatus {
+  std::filesystem::path file;  ///< where the table is (or would be) cached
+  std::size_t rows = 0;        ///< rows of the grid
+  std::size_t rowsCached = 0;  ///< grid rows the cached table holds (0: no usable table, e.g. another key)
+};
+
+/// The cache status of the request of cachedDriftTable: a cached file whose key matches counts its grid rows;
+/// a missing, unreadable or foreign file counts none. Reads only; never throws for the cache's contents.
+DriftTableCacheStatus driftTableCacheStatus(const std::filesystem::path& directory,
+                                            const std::string& hullSpec,
+                                            const seakeeping::SeakeepingBody& body,
+                                            const coupling::DriftTableRunSettings& settings,
+                                            const coupling::DriftTableGrid& grid);
+
 }  // namespace helmwave::scenario

@@ -104,6 +104,11 @@ TEST(DriftTableCache, ReusesResumesAndDistrustsAForeignFile) {
   const coupling::DriftTableRunSettings settings = coarseSettings();
   const coupling::DriftTableGrid grid = headSeaAndFollowingGrid();
   const auto directory = freshDirectory("reuse");
+  // What the cache holds, without computing (the GUI's status line): nothing, all, one row, nothing again.
+  const auto cachedRows = [&]() {
+    return scenario::driftTableCacheStatus(directory, "wigley", body, settings, grid).rowsCached;
+  };
+  EXPECT_EQ(cachedRows(), 0u);
 
   const scenario::CachedDriftTable first =
       scenario::cachedDriftTable(directory, "wigley", body, settings, grid);
@@ -118,6 +123,8 @@ TEST(DriftTableCache, ReusesResumesAndDistrustsAForeignFile) {
   EXPECT_EQ(headSeas.headingDeg, 180.0);
   EXPECT_LT(headSeas.cxw, 0.0);
   EXPECT_EQ(headSeas.amplitude, settings.amplitude);
+  EXPECT_EQ(cachedRows(), 2u);
+  EXPECT_EQ(scenario::driftTableCacheStatus(directory, "wigley", body, settings, grid).file, first.file);
 
   const scenario::CachedDriftTable second =
       scenario::cachedDriftTable(directory, "wigley", body, settings, grid);
@@ -129,6 +136,7 @@ TEST(DriftTableCache, ReusesResumesAndDistrustsAForeignFile) {
   coupling::DriftTable cut = computed;
   cut.rows.resize(1);
   coupling::writeDriftTable(cut, first.file);
+  EXPECT_EQ(cachedRows(), 1u);
   const scenario::CachedDriftTable resumed =
       scenario::cachedDriftTable(directory, "wigley", body, settings, grid);
   EXPECT_EQ(resumed.rowsReused, 1u);
@@ -144,6 +152,7 @@ TEST(DriftTableCache, ReusesResumesAndDistrustsAForeignFile) {
       value = "{\"another\":\"table\"}";
   foreign.rows[1].cxw = 1234.0;
   coupling::writeDriftTable(foreign, first.file);
+  EXPECT_EQ(cachedRows(), 0u);
   const scenario::CachedDriftTable replaced =
       scenario::cachedDriftTable(directory, "wigley", body, settings, grid);
   EXPECT_EQ(replaced.rowsReused, 0u);

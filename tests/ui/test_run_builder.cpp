@@ -237,6 +237,18 @@ class RunBuilderTest : public QObject {
       return text;
     };
 
+    // The Waves dock's cache status (onDemandTableCacheStatus) follows the cache: none, one row, both rows.
+    const maneuvering::MmgShip ship = maneuvering::loadShip(scenario.ship);
+    const auto cachedRows = [&]() { return onDemandTableCacheStatus(scenario, ship).value().rowsCached; };
+    QCOMPARE(onDemandTableCacheStatus(scenario, ship)->rows, std::size_t{2});
+    QCOMPARE(cachedRows(), std::size_t{0});
+    GuiScenario withTable = scenario;
+    withTable.driftTable = "table.csv";
+    QVERIFY(!onDemandTableCacheStatus(withTable, ship).has_value());
+    GuiScenario direct = scenario;
+    direct.waveCoupling = WaveCoupling::Direct;
+    QVERIFY(!onDemandTableCacheStatus(direct, ship).has_value());
+
     const auto interrupted = makeManeuverJob(scenario);
     RecordingProgress first;
     QVERIFY(stopsWhenCancelled(*interrupted, first, "row 2/2"));
@@ -244,6 +256,7 @@ class RunBuilderTest : public QObject {
     const std::string interruptedNotes = notesOf(*interrupted);
     QVERIFY2(interruptedNotes.find("interrupted with 1 of 2 rows") != std::string::npos,
              interruptedNotes.c_str());
+    QCOMPARE(cachedRows(), std::size_t{1});
     // The table phase's fraction is monotonic (the worker extrapolates the time left from it).
     for (std::size_t i = 1; i < first.reports.size(); ++i)
       QVERIFY(first.reports[i].first >= first.reports[i - 1].first);
@@ -258,6 +271,7 @@ class RunBuilderTest : public QObject {
                           cache.path().toStdString() + "/drift-tables/drift-table-") != std::string::npos,
         resumedNotes.c_str());
     QVERIFY(!second.anyStage("row 1/2"));
+    QCOMPARE(cachedRows(), std::size_t{2});
     QVERIFY(second.anyStage("row 2/2"));
     QVERIFY(anyNonZero(a.series.waveSurgeForce));
     QVERIFY(a.series.waveSurgeForce.front() < 0.0);  // head seas at the start: added resistance

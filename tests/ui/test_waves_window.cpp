@@ -86,6 +86,27 @@ class WavesWindowTest : public QObject {
 
   void cleanupTestCase() { window_.reset(); }
 
+  // Without a drift table file the Waves dock says what the cache holds of the table the next run would make
+  // (read off the GUI thread): an empty scratch cache gives "Not cached yet" with the default grid's 28 rows;
+  // direct coupling says it computes the loads itself.
+  void wavesDockTellsWhetherTheTableIsCached() {
+    QTemporaryDir cache;
+    QVERIFY(cache.isValid());
+    qputenv("HELMWAVE_CACHE_DIR", cache.path().toLocal8Bit());
+    QVERIFY(window_->openScenario(kScenario));
+    GuiScenario scenario = window_->currentScenario();
+    scenario.driftTable.clear();
+    window_->setScenario(scenario);
+    QTRY_VERIFY_WITH_TIMEOUT(window_->wavesPanel()->couplingStatus().contains(
+                                 QStringLiteral("Not cached yet:</b> the next run computes its 28 rows")),
+                             20000);
+    scenario.waveCoupling = WaveCoupling::Direct;
+    window_->setScenario(scenario);
+    QVERIFY2(window_->wavesPanel()->couplingStatus().contains(QStringLiteral("coupled (direct)")),
+             qPrintable(window_->wavesPanel()->couplingStatus()));
+    qunsetenv("HELMWAVE_CACHE_DIR");
+  }
+
   // Acceptance (issue 14): the table-coupled S-175 turning in waves runs in the real GUI, the wave field
   // changes between two replay instants, and a screenshot of the ship in its wave field is saved.
   void s175TurningInHeadWaves() {

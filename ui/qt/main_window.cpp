@@ -153,6 +153,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setAcceptDrops(true);
   setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
   runner_ = new SimulationRunner(this);
+  cacheWatcher_ = new QFutureWatcher<std::pair<int, QString>>(this);
+  connect(cacheWatcher_, &QFutureWatcher<std::pair<int, QString>>::finished, this, [this] {
+    const auto [generation, cacheText] = cacheWatcher_->result();
+    if (generation == cacheGeneration_ && !cacheText.isEmpty())
+      wavesPanel_->showCouplingStatus(onDemandStatus_ + QStringLiteral(" ") + cacheText);
+  });
   hullWatcher_ = new QFutureWatcher<LoadedHullInfo>(this);
   connect(hullWatcher_, &QFutureWatcher<LoadedHullInfo>::finished, this, &MainWindow::onHullLoaded);
 
@@ -248,6 +254,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 MainWindow::~MainWindow() {
   runner_->cancel();
   hullWatcher_->waitForFinished();
+  cacheWatcher_->waitForFinished();
 }
 
 // ----------------------------------------------------------------------------------------------- layout
@@ -388,8 +395,15 @@ void MainWindow::createDocks() {
     updateWaveView();
     updateCouplingStatus();
   });
-  connect(maneuverPanel_, &ManeuverPanel::changed, this, [this] { scenario_ = currentScenario(); });
-  connect(numericsPanel_, &NumericsPanel::changed, this, [this] { scenario_ = currentScenario(); });
+  // The approach speed and the wave problem's numerics are inputs of the table made on demand.
+  connect(maneuverPanel_, &ManeuverPanel::changed, this, [this] {
+    scenario_ = currentScenario();
+    updateCouplingStatus();
+  });
+  connect(numericsPanel_, &NumericsPanel::changed, this, [this] {
+    scenario_ = currentScenario();
+    updateCouplingStatus();
+  });
 
   viewMenu_ = new QMenu(tr("&View"), this);
   for (auto* dock : {hullDock, shipDock, wavesDock, maneuverDock, numericsDock, resultsDock})
@@ -761,10 +775,36 @@ void MainWindow::updateCouplingStatus() {
     return;
   }
   if (scenario_.driftTable.empty()) {
-    wavesPanel_->showCouplingStatus(tr(
+    onDemandStatus_ = tr(
         "<b>Wave loads coupled (table):</b> drift table made on demand (cached): the first run computes it "
         "from the ship's seakeeping hull (minutes; progress per row, Cancel keeps the finished rows), later "
-        "runs with the same ship, wave length and numerics reuse it at once."));
+        "runs with the same ship, wave length and numerics reuse it at once.");
+    wavesPanel_->showCouplingStatus(onDemandStatus_);
+    // What the cache holds now, read off the GUI thread (the hull is loaded for the table's key).
+    const int generation = ++cacheGeneration_;
+    cacheWatcher_->setFuture(QtConcurrent::run([generation, scenario = scenario_, ship = *ship_] {
+      QString text;
+      try {
+        if (const auto status = onDemandTableCacheStatus(scenario, ship)) {
+          if (status->rowsCached == status->rows)
+            text = QObject::tr(
+                       "<b>Cached:</b> all %1 rows are in the cache; the next run reads the table at "
+                       "once.")
+                       .arg(status->rows);
+          else if (status->rowsCached > 0)
+            text = QObject::tr("<b>Partly cached:</b> %1 of %2 rows; the next run computes the other %3.")
+                       .arg(status->rowsCached)
+                       .arg(status->rows)
+                       .arg(status->rows - status->rowsCached);
+          else
+            text = QObject::tr("<b>Not cached yet:</b> the next run computes its %1 rows.").arg(status->rows);
+        }
+      } catch (const std::exception& error) {
+        text = QObject::tr("(cache status unknown: %1)")
+                   .arg(QString::fromStdString(error.what()).toHtmlEscaped());
+      }
+      return std::make_pair(generation, text);
+    }));
     return;
   }
   const QFileInfo table(QString::fromStdString(scenario_.driftTable));

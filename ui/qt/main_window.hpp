@@ -135,6 +135,11 @@ class MainWindow : public QMainWindow {
 
   SimulationRunner* runner_ = nullptr;
   QFutureWatcher<LoadedHullInfo>* hullWatcher_ = nullptr;
+  /// The cache status of the drift table made on demand (onDemandTableCacheStatus), read off the GUI thread:
+  /// the request's generation and the sentence for the Waves dock.
+  QFutureWatcher<std::pair<int, QString>>* cacheWatcher_ = nullptr;
+  int cacheGeneration_ = 0;
+  QString onDemandStatus_;  ///< the Waves dock's on-demand sentence the cache status is appended to
   bool hullReloadPending_ = false;
 
   SceneView* sceneView_ = nullptr;

@@ -256,6 +256,19 @@ std::unique_ptr<coupling::DirectWaveLoads> makeDirectCoupling(const maneuvering:
 
 }  // namespace
 
+std::optional<scenario::DriftTableCacheStatus> onDemandTableCacheStatus(const GuiScenario& scenario,
+                                                                        const maneuvering::MmgShip& ship) {
+  if (scenario.calmWater || scenario.waveAmplitude <= 0.0 || scenario.waveCoupling != WaveCoupling::Table ||
+      !scenario.driftTable.empty() || calmWaterReason(scenario, ship))
+    return std::nullopt;
+  const scenario::CouplingFields section = couplingFields(scenario);
+  const scenario::OnDemandDriftTableInputs inputs = scenario::onDemandDriftTableInputs(
+      ship, scenario.approachSpeed.value_or(ship.approachSpeed), waveLength(scenario, ship.lpp),
+      section.waveProblem, section.table, "table coupling without a drift table");
+  return scenario::driftTableCacheStatus(scenario::driftTableCacheDirectory(std::nullopt), inputs.hullSpec,
+                                         inputs.ship.body, inputs.settings, inputs.grid);
+}
+
 std::shared_ptr<const SimulationJob> makeManeuverJob(const GuiScenario& scenario) {
   auto job = std::make_shared<SimulationJob>();
   job->title = QStringLiteral("%1 %2 of %3")

@@ -9,6 +9,7 @@
 
 #include "core/maneuvering/maneuver.hpp"
 #include "core/maneuvering/ship_parameters.hpp"
+#include "core/scenario/drift_table_cache.hpp"
 #include "core/scenario/scenario.hpp"
 #include "ui/qt/gui_scenario.hpp"
 #include "ui/qt/simulation_worker.hpp"
@@ -47,6 +48,14 @@ std::optional<std::string> calmWaterReason(const GuiScenario& scenario, const ma
 /// free-surface panels, ...". Partial results are streamed from the integrator's accepted
 /// samples (ManeuverSettings::onAcceptedStep, thinned to one per 0.02 L/U0); the final result replaces them.
 std::shared_ptr<const SimulationJob> makeManeuverJob(const GuiScenario& scenario);
+
+/// What the cache holds of the drift table that the scenario's next run would make on demand, or nothing
+/// when the run makes none (calm water, zero amplitude, a drift table file, direct coupling, a ship without a
+/// hull): builds the table's inputs as the run does (scenario::onDemandDriftTableInputs: loads the seakeeping
+/// hull, a fraction of a second) and reads the cache (scenario::driftTableCacheStatus); computes no row.
+/// Throws what onDemandDriftTableInputs throws (bad grid, unreadable hull).
+std::optional<scenario::DriftTableCacheStatus> onDemandTableCacheStatus(const GuiScenario& scenario,
+                                                                        const maneuvering::MmgShip& ship);
 
 /// Wavelength [m] of the scenario's wave for a ship of length lpp [m] (deep water for periods).
 double waveLength(const GuiScenario& scenario, double lpp);
