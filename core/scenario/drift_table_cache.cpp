@@ -160,6 +160,17 @@ std::optional<coupling::DriftTable> readCachedTable(const std::filesystem::path&
   return std::nullopt;
 }
 
+/// The key of a request and its file in the cache directory.
+std::pair<std::string, std::filesystem::path> cacheEntry(const std::filesystem::path& directory,
+                                                         const std::string& hullSpec,
+                                                         const seakeeping::SeakeepingBody& body,
+                                                         const coupling::DriftTableRunSettings& settings,
+                                                         const coupling::DriftTableGrid& grid) {
+  std::string key = driftTableCacheKey(hullSpec, body, settings, grid);
+  std::filesystem::path file = directory / driftTableCacheFileName(key);
+  return {std::move(key), std::move(file)};
+}
+
 }  // namespace
 
 DriftTableCacheStatus driftTableCacheStatus(const std::filesystem::path& directory,
@@ -167,9 +178,9 @@ DriftTableCacheStatus driftTableCacheStatus(const std::filesystem::path& directo
                                             const seakeeping::SeakeepingBody& body,
                                             const coupling::DriftTableRunSettings& settings,
                                             const coupling::DriftTableGrid& grid) {
-  const std::string key = driftTableCacheKey(hullSpec, body, settings, grid);
+  const auto [key, file] = cacheEntry(directory, hullSpec, body, settings, grid);
   DriftTableCacheStatus status;
-  status.file = directory / driftTableCacheFileName(key);
+  status.file = file;
   const std::vector<coupling::DriftTableRowRequest> requests = grid.rows();
   status.rows = requests.size();
   if (const std::optional<coupling::DriftTable> table = readCachedTable(status.file, key)) {
@@ -186,9 +197,9 @@ CachedDriftTable cachedDriftTable(const std::filesystem::path& directory, const 
                                   const coupling::DriftTableRunSettings& settings,
                                   const coupling::DriftTableGrid& grid,
                                   const coupling::DriftTableFillEvents& events) {
-  const std::string key = driftTableCacheKey(hullSpec, body, settings, grid);
+  const auto [key, file] = cacheEntry(directory, hullSpec, body, settings, grid);
   CachedDriftTable cached;
-  cached.file = directory / driftTableCacheFileName(key);
+  cached.file = file;
   cached.rows = grid.rows().size();
   std::error_code error;
   std::filesystem::create_directories(directory, error);

@@ -38,16 +38,24 @@ StepperCase coarseWigleyAtSpeed() {
 struct Difference {
   double motion = 0.0;
   double force = 0.0;
+  Vector6d motionSize = Vector6d::Zero();
+  Vector6d forceSize = Vector6d::Zero();
 };
 
-void accumulate(const WaveStepper& a, const WaveStepper& b, Difference& difference, Vector6d& motionSize,
-                Vector6d& forceSize) {
-  motionSize = motionSize.cwiseMax(b.motions().cwiseAbs());
-  forceSize = forceSize.cwiseMax(b.force().cwiseAbs());
-  for (int i = 0; i < 6; ++i) {
-    difference.motion = std::max(difference.motion, std::abs(a.motions()(i) - b.motions()(i)));
-    difference.force = std::max(difference.force, std::abs(a.force()(i) - b.force()(i)));
+/// Steps both steppers `steps` times and returns their largest differences and b's largest values.
+Difference stepTogether(WaveStepper& a, WaveStepper& b, int steps) {
+  Difference difference;
+  for (int n = 0; n < steps; ++n) {
+    a.step();
+    b.step();
+    difference.motionSize = difference.motionSize.cwiseMax(b.motions().cwiseAbs());
+    difference.forceSize = difference.forceSize.cwiseMax(b.force().cwiseAbs());
+    for (int i = 0; i < 6; ++i) {
+      difference.motion = std::max(difference.motion, std::abs(a.motions()(i) - b.motions()(i)));
+      difference.force = std::max(difference.force, std::abs(a.force()(i) - b.force()(i)));
+    }
   }
+  return difference;
 }
 
 }  // namespace
@@ -71,16 +79,10 @@ TEST(ManeuveringStepper, UnitFlowsAtTheStraightCourseGiveTheStraightRun) {
     WaveStepper superposed(setup.body, setup.wave, setup.modes, variable);
     ASSERT_EQ(straight.timeStep(), superposed.timeStep());
     EXPECT_EQ(superposed.slowState(), Eigen::Vector3d(setup.options.speed, 0.0, 0.0));
-    Difference difference;
-    Vector6d motionSize = Vector6d::Zero(), forceSize = Vector6d::Zero();
-    for (int n = 0; n < 300; ++n) {
-      straight.step();
-      superposed.step();
-      accumulate(superposed, straight, difference, motionSize, forceSize);
-    }
-    ASSERT_GT(motionSize(2), 1e-3);
-    EXPECT_LT(difference.motion, 1e-7 * motionSize.maxCoeff()) << convectiveForceFormName(form);
-    EXPECT_LT(difference.force, 1e-7 * forceSize.maxCoeff()) << convectiveForceFormName(form);
+    const Difference difference = stepTogether(superposed, straight, 300);
+    ASSERT_GT(difference.motionSize(2), 1e-3);
+    EXPECT_LT(difference.motion, 1e-7 * difference.motionSize.maxCoeff()) << convectiveForceFormName(form);
+    EXPECT_LT(difference.force, 1e-7 * difference.forceSize.maxCoeff()) << convectiveForceFormName(form);
   }
 }
 
@@ -114,18 +116,12 @@ TEST(ManeuveringStepper, SetSlowStateEqualsTheRunBuiltAtThatState) {
   wave.sway = v;
   switched.setIncidentWave(wave);
   EXPECT_EQ(switched.slowState(), Eigen::Vector3d(u, v, r));
-  Difference difference;
-  Vector6d motionSize = Vector6d::Zero(), forceSize = Vector6d::Zero();
-  for (int n = 0; n < 300; ++n) {
-    built.step();
-    switched.step();
-    accumulate(switched, built, difference, motionSize, forceSize);
-  }
-  ASSERT_GT(motionSize(2), 1e-3);
+  const Difference difference = stepTogether(switched, built, 300);
+  ASSERT_GT(difference.motionSize(2), 1e-3);
   // The drift angle and yaw rate make a sway force and yaw moment on the fixed sway and yaw modes.
-  EXPECT_GT(forceSize(1), 1e-3 * forceSize(2));
-  EXPECT_LT(difference.motion, 1e-9 * motionSize.maxCoeff());
-  EXPECT_LT(difference.force, 1e-9 * forceSize.maxCoeff());
+  EXPECT_GT(difference.forceSize(1), 1e-3 * difference.forceSize(2));
+  EXPECT_LT(difference.motion, 1e-9 * difference.motionSize.maxCoeff());
+  EXPECT_LT(difference.force, 1e-9 * difference.forceSize.maxCoeff());
   // A slow state on a run not prepared for it is refused.
   WaveStepper fixedState(setup.body, setup.wave, setup.modes, coarseWigleyAtSpeed().options);
   EXPECT_THROW(fixedState.setSlowState(u, v, r), InputError);

@@ -396,14 +396,12 @@ void MainWindow::createDocks() {
     updateCouplingStatus();
   });
   // The approach speed and the wave problem's numerics are inputs of the table made on demand.
-  connect(maneuverPanel_, &ManeuverPanel::changed, this, [this] {
+  const auto inputsOfTheTableChanged = [this] {
     scenario_ = currentScenario();
     updateCouplingStatus();
-  });
-  connect(numericsPanel_, &NumericsPanel::changed, this, [this] {
-    scenario_ = currentScenario();
-    updateCouplingStatus();
-  });
+  };
+  connect(maneuverPanel_, &ManeuverPanel::changed, this, inputsOfTheTableChanged);
+  connect(numericsPanel_, &NumericsPanel::changed, this, inputsOfTheTableChanged);
 
   viewMenu_ = new QMenu(tr("&View"), this);
   for (auto* dock : {hullDock, shipDock, wavesDock, maneuverDock, numericsDock, resultsDock})
