@@ -177,6 +177,7 @@ void RankineProblem::setDirectionWeights(const Eigen::VectorXd& weights) {
     throw InputError("Rankine problem: one finite weight per hull direction field is needed");
   weights_ = weights;
   unitWeight_ = fieldCount_ == 1 && weights_(0) == 1.0;
+  weighted_ = true;
 }
 
 void RankineProblem::fillDirectional(const double* outputs, RankineSolution& solution) const {
@@ -193,7 +194,7 @@ void RankineProblem::fillDirectional(const double* outputs, RankineSolution& sol
     return;
   }
   solution.hullPotentialX = blocks * weights_;
-  if (fieldCount_ > 1)
+  if (fieldCount_ > 1 || weighted_)
     solution.hullDirectionalDerivatives = blocks;
   else
     solution.hullDirectionalDerivatives.resize(0, 0);

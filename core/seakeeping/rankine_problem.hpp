@@ -26,8 +26,8 @@ struct RankineSolution {
   /// W (the steady relative velocity, for the convective pressure term at forward speed). With several
   /// direction fields D_k it is sum_k w_k D_k . grad phi (setDirectionWeights).
   Eigen::VectorXd hullPotentialX;
-  /// With several direction fields: D_k . grad phi at the hull centroids, one column per field (#hull x
-  /// fields); empty with one field or none.
+  /// With several direction fields, or weights set by setDirectionWeights: D_k . grad phi at the hull
+  /// centroids, one column per field (#hull x fields); empty with one unweighted field or none.
   Eigen::MatrixXd hullDirectionalDerivatives;
   /// d phi / d z at the free-surface centroids [m/s] (#free surface).
   Eigen::VectorXd freeSurfaceVerticalVelocity;
@@ -102,6 +102,7 @@ class RankineProblem {
   /// rows are copied as they are).
   Eigen::VectorXd weights_;
   bool unitWeight_ = true;
+  bool weighted_ = false;  ///< setDirectionWeights was called: the blocks are returned (the weights change)
   /// LU factors of the mixed influence matrix (N by N).
   bem::DenseLuSolver solver_;
   /// Fills the directional outputs of one solution from the output rows (column `column` of outputs).

@@ -100,7 +100,7 @@ TimeDomainEngine::TimeDomainEngine(const SeakeepingBody& body, double omegaE, do
   problem_ = std::make_unique<RankineProblem>(hull_, grid_->mesh(), directionFields, progress,
                                               options.solvePrecision);
   if (!unitFlows_.empty())
-    problem_->setDirectionWeights(slowState_);
+    problem_->setDirectionWeights(slowState_.head(static_cast<Eigen::Index>(unitFlows_.size())));
   convective_ = grid_->convectiveOperator(surfaceRelativeVelocity_);
   weightedNormals_ = normals_.array().colwise() * hull_.areas().array();
   nu_ = grid_->beachProfile() * beachOmega;
@@ -137,10 +137,9 @@ TimeDomainEngine::TimeDomainEngine(const SeakeepingBody& body, double omegaE, do
   constexpr double kBeachLimit = 0.9;
   int steps = options.stepsPerPeriod;
   if (steps == 0) {
-    const double automaticRate =
-        options.variableSlowState && !options.surgeOnlySlowState && unitFlows_.size() == 3
-            ? std::max(convectiveRate, slowStateEnvelopeRate(body.length))
-            : convectiveRate;
+    const double automaticRate = options.variableSlowState && unitFlows_.size() == 3
+                                     ? std::max(convectiveRate, slowStateEnvelopeRate(body.length))
+                                     : convectiveRate;
     // The weak short-wave instability grows with the convective Courant number at the gravity-wave limit,
     // C0 = 2 R / sqrt(g lambda_max): the automatic fraction goes from stabilityFactor at C0 = 0 (so that
     // U -> 0 gives the zero-speed step) to forwardSpeedStepFraction from C0 = 0.1 on.
@@ -216,7 +215,9 @@ void TimeDomainEngine::prepareSteadyFlow(const SeakeepingBody& body, ProgressSin
   }
   if (o.variableSlowState) {
     unitFlows_.clear();
-    for (int k = 0; k < 3; ++k) {
+    // A surge-only slow state needs the surge flow alone (one block of hull output rows, not three).
+    const int unitFlowCount = o.surgeOnlySlowState ? 1 : 3;
+    for (int k = 0; k < unitFlowCount; ++k) {
       Eigen::Vector3d unit = Eigen::Vector3d::Zero();
       unit(k) = 1.0;
       unitFlows_.push_back(steadyFlowOf(body, flow.get(), unit(0), unit(1), unit(2)));
@@ -294,13 +295,15 @@ TimeDomainEngine::SteadyFlowFields TimeDomainEngine::superposedFlow(const Eigen:
   combined.basicFlowSurfaceVelocity = Eigen::MatrixX2d::Zero(nF_, 2);
   combined.surfaceStrain = Eigen::VectorXd::Zero(nF_);
   combined.mTerms = Eigen::MatrixXd::Zero(nH_, 6);
-  for (int k = 0; k < 3; ++k) {
-    const SteadyFlowFields& unitFlow = unitFlows_[static_cast<std::size_t>(k)];
-    combined.surfaceRelativeVelocity += state(k) * unitFlow.surfaceRelativeVelocity;
-    combined.hullRelativeVelocity += state(k) * unitFlow.hullRelativeVelocity;
-    combined.basicFlowSurfaceVelocity += state(k) * unitFlow.basicFlowSurfaceVelocity;
-    combined.surfaceStrain += state(k) * unitFlow.surfaceStrain;
-    combined.mTerms += state(k) * unitFlow.mTerms;
+  for (std::size_t k = 0; k < unitFlows_.size(); ++k) {
+    const SteadyFlowFields& unitFlow = unitFlows_[k];
+    combined.surfaceRelativeVelocity +=
+        state(static_cast<Eigen::Index>(k)) * unitFlow.surfaceRelativeVelocity;
+    combined.hullRelativeVelocity += state(static_cast<Eigen::Index>(k)) * unitFlow.hullRelativeVelocity;
+    combined.basicFlowSurfaceVelocity +=
+        state(static_cast<Eigen::Index>(k)) * unitFlow.basicFlowSurfaceVelocity;
+    combined.surfaceStrain += state(static_cast<Eigen::Index>(k)) * unitFlow.surfaceStrain;
+    combined.mTerms += state(static_cast<Eigen::Index>(k)) * unitFlow.mTerms;
   }
   return combined;
 }
@@ -326,7 +329,7 @@ double TimeDomainEngine::slowStateEnvelopeRate(double length) const {
 }
 
 void TimeDomainEngine::applySlowState(double u, double v, double r) {
-  if (unitFlows_.size() != 3)
+  if (unitFlows_.empty())
     throw InputError(
         "seakeeping: the slow state can change only in a run prepared for it (variableSlowState)");
   if (!std::isfinite(u) || !std::isfinite(v) || !std::isfinite(r))
@@ -350,7 +353,7 @@ void TimeDomainEngine::applySlowState(double u, double v, double r) {
   }
   useSteadyFlow(combined);
   convective_ = std::move(convective);
-  problem_->setDirectionWeights(state);
+  problem_->setDirectionWeights(state.head(static_cast<Eigen::Index>(unitFlows_.size())));
   slowState_ = state;
 }
 

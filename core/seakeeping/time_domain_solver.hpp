@@ -103,8 +103,9 @@ struct TimeDomainOptions {
   bool variableSlowState = false;
   /// With variableSlowState: the slow state changes in u only, v = r = 0 throughout (the straight-course
   /// wave problem of the direct coupling, coupling::DirectCouplingOptions::straightCourseWaveProblem). No
-  /// trailing sheet, the automatic step covers u up to its initial value (with the margin, no sway and yaw
-  /// envelope), the convective force is that of a straight course, and a sway or yaw rate is refused.
+  /// trailing sheet, the surge unit flow only (one block of hull output rows instead of three), the automatic
+  /// step covers u up to its initial value (with the margin, no sway and yaw envelope), the convective force
+  /// is that of a straight course, and a sway or yaw rate is refused.
   bool surgeOnlySlowState = false;
   FreeSurfaceLinearisation linearisation = FreeSurfaceLinearisation::DoubleBody;
   /// Evaluation of the convective force term at forward speed.

@@ -118,7 +118,8 @@ void WaveStepper::setSlowState(double u, double v, double r) {
   engine.applySlowState(u, v, r);
   const Eigen::Vector3d weights(u, v, r);
   for (int j = 0; j < 6; ++j) {
-    psiHullConvective_.col(j) = psiDirectional_[static_cast<std::size_t>(j)] * weights;
+    const Eigen::MatrixXd& directional = psiDirectional_[static_cast<std::size_t>(j)];
+    psiHullConvective_.col(j) = directional * weights.head(directional.cols());  // one column if surge only
     convectiveDamping_.col(j) =
         engine.options_.rho * engine.convectiveIntegral(psiHull_.col(j), psiHullConvective_.col(j));
   }
