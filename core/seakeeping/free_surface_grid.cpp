@@ -9,6 +9,7 @@
 #include <sstream>
 #include <vector>
 
+#include "core/common/conventions.hpp"
 #include "core/common/errors.hpp"
 
 namespace helmwave::seakeeping {
@@ -22,35 +23,87 @@ void requirePositive(double value, const char* name) {
   }
 }
 
-/// Distance [m] from point to the closed polygon (x, y of its rows).
-double distanceToPolygon(const Eigen::Vector2d& point, const std::vector<Eigen::Vector2d>& polygon) {
-  double best = std::numeric_limits<double>::infinity();
+/// Distance [m] from point to the closed polygon (x, y of its rows), and the nearest point of the polygon.
+double distanceToPolygon(const Eigen::Vector2d& point, const std::vector<Eigen::Vector2d>& polygon,
+                         Eigen::Vector2d* nearest = nullptr) {
+  double bestSquared = std::numeric_limits<double>::infinity();
   for (std::size_t p = 0; p < polygon.size(); ++p) {
     const Eigen::Vector2d& a = polygon[p];
     const Eigen::Vector2d& b = polygon[(p + 1) % polygon.size()];
     const Eigen::Vector2d edge = b - a;
     const double lengthSquared = edge.squaredNorm();
     const double t = lengthSquared > 0.0 ? std::clamp((point - a).dot(edge) / lengthSquared, 0.0, 1.0) : 0.0;
-    best = std::min(best, (a + t * edge - point).norm());
+    const Eigen::Vector2d candidate = a + t * edge;
+    const double squared = (candidate - point).squaredNorm();
+    if (squared < bestSquared) {
+      bestSquared = squared;
+      if (nearest != nullptr)
+        *nearest = candidate;
+    }
   }
-  return best;
+  return std::sqrt(bestSquared);
 }
 
 /// Radius rho along the ray centre + rho ray, beyond the waterline point at radius inner, at which the
-/// distance to the waterline polygon is `distance` (bisection; the distance grows along the ray outside a
-/// star-shaped polygon), at least minimum [m].
+/// distance to the waterline polygon is `distance` (the distance grows along the ray outside a star-shaped
+/// polygon), at least minimum [m]. Newton steps on the distance (its derivative along the ray is the cosine
+/// between the ray and the direction away from the nearest polygon point), kept inside a bracket that falls
+/// back to bisection; converged to 1e-11 of the radius.
 double offsetRadius(const Eigen::Vector2d& centre, const Eigen::Vector2d& ray, double inner, double outermost,
                     double distance, double minimum, const std::vector<Eigen::Vector2d>& polygon) {
   double low = inner;
   double high = outermost + distance;  // any point this far from the centre is at least `distance` away
-  for (int iteration = 0; iteration < 100 && high - low > 1e-12 * high; ++iteration) {
-    const double middle = 0.5 * (low + high);
-    if (distanceToPolygon(centre + middle * ray, polygon) < distance)
-      low = middle;
+  double radius = std::clamp(minimum, low, high);
+  for (int iteration = 0; iteration < 200 && high - low > 1e-11 * high; ++iteration) {
+    const Eigen::Vector2d point = centre + radius * ray;
+    Eigen::Vector2d nearest = point;
+    const double here = distanceToPolygon(point, polygon, &nearest);
+    const double residual = here - distance;
+    if (std::abs(residual) <= 1e-12 * (distance + high))
+      return std::max(radius, minimum);
+    if (residual < 0.0)
+      low = radius;
     else
-      high = middle;
+      high = radius;
+    const double slope = here > 0.0 ? ray.dot(point - nearest) / here : 0.0;
+    const double newton = slope > 1e-3 ? radius - residual / slope : low - 1.0;
+    radius = newton > low && newton < high ? newton : 0.5 * (low + high);
   }
   return std::max(0.5 * (low + high), minimum);
+}
+
+/// The point where the ray centre + rho ray (rho > 0) crosses the segment a-b, or b when it misses (the ray
+/// then passes next to b, within rounding).
+Eigen::Vector2d rayThroughSegment(const Eigen::Vector2d& centre, const Eigen::Vector2d& ray,
+                                  const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d edge = b - a;
+  const double denominator = ray.x() * edge.y() - ray.y() * edge.x();
+  if (std::abs(denominator) <= 1e-14 * edge.norm())
+    return b;
+  const Eigen::Vector2d offset = a - centre;
+  const double t = (ray.x() * offset.y() - ray.y() * offset.x()) / denominator;  // along the edge, 0..1
+  return a + std::clamp(-t, 0.0, 1.0) * edge;
+}
+
+/// Cumulative arc length [m] along a closed polyline, from point 0 (one more entry than points: the last is
+/// the perimeter).
+std::vector<double> cumulativeArcLength(const std::vector<Eigen::Vector2d>& points) {
+  std::vector<double> arc(points.size() + 1, 0.0);
+  for (std::size_t p = 0; p < points.size(); ++p)
+    arc[p + 1] = arc[p] + (points[(p + 1) % points.size()] - points[p]).norm();
+  return arc;
+}
+
+/// The point at arc length `target` [m] of the closed polyline (points, arc from cumulativeArcLength); target
+/// in [0, perimeter].
+Eigen::Vector2d pointAtArcLength(const std::vector<Eigen::Vector2d>& points, const std::vector<double>& arc,
+                                 double target) {
+  const auto upper = std::upper_bound(arc.begin(), arc.end(), target);
+  const std::size_t segment = std::min(
+      points.size() - 1, static_cast<std::size_t>(std::max<std::ptrdiff_t>(1, upper - arc.begin()) - 1));
+  const double length = arc[segment + 1] - arc[segment];
+  const double t = length > 0.0 ? std::clamp((target - arc[segment]) / length, 0.0, 1.0) : 0.0;
+  return points[segment] + t * (points[(segment + 1) % points.size()] - points[segment]);
 }
 
 }  // namespace
@@ -299,6 +352,8 @@ FreeSurfaceGrid::FreeSurfaceGrid(const mesh::VertexMatrix& waterline, double rad
       vertices.row(static_cast<Eigen::Index>(k) * around_ + i) << point.x(), point.y(), 0.0;
     }
   }
+  if (options.offsetRings && options.arcLengthRings)
+    placeRingVerticesByArcLength(centre, rays, inner, stations, outermost, vertices);
   std::vector<mesh::Panel> panels;
   panels.reserve(static_cast<std::size_t>(around_) * static_cast<std::size_t>(radial_));
   distance_.resize(static_cast<Eigen::Index>(around_) * radial_);
@@ -324,6 +379,113 @@ FreeSurfaceGrid::FreeSurfaceGrid(const mesh::VertexMatrix& waterline, double rad
   for (Eigen::Index p = 0; p < mesh_.panelCount(); ++p) {
     for (int c = 0; c < 4; ++c) {
       minimumSpacing_ = std::min(minimumSpacing_, (mesh_.corner(p, (c + 1) % 4) - mesh_.corner(p, c)).norm());
+    }
+  }
+}
+
+void FreeSurfaceGrid::placeRingVerticesByArcLength(const Eigen::Vector2d& centre,
+                                                   const std::vector<Eigen::Vector2d>& rays,
+                                                   const std::vector<Eigen::Vector2d>& inner,
+                                                   const std::vector<double>& stations, double outermost,
+                                                   mesh::VertexMatrix& vertices) const {
+  // Each ring is sampled densely, on the vertex rays, on the four anchor rays (+x, +y, -x, -y from the
+  // centroid: a mirror-symmetric waterline gives a mirror-symmetric grid) and on sub-rays between them
+  // (angle steps of at most 2 pi / kDenseRays), with the same offset-radius rule as the vertex rays; the
+  // ring's vertices are then placed on that polyline by arc length between consecutive anchors.
+  constexpr double kDenseRays = 2048.0;
+  const std::size_t around = inner.size();
+  const auto cross = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() * b.y() - a.y() * b.x();
+  };
+  const Eigen::Vector2d anchorDirections[4] = {Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1),
+                                               Eigen::Vector2d(-1, 0), Eigen::Vector2d(0, -1)};
+  struct Anchor {
+    double vertexPosition = 0.0;  // fractional vertex index on the waterline (segment i, parameter t: i + t)
+    double waterlineArc = 0.0;    // arc length from vertex 0 [m]
+    std::size_t sample = 0;       // dense sample index
+  };
+  std::vector<Anchor> anchors;
+  const std::vector<double> innerArc = cumulativeArcLength(inner);
+  std::vector<Eigen::Vector2d> denseRays;
+  std::vector<Eigen::Vector2d> denseInner;
+  for (std::size_t i = 0; i < around; ++i) {
+    const Eigen::Vector2d& a = rays[i];
+    const Eigen::Vector2d& b = rays[(i + 1) % around];
+    const Eigen::Vector2d& pointA = inner[i];
+    const Eigen::Vector2d& pointB = inner[(i + 1) % around];
+    const double gap = std::atan2(cross(a, b), a.dot(b));  // > 0 (star-shaped)
+    const int parts = std::max(1, static_cast<int>(std::ceil(gap * kDenseRays / (2.0 * kPi))));
+    // Angles within the gap, from ray a: the sub-rays and the anchors that fall in [a, b).
+    std::vector<std::pair<double, int>> angles;  // (angle from a, anchor number or -1)
+    for (int part = 0; part < parts; ++part)
+      angles.emplace_back(gap * static_cast<double>(part) / parts, -1);
+    for (int n = 0; n < 4; ++n) {
+      const Eigen::Vector2d& direction = anchorDirections[n];
+      const double fromA = std::atan2(cross(a, direction), a.dot(direction));
+      if (fromA >= 0.0 && fromA < gap)
+        angles.emplace_back(fromA, n);
+    }
+    std::sort(angles.begin(), angles.end());
+    const double angleA = std::atan2(a.y(), a.x());
+    for (const auto& [angle, anchor] : angles) {
+      const Eigen::Vector2d ray =
+          angle == 0.0 ? a : Eigen::Vector2d(std::cos(angleA + angle), std::sin(angleA + angle));
+      const Eigen::Vector2d point = angle == 0.0 ? pointA : rayThroughSegment(centre, ray, pointA, pointB);
+      if (anchor >= 0) {
+        const double segment = (pointB - pointA).norm();
+        const double t = segment > 0.0 ? std::clamp((point - pointA).norm() / segment, 0.0, 1.0) : 0.0;
+        anchors.push_back({static_cast<double>(i) + t, innerArc[i] + t * segment, denseRays.size()});
+      }
+      denseRays.push_back(ray);
+      denseInner.push_back(point);
+    }
+  }
+  // anchors are in increasing vertex position (the gaps are visited in order).
+
+  const std::size_t dense = denseRays.size();
+  std::vector<double> radius(dense);
+  for (std::size_t j = 0; j < dense; ++j)
+    radius[j] = (denseInner[j] - centre).norm();
+  std::vector<Eigen::Vector2d> ring(dense);
+  const double waterlinePerimeter = innerArc.back();
+  const double vertexCount = static_cast<double>(around);
+  for (std::size_t k = 1; k < stations.size(); ++k) {
+    const double step = stations[k] - stations[k - 1];
+    for (std::size_t j = 0; j < dense; ++j) {
+      radius[j] = offsetRadius(centre, denseRays[j], radius[j], outermost, stations[k],
+                               radius[j] + 0.25 * step, inner);
+      ring[j] = centre + radius[j] * denseRays[j];
+    }
+    const std::vector<double> ringArc = cumulativeArcLength(ring);
+    const double ringPerimeter = ringArc.back();
+    // Ring 1 keeps half of the waterline's spacing pattern; from twice the first spacing on the vertices are
+    // evenly spaced between the anchors (a short waterline segment at a blunt stem tip would otherwise leave
+    // a strip of its width out to the outer edge).
+    const double evenWeight = std::min(1.0, stations[k] / (2.0 * stations[1]));
+    // Cyclic distance from `from` forward to `to` in [0, period).
+    const auto forward = [](double from, double to, double period) {
+      const double difference = std::fmod(to - from, period);
+      return difference < 0.0 ? difference + period : difference;
+    };
+    for (std::size_t n = 0; n < anchors.size(); ++n) {
+      const Anchor& first = anchors[n];
+      const Anchor& last = anchors[(n + 1) % anchors.size()];
+      const double waterlineSpan = forward(first.waterlineArc, last.waterlineArc, waterlinePerimeter);
+      const double vertexSpan = forward(first.vertexPosition, last.vertexPosition, vertexCount);
+      const double ringStart = ringArc[first.sample];
+      const double ringSpan = forward(ringStart, ringArc[last.sample], ringPerimeter);
+      for (std::size_t i = 0; i < around; ++i) {
+        const double position = forward(first.vertexPosition, static_cast<double>(i), vertexCount);
+        if (position >= vertexSpan)
+          continue;  // another anchor's span
+        const double waterlineFraction =
+            forward(first.waterlineArc, innerArc[i], waterlinePerimeter) / waterlineSpan;
+        const double evenFraction = position / vertexSpan;
+        const double fraction = (1.0 - evenWeight) * waterlineFraction + evenWeight * evenFraction;
+        const Eigen::Vector2d point =
+            pointAtArcLength(ring, ringArc, std::fmod(ringStart + fraction * ringSpan, ringPerimeter));
+        vertices.row(static_cast<Eigen::Index>(k * around + i)) << point.x(), point.y(), 0.0;
+      }
     }
   }
 }

@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <vector>
 
 #include "core/mesh/panel_mesh.hpp"
 
@@ -60,6 +61,15 @@ struct FreeSurfaceGridOptions {
   /// 7-10 s on the S-175, docs/seakeeping.md "Why offset rings"). The offset curve is round ahead of the
   /// stem. On a circular waterline the two are the same grid.
   bool offsetRings = true;
+  /// With offset rings: the vertices of ring k >= 1 are placed along the ring by arc length (the waterline
+  /// vertex's fraction of the arc between anchor rays, the rays nearest +-x and +-y, is kept on every ring)
+  /// instead of where each vertex's ray from the centroid crosses the ring (false). Along the rays, the rays
+  /// through the waterline vertices near a sharp stem or stern are nearly parallel and leave strips 0.2 m
+  /// wide on the S-175 (7 mm on the 3 m Wigley III) all the way to the outer edge; those strips set the
+  /// stability limit of the time step. By arc length the round part of each ring ahead of the stem gets its
+  /// share of the vertices (docs/seakeeping-convergence.md, "Rings by arc length"). On a circular waterline
+  /// with equal segments the two are the same grid.
+  bool arcLengthRings = true;
 };
 
 /// Automatic resolution, extent and beach for a body at rest: 12 panels per wave length, a domain of 3 and a
@@ -134,6 +144,13 @@ class FreeSurfaceGrid {
   Eigen::SparseMatrix<double> convectiveOperator(const Eigen::MatrixX2d& velocity) const;
 
  private:
+  /// Moves the vertices of rings 1.. along their offset curves to the arc-length positions
+  /// (FreeSurfaceGridOptions::arcLengthRings); the anchor vertices and ring 0 stay.
+  void placeRingVerticesByArcLength(const Eigen::Vector2d& centre, const std::vector<Eigen::Vector2d>& rays,
+                                    const std::vector<Eigen::Vector2d>& inner,
+                                    const std::vector<double>& stations, double outermost,
+                                    mesh::VertexMatrix& vertices) const;
+
   mesh::PanelMesh mesh_;
   int around_ = 0;
   int radial_ = 0;

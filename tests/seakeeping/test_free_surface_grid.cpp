@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "core/common/conventions.hpp"
 #include "core/common/errors.hpp"
+#include "core/common/parameter_spec.hpp"
 #include "core/mesh/builtin_hulls.hpp"
 #include "core/seakeeping/free_surface_grid.hpp"
 
@@ -77,6 +79,74 @@ TEST(FreeSurfaceGrid, SlenderWaterlineIsFitted) {
   for (Eigen::Index p = 0; p < grid.panelCount(); ++p)
     EXPECT_GT(grid.mesh().areas()(p), 0.0);
   EXPECT_GE(grid.domainSize(), 3.0 - 1e-12);  // at least one ship length (default minimumDomainLengths = 1)
+}
+
+namespace {
+/// Smallest panel side [m] of the grid's rings from `firstRing` on (ring 0 shares the hull's waterline
+/// segments and is left out).
+double smallestSideFrom(const FreeSurfaceGrid& grid, int firstRing) {
+  double smallest = std::numeric_limits<double>::infinity();
+  for (int k = firstRing; k < grid.radial(); ++k) {
+    for (int i = 0; i < grid.around(); ++i) {
+      const Eigen::Index p = grid.index(i, k);
+      for (int c = 0; c < 4; ++c)
+        smallest = std::min(smallest, (grid.mesh().corner(p, (c + 1) % 4) - grid.mesh().corner(p, c)).norm());
+    }
+  }
+  return smallest;
+}
+}  // namespace
+
+// The S-175's waterline (2000-panel hull, lambda 175 m, the forward-speed grid values): with the vertices
+// of each ring placed where their rays from the centroid cross it, the nearly parallel rays through the
+// waterline vertices near the stem leave strips 0.19 m wide ahead of it out to the edge, which set the time
+// step's stability limit (measured: 0.187 m; the DtN map's largest eigenvalue 13.3 1/m). By arc length
+// (the default) every panel side beyond ring 0 is at least 0.8 m (measured 1.04 m; the waterline segments
+// are 0.2-2.9 m), ring 0 is the waterline itself, every panel has positive area, and the grid is
+// mirror-symmetric about y = 0 like the hull (1e-9 m).
+TEST(FreeSurfaceGrid, ArcLengthRingsLeaveNoStripsAheadOfTheStem) {
+  mesh::HullMeshOptions meshOptions;
+  meshOptions.targetPanels = 2000;
+  const auto hull = mesh::makeBuiltinHull(ParameterSpec::parse("s175"), meshOptions);
+  const mesh::VertexMatrix waterline = meshWaterline(hull.wetted.mesh);
+  const FreeSurfaceGridOptions options = withAutomaticGridValues({}, true);
+  FreeSurfaceGridOptions rayOptions = options;
+  rayOptions.arcLengthRings = false;
+  const FreeSurfaceGrid byArc(waterline, 175.0, 175.0, options);
+  const FreeSurfaceGrid byRay(waterline, 175.0, 175.0, rayOptions);
+  ASSERT_EQ(byArc.panelCount(), byRay.panelCount());
+  EXPECT_LT(smallestSideFrom(byRay, 1), 0.3) << "the ray grid no longer shows the strips this guards against";
+  EXPECT_GT(smallestSideFrom(byArc, 1), 0.8);
+  const auto& vertices = byArc.mesh().vertices();
+  for (int i = 0; i < byArc.around(); ++i)
+    EXPECT_EQ(vertices.row(i), byRay.mesh().vertices().row(i));
+  for (Eigen::Index p = 0; p < byArc.panelCount(); ++p)
+    EXPECT_GT(byArc.mesh().areas()(p), 0.0) << "panel " << p;
+  // Mirror symmetry: every vertex has a mirror image among the vertices of its ring.
+  double worst = 0.0;
+  for (int k = 0; k <= byArc.radial(); ++k) {
+    for (int i = 0; i < byArc.around(); ++i) {
+      const Eigen::Vector2d mirror(vertices(k * byArc.around() + i, 0), -vertices(k * byArc.around() + i, 1));
+      double nearest = std::numeric_limits<double>::infinity();
+      for (int j = 0; j < byArc.around(); ++j)
+        nearest =
+            std::min(nearest, (vertices.row(k * byArc.around() + j).head<2>().transpose() - mirror).norm());
+      worst = std::max(worst, nearest);
+    }
+  }
+  EXPECT_LT(worst, 1e-9);
+}
+
+// On a circle with equal segments the arc-length rings are the ray rings (1e-9 m).
+TEST(FreeSurfaceGrid, ArcLengthRingsOnACircleAreTheRayRings) {
+  FreeSurfaceGridOptions options;
+  options.panelsAround = 40;
+  FreeSurfaceGridOptions rayOptions = options;
+  rayOptions.arcLengthRings = false;
+  const FreeSurfaceGrid byArc(circle(40, 1.0), 6.0, 6.0, options);
+  const FreeSurfaceGrid byRay(circle(40, 1.0), 6.0, 6.0, rayOptions);
+  ASSERT_EQ(byArc.mesh().vertices().rows(), byRay.mesh().vertices().rows());
+  EXPECT_LT((byArc.mesh().vertices() - byRay.mesh().vertices()).cwiseAbs().maxCoeff(), 1e-9);
 }
 
 // W.grad f of a linear field f = 2x - 3y is W.(2, -3): the upwind stencils use tangents built from the same

@@ -58,8 +58,12 @@ void expectRelative(double actual, double expected, double relative, const char*
 // amplitudes, and the heave/pitch motions and forces at steps 385 (3.5 periods) and 657. The refactor left
 // them bit-identical on the project machine; the 1e-8 relative tolerance leaves room for other BLAS kernels
 // (LU and back-substitution round-off), and scaling the BDF2 impulse rate by 1 + 1e-6 already fails it.
+//
+// The record was made on the free-surface grid of that time, whose ring vertices lie on the rays from the
+// waterline centroid; the case keeps that grid (arcLengthRings false) so that the record still applies.
 TEST(WaveStepper, SteppedByHandEqualsRunWaveAndThePreRefactorRecord) {
-  const StepperCase setup = coarseWigleyAtSpeed();
+  StepperCase setup = coarseWigleyAtSpeed();
+  setup.options.grid.arcLengthRings = false;
   const WaveResult reference = runWave(setup.body, setup.wave, setup.modes, setup.options);
 
   WaveStepper stepper(setup.body, setup.wave, setup.modes, setup.options);
