@@ -81,8 +81,9 @@ Eigen::Vector2d rayThroughSegment(const Eigen::Vector2d& centre, const Eigen::Ve
   if (std::abs(denominator) <= 1e-14 * edge.norm())
     return b;
   const Eigen::Vector2d offset = a - centre;
-  const double t = (ray.x() * offset.y() - ray.y() * offset.x()) / denominator;  // along the edge, 0..1
-  return a + std::clamp(-t, 0.0, 1.0) * edge;
+  // centre + rho ray = a + t edge; the cross product with ray gives t = -(ray x offset) / (ray x edge).
+  const double t = -(ray.x() * offset.y() - ray.y() * offset.x()) / denominator;
+  return a + std::clamp(t, 0.0, 1.0) * edge;
 }
 
 /// Cumulative arc length [m] along a closed polyline, from point 0 (one more entry than points: the last is
