@@ -12,6 +12,7 @@
 #include "core/common/errors.hpp"
 
 #ifdef HELMWAVE_HAVE_RENDER
+#include "ui/render/disturbance_history.hpp"
 #include "ui/render/image_io.hpp"
 #include "ui/render/maneuver_figures.hpp"
 #include "ui/render/maneuver_frames.hpp"
@@ -64,8 +65,8 @@ struct ManeuverFrames::Capture {
   double previousPsi = 0.0;
   double headingChange = 0.0;
 
-  render::DisturbanceSnapshot snapshot(double t) const {
-    return {t, direct->stepper().freeSurfaceElevation()};
+  render::DisturbanceSnapshot snapshot(const maneuvering::BodyFrameState& state) const {
+    return render::captureDisturbance(*direct, state);
   }
 
   void onSample(const maneuvering::BodyFrameState& state) {
@@ -74,7 +75,7 @@ struct ManeuverFrames::Capture {
     started = true;
     previousPsi = state.psi;
     if (schedule && schedule->due(state.time)) {
-      frames.push_back(snapshot(state.time));
+      frames.push_back(snapshot(state));
     }
     if (!waveField || halfTurn) {
       return;
@@ -82,12 +83,12 @@ struct ManeuverFrames::Capture {
     // The instant of wavefield.png (render::waveFieldInstant): the first sample with 180 deg of heading
     // change, else the middle of the run, which is known only at its end.
     if (std::abs(headingChange) >= kPi) {
-      halfTurn = snapshot(state.time);
+      halfTurn = snapshot(state);
       middleCandidates.clear();
       return;
     }
     if (state.time >= nextCandidate) {
-      middleCandidates.push_back(snapshot(state.time));
+      middleCandidates.push_back(snapshot(state));
       if (middleCandidates.size() == kMiddleCandidates) {
         std::vector<render::DisturbanceSnapshot> kept;
         for (std::size_t index = 0; index < middleCandidates.size(); index += 2)
@@ -120,7 +121,7 @@ ManeuverFrames::ManeuverFrames(const FrameFlags& flags, bool figures, double lpp
     return;
   capture_ = std::make_unique<Capture>();
   capture_->direct = direct;
-  capture_->grid = std::make_shared<const mesh::PanelMesh>(direct->stepper().freeSurfaceMesh());
+  capture_->grid = render::disturbanceGrid(*direct);
   capture_->distanceFromWaterline = direct->stepper().freeSurfaceGrid().distanceFromWaterline();
   if (requested())
     capture_->schedule.emplace(interval_);

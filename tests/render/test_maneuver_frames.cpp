@@ -1,5 +1,6 @@
 // The frame sequence of a maneuver (ui/render/maneuver_frames.hpp) and the sampling of the direct
-// coupling's moving free-surface grid onto the earth-axes wave-field grid (surface_field_sampler.hpp).
+// coupling's moving free-surface grid onto the earth-axes wave-field grid (surface_field_sampler.hpp), and
+// the GUI's bounded history of disturbance snapshots (disturbance_history.hpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +12,7 @@
 
 #include "core/common/errors.hpp"
 #include "tests/render/render_test_support.hpp"
+#include "ui/render/disturbance_history.hpp"
 #include "ui/render/maneuver_figures.hpp"
 #include "ui/render/maneuver_frames.hpp"
 #include "ui/render/surface_field_sampler.hpp"
@@ -114,4 +116,45 @@ TEST(ManeuverFrames, WritesOneFramePerInstantThatFollowTheShip) {
   // A disturbance count that does not match the frames is refused.
   options.disturbanceGrid = std::make_shared<const helmwave::mesh::PanelMesh>(squareGrid(4, 0.0));
   EXPECT_THROW(writeManeuverFrames(result, directory, options), helmwave::InputError);
+}
+
+TEST(DisturbanceRecorder, KeepsAtMostOnePerSpacingAndThinsEvenlyWhenFull) {
+  auto grid = std::make_shared<const helmwave::mesh::PanelMesh>(squareGrid(4, 0.0));
+  // Capacity 8 snapshots, cadence 1 s, samples every 0.5 s over 0..40 s.
+  DisturbanceRecorder recorder(grid, std::nullopt, 1.0, 8);
+  EXPECT_EQ(recorder.capacity(), 8u);
+  const auto snapshot = [&grid](double t) {
+    return DisturbanceSnapshot{t, Eigen::VectorXd::Constant(grid->panelCount(), t), ShipPose{t, 0.0, 0.0}};
+  };
+  std::size_t kept = 0;
+  for (int k = 0; k <= 80; ++k)
+    kept += recorder.add(snapshot(0.5 * k)) ? 1 : 0;
+  const auto& snapshots = recorder.history().snapshots;
+  EXPECT_LE(snapshots.size(), 8u);
+  EXPECT_GE(snapshots.size(), 4u);
+  EXPECT_GT(kept, snapshots.size());
+  EXPECT_DOUBLE_EQ(snapshots.front()->time, 0.0);
+  // Evenly spread over the run: equal gaps, the last one within a gap of the end.
+  for (std::size_t i = 1; i < snapshots.size(); ++i)
+    EXPECT_NEAR(snapshots[i]->time - snapshots[i - 1]->time, recorder.spacing(), 1e-9) << i;
+  EXPECT_GT(snapshots.back()->time, 40.0 - recorder.spacing() - 1e-9);
+  EXPECT_DOUBLE_EQ(snapshots[1]->pose.x, snapshots[1]->time);
+  // The memory bound: room for 3 snapshots of 16 panels.
+  const DisturbanceRecorder small(grid, std::nullopt, 0.0, 100,
+                                  3 * (16 * sizeof(double) + sizeof(DisturbanceSnapshot)));
+  EXPECT_EQ(small.capacity(), 3u);
+  EXPECT_THROW(recorder.add(DisturbanceSnapshot{100.0, Eigen::VectorXd::Zero(3), {}}), helmwave::InputError);
+  EXPECT_THROW(DisturbanceRecorder(nullptr, std::nullopt, 1.0), helmwave::InputError);
+}
+
+TEST(DisturbanceRecorder, TheDisturbanceAtAnInstantIsLinearBetweenTheSnapshots) {
+  auto grid = std::make_shared<const helmwave::mesh::PanelMesh>(squareGrid(2, 0.0));
+  DisturbanceRecorder recorder(grid, std::nullopt, 0.0);
+  EXPECT_EQ(disturbanceAt(recorder.history(), 1.0).size(), 0);
+  recorder.add({1.0, Eigen::VectorXd::Constant(grid->panelCount(), 2.0), {}});
+  recorder.add({3.0, Eigen::VectorXd::Constant(grid->panelCount(), 6.0), {}});
+  EXPECT_DOUBLE_EQ(disturbanceAt(recorder.history(), 0.0)(0), 2.0);  // before the first: the first
+  EXPECT_DOUBLE_EQ(disturbanceAt(recorder.history(), 1.5)(1), 3.0);
+  EXPECT_DOUBLE_EQ(disturbanceAt(recorder.history(), 3.0)(2), 6.0);
+  EXPECT_DOUBLE_EQ(disturbanceAt(recorder.history(), 9.0)(3), 6.0);  // after the last: the last
 }

@@ -15,6 +15,8 @@ target_link_libraries(helmwave_render
 if(TARGET helmwave_maneuvering)
   target_link_libraries(helmwave_render PUBLIC helmwave_maneuvering)
 endif()
+# disturbance_history.cpp reads the direct coupling's wave problem (the captured disturbance snapshots).
+target_link_libraries(helmwave_render PUBLIC helmwave_coupling)
 # Registers the VTK object-factory overrides (OpenGL2 render window, FreeType text, OpenGL2 context
 # device) in every translation unit of this library that includes a VTK module header.
 vtk_module_autoinit(TARGETS helmwave_render MODULES

@@ -14,20 +14,12 @@
 
 #include "core/maneuvering/maneuver_result.hpp"
 #include "core/mesh/panel_mesh.hpp"
+#include "ui/render/disturbance_history.hpp"
 #include "ui/render/wave_field_scene.hpp"
 
 namespace helmwave::render {
 
 class SurfaceFieldSampler;
-
-/// The regular incident wave of a maneuver in waves, fixed in the earth frame (docs/conventions.md):
-/// zeta(X, Y, t) = amplitude cos(omega t - k (X cos chi0 + Y sin chi0)), deep water.
-struct IncidentWave {
-  double amplitude = 0.0;   ///< zeta_a [m]
-  double waveNumber = 0.0;  ///< k [rad/m]
-  double omega = 0.0;       ///< omega [rad/s]
-  double direction = 0.0;   ///< chi0 [rad], the direction the wave travels towards, earth frame
-};
 
 /// The incident elevations zeta [m] of wave at time t [s] on the grid x (nx), y (ny) [m, earth frame],
 /// index i + nx * j.
@@ -37,13 +29,6 @@ std::vector<double> incidentElevation(const IncidentWave& wave, const std::vecto
 /// The instant of a turning maneuver shown by wavefield.png [s]: the first sample where the heading has
 /// changed by 180 deg (mid-turn, beam-on to the approach course), else the middle of the run.
 double waveFieldInstant(const helmwave::maneuvering::ManeuverResult& result);
-
-/// The disturbance (diffracted and radiated) wave of a direct-coupled maneuver at one instant, on the
-/// free-surface grid of the wave problem, which moves with the ship (docs/coupling.md#figures).
-struct DisturbanceSnapshot {
-  double time = 0.0;          ///< maneuver time of the accepted sample it was taken at [s]
-  Eigen::VectorXd elevation;  ///< disturbance elevation per free-surface panel [m]
-};
 
 /// The earth-axes grid of wavefield.png and of the frame sequence: 2.5 L x 1.6 L centred on (centreX,
 /// centreY) [m], about 12 nodes per wave length and at most 161 x 105 nodes (waveNumber 0: calm water,

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/mesh/panel_mesh.hpp"
+#include "ui/render/disturbance_history.hpp"
 #include "ui/render/offscreen_window.hpp"
 #include "ui/render/panel_mesh_polydata.hpp"
 #include "ui/render/style.hpp"
@@ -34,13 +35,6 @@ struct WaveFieldGrid {
   std::vector<double> x;          ///< nx >= 2 node abscissae [m], ascending
   std::vector<double> y;          ///< ny >= 2 node ordinates [m], ascending
   std::vector<double> elevation;  ///< nx * ny elevations zeta [m], up positive, index i + nx * j
-};
-
-/// Horizontal position and heading of the ship's body frame in the grid's frame.
-struct ShipPose {
-  double x = 0.0;        ///< [m]
-  double y = 0.0;        ///< [m]
-  double heading = 0.0;  ///< psi [rad], from x towards y
 };
 
 /// What a wave-field scene shows.
