@@ -21,6 +21,7 @@
 #include "core/scenario/wave_loads.hpp"
 #include "ui/qt/run_builder.hpp"
 #include "ui/qt/scenario_file.hpp"
+#include "ui/render/disturbance_history.hpp"
 
 using namespace helmwave;
 using namespace helmwave::gui;
@@ -306,9 +307,55 @@ class RunBuilderTest : public QObject {
 
     const auto job = makeManeuverJob(scenario);
     RecordingProgress progress;
-    const maneuvering::ManeuverResult result = job->compute(progress, {});
+    // The live preview carries the disturbance snapshots so far.
+    std::size_t partials = 0, partialsWithSnapshots = 0, lastPartialSnapshots = 0;
+    bool snapshotsGrow = true, snapshotAtTheLastSample = true;
+    const PartialResultCallback partial = [&](const RunResult& soFar) {
+      ++partials;
+      if (!soFar.disturbance.empty()) {
+        ++partialsWithSnapshots;
+        snapshotsGrow = snapshotsGrow && soFar.disturbance.snapshots.size() >= lastPartialSnapshots;
+        lastPartialSnapshots = soFar.disturbance.snapshots.size();
+        snapshotAtTheLastSample =
+            snapshotAtTheLastSample && soFar.disturbance.snapshots.back()->time == soFar.series.time.back();
+      }
+    };
+    const RunResult result = job->compute(progress, partial);
     const auto& s = result.series;
     QVERIFY(s.size() > 10);
+    QVERIFY(partials > 10);
+    QCOMPARE(partialsWithSnapshots, partials);
+    QVERIFY(snapshotsGrow);
+    QVERIFY(snapshotAtTheLastSample);
+
+    // The wave problem's disturbance was captured at the preview's cadence (one per 0.02 L/U0, here 0.56 s,
+    // well under the cap), with the free-surface grid once and the ship's pose at each snapshot.
+    const render::DisturbanceHistory& history = result.disturbance;
+    QVERIFY(!history.empty());
+    QVERIFY(history.grid && history.grid->panelCount() > 100);
+    QVERIFY(history.wave.has_value());
+    QCOMPARE(history.wave->amplitude, scenario.waveAmplitude);
+    const double spacing = 0.02 * ship.lpp / scenario.approachSpeed.value_or(ship.approachSpeed);
+    QVERIFY2(
+        history.snapshots.size() >= static_cast<std::size_t>(0.8 * scenario.duration.value_or(0.0) / spacing),
+        qPrintable(QString::number(history.snapshots.size())));
+    QVERIFY(history.snapshots.size() <= render::kMaxDisturbanceSnapshots);
+    QCOMPARE(history.snapshots.size(), lastPartialSnapshots);
+    double largest = 0.0;
+    for (std::size_t i = 0; i < history.snapshots.size(); ++i) {
+      const render::DisturbanceSnapshot& snapshot = *history.snapshots[i];
+      QCOMPARE(snapshot.elevation.size(), history.grid->panelCount());
+      if (i > 0)
+        QVERIFY(snapshot.time >= history.snapshots[i - 1]->time + spacing * (1.0 - 1e-9));
+      const std::size_t sample = static_cast<std::size_t>(
+          std::lower_bound(s.time.begin(), s.time.end(), snapshot.time - 1e-9) - s.time.begin());
+      QVERIFY(sample < s.size());
+      QVERIFY(std::abs(s.time[sample] - snapshot.time) < 1e-9);
+      QVERIFY(std::abs(snapshot.pose.x - s.x[sample]) < 1e-6 &&
+              std::abs(snapshot.pose.y - s.y[sample]) < 1e-6);
+      largest = std::max(largest, snapshot.elevation.cwiseAbs().maxCoeff());
+    }
+    QVERIFY2(largest > 0.05 * scenario.waveAmplitude, qPrintable(QString::number(largest)));
     QVERIFY(anyNonZero(s.waveSwayForce) || anyNonZero(s.waveYawMoment));
     QVERIFY(s.waveSurgeForce.front() < 0.0);  // head seas at the start: added resistance
     QCOMPARE(s.encounterFrequency.size(), s.size());

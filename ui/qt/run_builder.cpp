@@ -13,6 +13,7 @@
 #include "core/scenario/drift_table_cache.hpp"
 #include "core/scenario/ship_wave_problem.hpp"
 #include "core/scenario/wave_loads.hpp"
+#include "ui/render/disturbance_history.hpp"
 
 namespace helmwave::gui {
 
@@ -115,12 +116,25 @@ constexpr PreviewColumn kPreviewColumns[] = {
 };
 
 /// Collects the integrator's accepted samples (ManeuverSettings::onAcceptedStep: once each, in time order)
-/// for the live preview, thinned to one per minimumSpacing seconds.
+/// for the live preview, thinned to one per minimumSpacing seconds. With direct coupling it also captures the
+/// wave problem's disturbance elevation (render::captureDisturbance, as helmwave-cli's wavefield.png and
+/// --frames do) for the 3D view: at most one snapshot per preview sample, at most
+/// render::kMaxDisturbanceSnapshots (4096) snapshots and render::kMaxDisturbanceBytes (100 MB) of elevations,
+/// thinned evenly over the run when full (render::DisturbanceRecorder: every other one dropped, the cadence
+/// doubled). The free-surface grid is copied once; each snapshot keeps the sample's pose.
 class PreviewRecorder {
  public:
   PreviewRecorder(maneuvering::ManeuverResult header, double minimumSpacing,
-                  const PartialResultCallback& partial)
-      : preview_(std::move(header)), spacing_(minimumSpacing), partial_(partial) {}
+                  const PartialResultCallback& partial, const coupling::DirectWaveLoads* direct,
+                  const std::optional<coupling::EarthWave>& wave)
+      : preview_(std::move(header)), spacing_(minimumSpacing), partial_(partial), direct_(direct) {
+    if (direct_) {
+      std::optional<render::IncidentWave> incident;
+      if (wave)
+        incident = render::IncidentWave{wave->amplitude, wave->waveNumber, wave->omega, wave->direction};
+      disturbance_.emplace(render::disturbanceGrid(*direct_), incident, minimumSpacing);
+    }
+  }
 
   void record(const maneuvering::BodyFrameState& state) {
     auto& s = preview_.series;
@@ -129,14 +143,25 @@ class PreviewRecorder {
     s.time.push_back(state.time);
     for (const PreviewColumn& column : kPreviewColumns)
       (s.*column.series).push_back(state.*column.state);
+    // The wave problem has been advanced to this sample already (onAcceptedStep below).
+    if (disturbance_ && disturbance_->due(state.time) &&
+        disturbance_->add(render::captureDisturbance(*direct_, state)))
+      preview_.disturbance = disturbance_->history();  // shares the snapshots (pointers)
     if (partial_)
       partial_(preview_);  // the worker throttles what it forwards
   }
 
+  /// The snapshots of the run (empty without direct coupling).
+  render::DisturbanceHistory disturbance() const {
+    return disturbance_ ? disturbance_->history() : render::DisturbanceHistory{};
+  }
+
  private:
-  maneuvering::ManeuverResult preview_;
+  RunResult preview_;
   double spacing_;
   const PartialResultCallback& partial_;
+  const coupling::DirectWaveLoads* direct_;
+  std::optional<render::DisturbanceRecorder> disturbance_;
 };
 
 /// The row progress of the drift table made on demand as the run's progress: the fraction over the rows this
@@ -321,7 +346,7 @@ std::shared_ptr<const SimulationJob> makeManeuverJob(const GuiScenario& scenario
     header.maneuverKind = snapshot.zigzag ? "zigzag" : "turning";
     // One preview point per 2 % of L/U0 keeps the copies the worker makes small.
     const double spacing = 0.02 * ship.lpp / std::max(settings.approachSpeed, 1e-6);
-    PreviewRecorder recorder(header, spacing, partial);
+    PreviewRecorder recorder(header, spacing, partial, direct.get(), directWave);
     // The direct coupling's wave problem advances with every accepted sample, before the preview sees it.
     const maneuvering::AcceptedStepFunction advanceWaveProblem =
         direct ? coupling::acceptedStepFunction(*direct) : maneuvering::AcceptedStepFunction{};
@@ -330,7 +355,7 @@ std::shared_ptr<const SimulationJob> makeManeuverJob(const GuiScenario& scenario
         advanceWaveProblem(state);
       recorder.record(state);
     };
-    maneuvering::ManeuverResult result = maneuvering::simulateManeuver(model, settings, &progress);
+    RunResult result = maneuvering::simulateManeuver(model, settings, &progress);
     if (waves)
       coupling::fillWaveColumns(waves->wave, result.series);
     if (direct) {
@@ -341,6 +366,7 @@ std::shared_ptr<const SimulationJob> makeManeuverJob(const GuiScenario& scenario
            << " s (" << 1e3 * direct->secondsPerStep() << " ms a step), " << direct->records().size()
            << " load refits";
       notes->add(note.str());
+      result.disturbance = recorder.disturbance();
     }
     return result;
   };

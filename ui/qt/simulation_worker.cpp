@@ -93,12 +93,11 @@ void SimulationWorker::run(std::shared_ptr<const SimulationJob> job,
   QElapsedTimer sincePartial;
   sincePartial.start();
   bool firstPartial = true;
-  PartialResultCallback partial = [this, &sincePartial,
-                                   &firstPartial](const maneuvering::ManeuverResult& soFar) {
+  PartialResultCallback partial = [this, &sincePartial, &firstPartial](const RunResult& soFar) {
     if (firstPartial || sincePartial.elapsed() >= kPartialIntervalMs) {
       firstPartial = false;
       sincePartial.restart();
-      emit partialResult(std::make_shared<const maneuvering::ManeuverResult>(soFar));
+      emit partialResult(std::make_shared<const RunResult>(soFar));
     }
   };
 
@@ -106,7 +105,7 @@ void SimulationWorker::run(std::shared_ptr<const SimulationJob> job,
     if (!job || !job->compute)
       throw InputError("internal: a run was started without a computation");
     throwIfCancelled(&sink);
-    auto result = std::make_shared<const maneuvering::ManeuverResult>(job->compute(sink, partial));
+    auto result = std::make_shared<const RunResult>(job->compute(sink, partial));
     // A computation that finished despite a late cancel request still delivers its complete result.
     emit finished(std::move(result), seconds());
   } catch (const CancelledError&) {

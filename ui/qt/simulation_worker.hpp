@@ -13,25 +13,37 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/common/progress.hpp"
 #include "core/maneuvering/maneuver_result.hpp"
+#include "ui/render/disturbance_history.hpp"
 
 namespace helmwave::gui {
 
+/// The result of a run as the GUI shows it: the core's maneuver result and, with direct coupling, the wave
+/// problem's disturbance snapshots recorded during the run (empty otherwise), which the 3D view adds to the
+/// incident wave live and in replay. A core result converts implicitly (no snapshots).
+struct RunResult : maneuvering::ManeuverResult {
+  RunResult() = default;
+  /// Implicit: a core result is a run result without snapshots.
+  RunResult(maneuvering::ManeuverResult maneuver) : maneuvering::ManeuverResult(std::move(maneuver)) {}
+  render::DisturbanceHistory disturbance;
+};
+
 /// A result shared between the worker and the GUI; immutable once published.
-using SharedManeuverResult = std::shared_ptr<const maneuvering::ManeuverResult>;
+using SharedManeuverResult = std::shared_ptr<const RunResult>;
 
 /// Callback through which a computation streams a copy of what it has computed so far. It is called on the
-/// worker thread; the worker throttles what it forwards to the GUI.
-using PartialResultCallback = std::function<void(const maneuvering::ManeuverResult& soFar)>;
+/// worker thread; the worker throttles what it forwards to the GUI (the snapshots are shared, not copied).
+using PartialResultCallback = std::function<void(const RunResult& soFar)>;
 
 /// The computation of one run, called on the worker thread. It must call progress.report() and
 /// throwIfCancelled(&progress) at safe points, may call partial() with the result so far, and returns the
 /// final result or throws a helmwave::Error (any other std::exception is reported too).
 using SimulationFunction =
-    std::function<maneuvering::ManeuverResult(ProgressSink& progress, const PartialResultCallback& partial)>;
+    std::function<RunResult(ProgressSink& progress, const PartialResultCallback& partial)>;
 
 /// Warnings (or information lines) a computation collects on the worker thread for the GUI to show when the
 /// run ends (thread-safe).
