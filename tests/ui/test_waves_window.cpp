@@ -25,6 +25,7 @@
 #include "core/common/conventions.hpp"
 #include "ui/qt/main_window.hpp"
 #include "ui/qt/panels.hpp"
+#include "ui/qt/run_builder.hpp"
 #include "ui/qt/scene_view.hpp"
 
 using namespace helmwave::gui;
@@ -47,6 +48,31 @@ std::vector<double> surfaceElevations(const SceneView& view) {
   for (vtkIdType i = 0; points && i < points->GetNumberOfPoints(); ++i)
     z.push_back(points->GetPoint(i)[2]);
   return z;
+}
+
+/// The drawn surface's elevations less the incident wave of scenario at time t [s] (zero where only the
+/// incident wave is drawn).
+std::vector<double> drawnLessIncident(const SceneView& view, const GuiScenario& scenario, double lpp,
+                                      double t) {
+  const double k = 2.0 * helmwave::kPi / waveLength(scenario, lpp);
+  const double omega = std::sqrt(helmwave::kGravity * k);
+  const double chi0 = helmwave::degreesToRadians(scenario.waveDirectionDeg);
+  std::vector<double> difference;
+  vtkPoints* points = view.waterSurface()->GetPoints();
+  for (vtkIdType i = 0; points && i < points->GetNumberOfPoints(); ++i) {
+    const double* p = points->GetPoint(i);
+    const double incident =
+        scenario.waveAmplitude * std::cos(omega * t - k * (p[0] * std::cos(chi0) + p[1] * std::sin(chi0)));
+    difference.push_back(p[2] - incident);
+  }
+  return difference;
+}
+
+double largestMagnitude(const std::vector<double>& values) {
+  double largest = 0.0;
+  for (const double value : values)
+    largest = std::max(largest, std::abs(value));
+  return largest;
 }
 
 /// The sample whose time is closest to t [s].
@@ -174,6 +200,84 @@ class WavesWindowTest : public QObject {
     const QImage image(png);
     QVERIFY(!image.isNull());
     QCOMPARE(image.width(), window_->width());
+    std::printf("wrote %s\n", qPrintable(png));
+  }
+
+  // Issue 14, item 6: with Direct coupling (coarse wave problem, 30 s of maneuver) the run records the wave
+  // problem's disturbance and the 3D view draws incident wave plus disturbance, live during the run and in
+  // replay: the drawn surface less the incident wave is non-zero at the last sample of a partial result and
+  // at two replay instants, and differs between them. Fails when the disturbance is not added (checked).
+  void directCouplingDrawsTheDisturbance() {
+    QVERIFY(window_->openScenario(kScenario));
+    waitForHull();
+    GuiScenario scenario = window_->currentScenario();
+    scenario.waveCoupling = WaveCoupling::Direct;
+    scenario.duration = 30.0;
+    scenario.waveProblem.panels = 300;
+    scenario.waveProblem.fsPanelsPerWavelength = 6.0;
+    scenario.waveProblem.fsDomain = 1.5;
+    scenario.waveProblem.fsBeach = 0.75;
+    window_->setScenario(scenario);
+    waitForHull();
+    scenario = window_->currentScenario();
+    QVERIFY(scenario.waveCoupling == WaveCoupling::Direct);
+    QCOMPARE(scenario.waveProblem.panels.value_or(0), 300);
+
+    QSignalSpy ended(window_.get(), &MainWindow::runEnded);
+    QVERIFY(window_->startRun());
+    // Live: a partial result with snapshots is drawn with its disturbance at its last sample.
+    QTRY_VERIFY_WITH_TIMEOUT(
+        ended.count() > 0 || (window_->result() && window_->result()->series.size() > 5 &&
+                              !window_->result()->disturbance.empty()),
+        120000);
+    if (ended.count() == 0 && window_->isRunning()) {
+      const auto partial = window_->result();
+      const double live = largestMagnitude(
+          drawnLessIncident(*window_->sceneView(), scenario, partial->lpp, partial->series.time.back()));
+      QVERIFY2(live > 0.02 * kAmplitude, qPrintable(QString::number(live)));
+    } else {
+      std::printf("live check skipped: the run ended before a partial result was seen\n");
+    }
+    QVERIFY(ended.count() > 0 || ended.wait(120000));
+    QCOMPARE(ended.at(0).at(0).value<RunOutcome>(), RunOutcome::Finished);
+    const auto result = window_->result();
+    QVERIFY(result);
+    QVERIFY(!result->disturbance.empty());
+    QVERIFY(result->disturbance.snapshots.size() > 20);
+    QVERIFY(anyMessageContains(*window_, QStringLiteral("direct coupling: 342 hull + ")));
+
+    // Replay at two instants 8 s apart (about three quarters of an encounter period in head seas).
+    const auto& series = result->series;
+    const int first = sampleAt(series, 12.0);
+    const int second = sampleAt(series, 20.0);
+    window_->setTimelineIndex(first);
+    const std::vector<double> before = drawnLessIncident(*window_->sceneView(), scenario, result->lpp,
+                                                         series.time[static_cast<std::size_t>(first)]);
+    window_->setTimelineIndex(second);
+    const std::vector<double> after = drawnLessIncident(*window_->sceneView(), scenario, result->lpp,
+                                                        series.time[static_cast<std::size_t>(second)]);
+    QVERIFY(before.size() > 1000);
+    QCOMPARE(after.size(), before.size());
+    std::vector<double> change(before.size());
+    for (std::size_t i = 0; i < before.size(); ++i)
+      change[i] = after[i] - before[i];
+    const double a = largestMagnitude(before), b = largestMagnitude(after), c = largestMagnitude(change);
+    std::printf("largest disturbance drawn: %.3f m at t = %.1f s, %.3f m at t = %.1f s, change %.3f m\n", a,
+                series.time[static_cast<std::size_t>(first)], b,
+                series.time[static_cast<std::size_t>(second)], c);
+    QVERIFY2(a > 0.05 * kAmplitude && b > 0.05 * kAmplitude,
+             qPrintable(QStringLiteral("%1 %2").arg(a).arg(b)));
+    QVERIFY2(c > 0.05 * kAmplitude, qPrintable(QString::number(c)));
+    // A disturbance, not a different wave: bounded by a few amplitudes.
+    QVERIFY2(a < 5.0 * kAmplitude && b < 5.0 * kAmplitude, qPrintable(QStringLiteral("%1 %2").arg(a).arg(b)));
+
+    window_->setTimelineIndex(sampleAt(series, 20.0));
+    window_->sceneView()->viewShip(true);
+    QTest::qWait(300);
+    const QString directory = screenshotDirectory();
+    QVERIFY(QDir().mkpath(directory));
+    const QString png = QDir(directory).filePath(QStringLiteral("gui-s175-direct-coupling-wavefield.png"));
+    QVERIFY(window_->exportScreenshot(png, false));
     std::printf("wrote %s\n", qPrintable(png));
   }
 };

@@ -29,8 +29,10 @@
 
 #include "core/common/conventions.hpp"
 #include "ui/qt/time_history_view.hpp"
+#include "ui/render/maneuver_figures.hpp"
 #include "ui/render/panel_mesh_polydata.hpp"
 #include "ui/render/style.hpp"
+#include "ui/render/surface_field_sampler.hpp"
 
 Q_LOGGING_CATEGORY(guiTiming, "helmwave.gui.timing", QtWarningMsg)
 
@@ -302,12 +304,19 @@ void SceneView::updateWaterPlane() {
     yMax = std::max(yMax, *std::max_element(s.y.begin(), s.y.end()) + margin);
   }
   const int resolution = wave_ ? kWaterResolution : 1;
+  waterX_.resize(static_cast<std::size_t>(resolution + 1));
+  waterY_.resize(static_cast<std::size_t>(resolution + 1));
+  for (int i = 0; i <= resolution; ++i) {
+    waterX_[static_cast<std::size_t>(i)] = xMin + (xMax - xMin) * i / resolution;
+    waterY_[static_cast<std::size_t>(i)] = yMin + (yMax - yMin) * i / resolution;
+  }
+  // Point i + (resolution + 1) j at (waterX_[i], waterY_[j]): render::WaveFieldGrid's node order.
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetNumberOfPoints(static_cast<vtkIdType>((resolution + 1) * (resolution + 1)));
   for (int j = 0; j <= resolution; ++j)
     for (int i = 0; i <= resolution; ++i)
-      points->SetPoint(j * (resolution + 1) + i, xMin + (xMax - xMin) * i / resolution,
-                       yMin + (yMax - yMin) * j / resolution, 0.0);
+      points->SetPoint(j * (resolution + 1) + i, waterX_[static_cast<std::size_t>(i)],
+                       waterY_[static_cast<std::size_t>(j)], 0.0);
   auto polys = vtkSmartPointer<vtkCellArray>::New();
   for (int j = 0; j < resolution; ++j)
     for (int i = 0; i < resolution; ++i) {
@@ -341,9 +350,10 @@ void SceneView::updateWaterPlane() {
   grid_->SetLines(gridLines);
   grid_->Modified();
   gridSpacing_ = spacing;
-  caption_->SetText(
-      vtkCornerAnnotation::LowerLeft,
-      spacing > 0.0 ? QStringLiteral("grid %1 m (earth frame)").arg(spacing).toUtf8().constData() : "");
+  QString lowerLeft = spacing > 0.0 ? QStringLiteral("grid %1 m (earth frame)").arg(spacing) : QString();
+  if (drawsDisturbance())
+    lowerLeft += QStringLiteral("\nwave: incident + disturbance (direct coupling)");
+  caption_->SetText(vtkCornerAnnotation::LowerLeft, lowerLeft.toUtf8().constData());
   double time = 0.0;
   if (result_ && result_->series.size() > 0)
     time = result_->series
@@ -352,18 +362,44 @@ void SceneView::updateWaterPlane() {
     updateWaveElevation(time);
 }
 
+bool SceneView::drawsDisturbance() const {
+  return wave_ && result_ && !result_->disturbance.empty();
+}
+
 void SceneView::updateWaveElevation(double time) {
   if (!wave_)
     return;
   vtkPoints* points = water_->GetPoints();
-  if (!points)
+  if (!points || static_cast<std::size_t>(points->GetNumberOfPoints()) != waterX_.size() * waterY_.size())
     return;
-  const double cx = std::cos(wave_->direction), sy = std::sin(wave_->direction);
+  render::WaveFieldGrid grid;
+  grid.x = waterX_;
+  grid.y = waterY_;
+  // Earth-frame incident elevation (conventions.hpp): a cos(omega t - k (X cos chi0 + Y sin chi0)); with the
+  // direct coupling's snapshots, plus the disturbance at this instant (interpolated between the snapshots)
+  // on the wave problem's grid placed at the ship's drawn pose: the CLI's wavefield.png and --frames sum.
+  render::IncidentWave incident{wave_->amplitude, wave_->wavenumber, wave_->omega, wave_->direction};
+  std::vector<double> elevation;
+  if (drawsDisturbance()) {
+    const render::DisturbanceHistory& history = result_->disturbance;
+    try {
+      const Eigen::VectorXd disturbance = render::disturbanceAt(history, time);
+      const auto [x, y, psi] = replayedPose();
+      // The run's wave goes with its disturbance (the Waves dock may have been edited since).
+      elevation =
+          render::waveFieldElevation(history.wave.value_or(incident), grid, 0.0, 0.0, time,
+                                     history.sampler.get(), &disturbance, render::ShipPose{x, y, psi});
+    } catch (const std::exception& error) {
+      qWarning("disturbance not drawn: %s", error.what());
+      elevation.clear();
+    }
+  }
+  if (elevation.size() != grid.x.size() * grid.y.size())
+    elevation = render::incidentElevation(incident, grid.x, grid.y, time);
   for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i) {
     double p[3];
     points->GetPoint(i, p);
-    // Earth-frame incident elevation (conventions.hpp): a cos(omega t - k (X cos chi0 + Y sin chi0)).
-    p[2] = wave_->amplitude * std::cos(wave_->omega * time - wave_->wavenumber * (p[0] * cx + p[1] * sy));
+    p[2] = elevation[static_cast<std::size_t>(i)];
     points->SetPoint(i, p);
   }
   points->Modified();

@@ -12,6 +12,7 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "core/mesh/panel_mesh.hpp"
 #include "ui/qt/simulation_worker.hpp"
@@ -66,8 +67,9 @@ class SceneView : public QVTKOpenGLNativeWidget {
   /// follow on, the camera moves with the ship during replay until another preset is chosen.
   void viewShip(bool follow = true);
   bool followsShip() const { return followShip_; }
-  /// The water surface as drawn (earth frame [m]; in waves the point z are the incident elevations at the
-  /// replayed time). For tests.
+  /// The water surface as drawn (earth frame [m]; in waves the point z are the elevations at the replayed
+  /// time: the incident wave, plus the disturbance when the result carries direct-coupling snapshots). For
+  /// tests.
   vtkPolyData* waterSurface() const;
   /// Renders now (used before screenshots); otherwise renders are coalesced to at most ~15 per second.
   void renderNow();
@@ -91,7 +93,10 @@ class SceneView : public QVTKOpenGLNativeWidget {
   /// zeros without a result).
   std::array<double, 3> replayedPose() const;
   void updateShipPose();
+  /// The water's elevations at time [s]: the incident wave, plus the direct coupling's disturbance when the
+  /// result carries snapshots (drawsDisturbance).
   void updateWaveElevation(double time);
+  bool drawsDisturbance() const;
   void frameCamera();
   /// Puts the camera on the ship at its current pose (viewShip).
   void placeCameraOnShip();
@@ -114,6 +119,9 @@ class SceneView : public QVTKOpenGLNativeWidget {
   SharedManeuverResult result_;
   std::optional<std::size_t> replayIndex_;
   std::optional<IncidentWaveView> wave_;
+  /// Node abscissae and ordinates of the water surface (earth frame [m]).
+  std::vector<double> waterX_;
+  std::vector<double> waterY_;
   double hullLength_ = 0.0;
   double gridSpacing_ = 0.0;
   bool hasHull_ = false;
