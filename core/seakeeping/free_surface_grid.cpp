@@ -401,8 +401,10 @@ void FreeSurfaceGrid::placeRingVerticesByArcLength(const Eigen::Vector2d& centre
   const Eigen::Vector2d anchorDirections[4] = {Eigen::Vector2d(1, 0), Eigen::Vector2d(0, 1),
                                                Eigen::Vector2d(-1, 0), Eigen::Vector2d(0, -1)};
   struct Anchor {
-    double vertexPosition = 0.0;  // fractional vertex index on the waterline (segment i, parameter t: i + t)
-    double waterlineArc = 0.0;    // arc length from vertex 0 [m]
+    std::size_t segment = 0;      // the waterline segment i (vertex i to i + 1) that the anchor ray crosses
+    double t = 0.0;               // where on it, 0..1
+    double vertexPosition = 0.0;  // fractional vertex index i + t
+    double offset = 0.0;          // t times the segment's length [m]
     std::size_t sample = 0;       // dense sample index
   };
   std::vector<Anchor> anchors;
@@ -435,7 +437,7 @@ void FreeSurfaceGrid::placeRingVerticesByArcLength(const Eigen::Vector2d& centre
       if (anchor >= 0) {
         const double segment = (pointB - pointA).norm();
         const double t = segment > 0.0 ? std::clamp((point - pointA).norm() / segment, 0.0, 1.0) : 0.0;
-        anchors.push_back({static_cast<double>(i) + t, innerArc[i] + t * segment, denseRays.size()});
+        anchors.push_back({i, t, static_cast<double>(i) + t, t * segment, denseRays.size()});
       }
       denseRays.push_back(ray);
       denseInner.push_back(point);
@@ -471,7 +473,16 @@ void FreeSurfaceGrid::placeRingVerticesByArcLength(const Eigen::Vector2d& centre
     for (std::size_t n = 0; n < anchors.size(); ++n) {
       const Anchor& first = anchors[n];
       const Anchor& last = anchors[(n + 1) % anchors.size()];
-      const double waterlineSpan = forward(first.waterlineArc, last.waterlineArc, waterlinePerimeter);
+      // Waterline arc length [m] from the anchor `from` forward to vertex i (0 for the vertex it lies on),
+      // from the vertices' arc lengths, so that rounding cannot wrap it around the perimeter.
+      const auto arcFromAnchor = [&](const Anchor& from, std::size_t i) {
+        const double toVertex =
+            i == from.segment ? 0.0 : forward(innerArc[from.segment], innerArc[i], waterlinePerimeter);
+        return toVertex - from.offset;
+      };
+      const double waterlineSpan = first.segment == last.segment && last.t > first.t
+                                       ? last.offset - first.offset
+                                       : arcFromAnchor(first, last.segment) + last.offset;
       const double vertexSpan = forward(first.vertexPosition, last.vertexPosition, vertexCount);
       const double ringStart = ringArc[first.sample];
       const double ringSpan = forward(ringStart, ringArc[last.sample], ringPerimeter);
@@ -479,8 +490,7 @@ void FreeSurfaceGrid::placeRingVerticesByArcLength(const Eigen::Vector2d& centre
         const double position = forward(first.vertexPosition, static_cast<double>(i), vertexCount);
         if (position >= vertexSpan)
           continue;  // another anchor's span
-        const double waterlineFraction =
-            forward(first.waterlineArc, innerArc[i], waterlinePerimeter) / waterlineSpan;
+        const double waterlineFraction = arcFromAnchor(first, i) / waterlineSpan;
         const double evenFraction = position / vertexSpan;
         const double fraction = (1.0 - evenWeight) * waterlineFraction + evenWeight * evenFraction;
         const Eigen::Vector2d point =

@@ -137,6 +137,59 @@ TEST(FreeSurfaceGrid, ArcLengthRingsLeaveNoStripsAheadOfTheStem) {
   EXPECT_LT(worst, 1e-9);
 }
 
+// Every panel of the arc-length grid is a convex quadrilateral (what the source panels need) and the grid is
+// mirror-symmetric, on the built-in hulls at several panel counts and grid settings. Guards a rounding trap:
+// on the 866-panel S-175 the -y anchor ray passes exactly through a waterline vertex, and an arc length
+// measured from the anchor's own arc position wrapped around the perimeter for that vertex, which put it on
+// the port side of ring 1 (a self-intersecting panel that the source-panel constructor refused).
+TEST(FreeSurfaceGrid, ArcLengthRingsGiveConvexSymmetricPanelsOnTheBuiltInHulls) {
+  struct Case {
+    const char* hull;
+    int panels;
+    double lambda;
+    double panelsPerWavelength;
+  };
+  for (const Case& c :
+       {Case{"s175", 800, 243.8, 6.0}, Case{"s175", 300, 175.0, 8.0}, Case{"s175", 2000, 100.0, 8.0},
+        Case{"wigley", 400, 3.0, 8.0}, Case{"wigley", 1000, 4.5, 12.0},
+        Case{"spheroid:a=5,b=1", 600, 20.0, 12.0}, Case{"box:L=10,B=4,T=2", 600, 20.0, 12.0}}) {
+    mesh::HullMeshOptions meshOptions;
+    meshOptions.targetPanels = c.panels;
+    const auto hull = mesh::makeBuiltinHull(ParameterSpec::parse(c.hull), meshOptions);
+    FreeSurfaceGridOptions options;
+    options.panelsPerWavelength = c.panelsPerWavelength;
+    options.domainWavelengths = 1.5;
+    options.beachWavelengths = 0.75;
+    const FreeSurfaceGrid grid(meshWaterline(hull.wetted.mesh), c.lambda, c.lambda, options);
+    const auto& vertices = grid.mesh().vertices();
+    int concave = 0;
+    for (Eigen::Index p = 0; p < grid.panelCount(); ++p) {
+      for (int corner = 0; corner < 4; ++corner) {
+        const Eigen::Vector3d a = grid.mesh().corner(p, corner);
+        const Eigen::Vector3d b = grid.mesh().corner(p, (corner + 1) % 4);
+        const Eigen::Vector3d d = grid.mesh().corner(p, (corner + 2) % 4);
+        // Panels run clockwise seen from above (normal -z): every turn is to the right.
+        const Eigen::Vector3d first = b - a, second = d - b;
+        if (first.x() * second.y() - first.y() * second.x() >= 0.0)
+          ++concave;
+      }
+    }
+    EXPECT_EQ(concave, 0) << c.hull << " " << c.panels;
+    double worst = 0.0;
+    for (int k = 0; k <= grid.radial(); ++k) {
+      for (int i = 0; i < grid.around(); ++i) {
+        const Eigen::Vector2d mirror(vertices(k * grid.around() + i, 0), -vertices(k * grid.around() + i, 1));
+        double nearest = std::numeric_limits<double>::infinity();
+        for (int j = 0; j < grid.around(); ++j)
+          nearest =
+              std::min(nearest, (vertices.row(k * grid.around() + j).head<2>().transpose() - mirror).norm());
+        worst = std::max(worst, nearest);
+      }
+    }
+    EXPECT_LT(worst, 1e-6 * c.lambda) << c.hull << " " << c.panels;
+  }
+}
+
 // On a circle with equal segments the arc-length rings are the ray rings (1e-9 m).
 TEST(FreeSurfaceGrid, ArcLengthRingsOnACircleAreTheRayRings) {
   FreeSurfaceGridOptions options;
