@@ -84,7 +84,8 @@ nlohmann::json numericsJson(const seakeeping::TimeDomainOptions& numerics) {
           {"steady_tolerance", numerics.steadyTolerance},
           {"minimum_fit_periods", numerics.minimumFitPeriods},
           {"stability_factor", numerics.stabilityFactor},
-          {"forward_speed_step_fraction", numerics.forwardSpeedStepFraction}};
+          {"forward_speed_step_fraction", numerics.forwardSpeedStepFraction},
+          {"trapezoidal_velocity_damping", numerics.trapezoidalVelocityDamping}};
 }
 
 std::optional<std::string> metadataValue(const coupling::DriftTable& table, const std::string& key) {

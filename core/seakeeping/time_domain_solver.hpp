@@ -143,6 +143,14 @@ struct TimeDomainOptions {
   /// short waves (up to 2-5 % growth per step on the model problem of stableTimeStep, docs/seakeeping.md); at
   /// 0.5 it is below 2e-3 per step.
   double forwardSpeedStepFraction = 0.5;
+  /// The velocity-proportional forces of the motion equation (viscous roll damping and the convective
+  /// damping of the steady flow, -D xi') at the mean of the old and the new velocity (true, the default:
+  /// second order, consistent with the staggered velocity of the symplectic-Euler motion update) or at the
+  /// new velocity alone (false: backward Euler, first order; the scheme before 24 Dec). On the S-175 at
+  /// Fn 0.275, lambda/L 1.25, halving the automatic step moves heave by 0.03 % and pitch by 1.4 % with the
+  /// mean, 0.4 % and 2.0 % with the new velocity; both tend to the same limit
+  /// (docs/seakeeping-convergence.md).
+  bool trapezoidalVelocityDamping = true;
   /// Called once with the memory and time estimate, after the free-surface grid is built and before the
   /// influence matrix is assembled (e.g. to print it); may be empty. A run whose memory would exceed the
   /// available memory is refused with InputError before this call (resource_estimate.hpp).

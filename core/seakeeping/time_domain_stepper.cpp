@@ -99,15 +99,19 @@ WaveStepper& WaveStepper::operator=(WaveStepper&&) noexcept = default;
 
 void WaveStepper::factorInertia() {
   const Eigen::Index nFree = static_cast<Eigen::Index>(free_.size());
-  // Velocity-proportional forces (-D xi', D = B_v - K_w) are taken implicitly at the new velocity:
-  // (M + A_inf + dt D) xi'' = F - C xi - D xi'^n, so that strong convective terms at speed stay stable.
+  // Velocity-proportional forces (-D xi', D = B_v - K_w) are taken implicitly: at the mean of the old and the
+  // new velocity, (M + A_inf + dt/2 D) xi'' = F - C xi - D xi'^n (TimeDomainOptions::
+  // trapezoidalVelocityDamping; second order, since the symplectic-Euler velocity is staggered by half a
+  // step), or at the new velocity, (M + A_inf + dt D) xi'' = ...; either keeps strong convective terms at
+  // speed stable.
   velocityDamping_ = viscousDamping_ - convectiveDamping_;
+  const double dampingWeight = engine_->options_.trapezoidalVelocityDamping ? 0.5 : 1.0;
   Eigen::MatrixXd inertia(nFree, nFree);
   for (Eigen::Index a = 0; a < nFree; ++a) {
     for (Eigen::Index b = 0; b < nFree; ++b) {
       const int i = free_[static_cast<std::size_t>(a)], j = free_[static_cast<std::size_t>(b)];
       inertia(a, b) = mass_(i, j) + infiniteAddedMass_(i, j);
-      inertia(a, b) += engine_->dt_ * velocityDamping_(i, j);
+      inertia(a, b) += dampingWeight * engine_->dt_ * velocityDamping_(i, j);
     }
   }
   inertiaSolver_.compute(inertia);

@@ -60,10 +60,12 @@ void expectRelative(double actual, double expected, double relative, const char*
 // (LU and back-substitution round-off), and scaling the BDF2 impulse rate by 1 + 1e-6 already fails it.
 //
 // The record was made on the free-surface grid of that time, whose ring vertices lie on the rays from the
-// waterline centroid; the case keeps that grid (arcLengthRings false) so that the record still applies.
+// waterline centroid, with the velocity damping at the new velocity; the case keeps both (arcLengthRings and
+// trapezoidalVelocityDamping false) so that the record still applies.
 TEST(WaveStepper, SteppedByHandEqualsRunWaveAndThePreRefactorRecord) {
   StepperCase setup = coarseWigleyAtSpeed();
   setup.options.grid.arcLengthRings = false;
+  setup.options.trapezoidalVelocityDamping = false;
   const WaveResult reference = runWave(setup.body, setup.wave, setup.modes, setup.options);
 
   WaveStepper stepper(setup.body, setup.wave, setup.modes, setup.options);
