@@ -95,6 +95,24 @@ double smallestSideFrom(const FreeSurfaceGrid& grid, int firstRing) {
   }
   return smallest;
 }
+
+/// Largest distance [m] from a vertex's mirror image about y = 0 to the nearest vertex of its ring (0 for a
+/// mirror-symmetric grid).
+double mirrorAsymmetry(const FreeSurfaceGrid& grid) {
+  const auto& vertices = grid.mesh().vertices();
+  double worst = 0.0;
+  for (int k = 0; k <= grid.radial(); ++k) {
+    for (int i = 0; i < grid.around(); ++i) {
+      const Eigen::Vector2d mirror(vertices(k * grid.around() + i, 0), -vertices(k * grid.around() + i, 1));
+      double nearest = std::numeric_limits<double>::infinity();
+      for (int j = 0; j < grid.around(); ++j)
+        nearest =
+            std::min(nearest, (vertices.row(k * grid.around() + j).head<2>().transpose() - mirror).norm());
+      worst = std::max(worst, nearest);
+    }
+  }
+  return worst;
+}
 }  // namespace
 
 // The S-175's waterline (2000-panel hull, lambda 175 m, the forward-speed grid values): with the vertices
@@ -122,19 +140,7 @@ TEST(FreeSurfaceGrid, ArcLengthRingsLeaveNoStripsAheadOfTheStem) {
     EXPECT_EQ(vertices.row(i), byRay.mesh().vertices().row(i));
   for (Eigen::Index p = 0; p < byArc.panelCount(); ++p)
     EXPECT_GT(byArc.mesh().areas()(p), 0.0) << "panel " << p;
-  // Mirror symmetry: every vertex has a mirror image among the vertices of its ring.
-  double worst = 0.0;
-  for (int k = 0; k <= byArc.radial(); ++k) {
-    for (int i = 0; i < byArc.around(); ++i) {
-      const Eigen::Vector2d mirror(vertices(k * byArc.around() + i, 0), -vertices(k * byArc.around() + i, 1));
-      double nearest = std::numeric_limits<double>::infinity();
-      for (int j = 0; j < byArc.around(); ++j)
-        nearest =
-            std::min(nearest, (vertices.row(k * byArc.around() + j).head<2>().transpose() - mirror).norm());
-      worst = std::max(worst, nearest);
-    }
-  }
-  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(mirrorAsymmetry(byArc), 1e-9);
 }
 
 // Every panel of the arc-length grid is a convex quadrilateral (what the source panels need) and the grid is
@@ -161,7 +167,6 @@ TEST(FreeSurfaceGrid, ArcLengthRingsGiveConvexSymmetricPanelsOnTheBuiltInHulls) 
     options.domainWavelengths = 1.5;
     options.beachWavelengths = 0.75;
     const FreeSurfaceGrid grid(meshWaterline(hull.wetted.mesh), c.lambda, c.lambda, options);
-    const auto& vertices = grid.mesh().vertices();
     int concave = 0;
     for (Eigen::Index p = 0; p < grid.panelCount(); ++p) {
       for (int corner = 0; corner < 4; ++corner) {
@@ -175,18 +180,7 @@ TEST(FreeSurfaceGrid, ArcLengthRingsGiveConvexSymmetricPanelsOnTheBuiltInHulls) 
       }
     }
     EXPECT_EQ(concave, 0) << c.hull << " " << c.panels;
-    double worst = 0.0;
-    for (int k = 0; k <= grid.radial(); ++k) {
-      for (int i = 0; i < grid.around(); ++i) {
-        const Eigen::Vector2d mirror(vertices(k * grid.around() + i, 0), -vertices(k * grid.around() + i, 1));
-        double nearest = std::numeric_limits<double>::infinity();
-        for (int j = 0; j < grid.around(); ++j)
-          nearest =
-              std::min(nearest, (vertices.row(k * grid.around() + j).head<2>().transpose() - mirror).norm());
-        worst = std::max(worst, nearest);
-      }
-    }
-    EXPECT_LT(worst, 1e-6 * c.lambda) << c.hull << " " << c.panels;
+    EXPECT_LT(mirrorAsymmetry(grid), 1e-6 * c.lambda) << c.hull << " " << c.panels;
   }
 }
 
