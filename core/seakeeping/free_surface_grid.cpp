@@ -334,11 +334,14 @@ FreeSurfaceGrid::FreeSurfaceGrid(const mesh::VertexMatrix& waterline, double rad
   double outermost = 0.0;
   for (const Eigen::Vector2d& point : inner)
     outermost = std::max(outermost, (point - centre).norm());
+  // By arc length, rings 1.. are placed afterwards (placeRingVerticesByArcLength); here only ring 0.
+  const bool byArcLength = options.offsetRings && options.arcLengthRings;
+  const int lastRayRing = byArcLength ? 0 : radial_;
   for (int i = 0; i < around_; ++i) {
     const Eigen::Vector2d& ray = rays[static_cast<std::size_t>(i)];
     const double innerRadius = (inner[static_cast<std::size_t>(i)] - centre).norm();
     double radius = innerRadius;
-    for (int k = 0; k <= radial_; ++k) {
+    for (int k = 0; k <= lastRayRing; ++k) {
       const double station = stations[static_cast<std::size_t>(k)];
       if (k == 0) {
         radius = innerRadius;
@@ -353,7 +356,7 @@ FreeSurfaceGrid::FreeSurfaceGrid(const mesh::VertexMatrix& waterline, double rad
       vertices.row(static_cast<Eigen::Index>(k) * around_ + i) << point.x(), point.y(), 0.0;
     }
   }
-  if (options.offsetRings && options.arcLengthRings)
+  if (byArcLength)
     placeRingVerticesByArcLength(centre, rays, inner, stations, outermost, vertices);
   std::vector<mesh::Panel> panels;
   panels.reserve(static_cast<std::size_t>(around_) * static_cast<std::size_t>(radial_));
@@ -445,13 +448,47 @@ void FreeSurfaceGrid::placeRingVerticesByArcLength(const Eigen::Vector2d& centre
   }
   // anchors are in increasing vertex position (the gaps are visited in order).
 
+  // Which anchor span each vertex lies in and its two fractions of that span, the same on every ring: by the
+  // waterline's own arc length, and even (by vertex count).
+  const double waterlinePerimeter = innerArc.back();
+  const double vertexCount = static_cast<double>(around);
+  // Cyclic distance from `from` forward to `to` in [0, period).
+  const auto forward = [](double from, double to, double period) {
+    const double difference = std::fmod(to - from, period);
+    return difference < 0.0 ? difference + period : difference;
+  };
+  // Waterline arc length [m] from the anchor `from` forward to vertex i (0 for the vertex it lies on), from
+  // the vertices' arc lengths, so that rounding cannot wrap it around the perimeter.
+  const auto arcFromAnchor = [&](const Anchor& from, std::size_t i) {
+    const double toVertex =
+        i == from.segment ? 0.0 : forward(innerArc[from.segment], innerArc[i], waterlinePerimeter);
+    return toVertex - from.offset;
+  };
+  struct Placement {
+    std::size_t span = 0;            // index of the anchor starting the span
+    double waterlineFraction = 0.0;  // of the span's waterline arc length
+    double evenFraction = 0.0;       // of the span's vertex count
+  };
+  std::vector<Placement> placements(around);
+  for (std::size_t n = 0; n < anchors.size(); ++n) {
+    const Anchor& first = anchors[n];
+    const Anchor& last = anchors[(n + 1) % anchors.size()];
+    const double waterlineSpan = first.segment == last.segment && last.t > first.t
+                                     ? last.offset - first.offset
+                                     : arcFromAnchor(first, last.segment) + last.offset;
+    const double vertexSpan = forward(first.vertexPosition, last.vertexPosition, vertexCount);
+    for (std::size_t i = 0; i < around; ++i) {
+      const double position = forward(first.vertexPosition, static_cast<double>(i), vertexCount);
+      if (position < vertexSpan)
+        placements[i] = {n, arcFromAnchor(first, i) / waterlineSpan, position / vertexSpan};
+    }
+  }
+
   const std::size_t dense = denseRays.size();
   std::vector<double> radius(dense);
   for (std::size_t j = 0; j < dense; ++j)
     radius[j] = (denseInner[j] - centre).norm();
   std::vector<Eigen::Vector2d> ring(dense);
-  const double waterlinePerimeter = innerArc.back();
-  const double vertexCount = static_cast<double>(around);
   for (std::size_t k = 1; k < stations.size(); ++k) {
     const double step = stations[k] - stations[k - 1];
     for (std::size_t j = 0; j < dense; ++j) {
@@ -465,38 +502,16 @@ void FreeSurfaceGrid::placeRingVerticesByArcLength(const Eigen::Vector2d& centre
     // evenly spaced between the anchors (a short waterline segment at a blunt stem tip would otherwise leave
     // a strip of its width out to the outer edge).
     const double evenWeight = std::min(1.0, stations[k] / (2.0 * stations[1]));
-    // Cyclic distance from `from` forward to `to` in [0, period).
-    const auto forward = [](double from, double to, double period) {
-      const double difference = std::fmod(to - from, period);
-      return difference < 0.0 ? difference + period : difference;
-    };
-    for (std::size_t n = 0; n < anchors.size(); ++n) {
-      const Anchor& first = anchors[n];
-      const Anchor& last = anchors[(n + 1) % anchors.size()];
-      // Waterline arc length [m] from the anchor `from` forward to vertex i (0 for the vertex it lies on),
-      // from the vertices' arc lengths, so that rounding cannot wrap it around the perimeter.
-      const auto arcFromAnchor = [&](const Anchor& from, std::size_t i) {
-        const double toVertex =
-            i == from.segment ? 0.0 : forward(innerArc[from.segment], innerArc[i], waterlinePerimeter);
-        return toVertex - from.offset;
-      };
-      const double waterlineSpan = first.segment == last.segment && last.t > first.t
-                                       ? last.offset - first.offset
-                                       : arcFromAnchor(first, last.segment) + last.offset;
-      const double vertexSpan = forward(first.vertexPosition, last.vertexPosition, vertexCount);
-      const double ringStart = ringArc[first.sample];
-      const double ringSpan = forward(ringStart, ringArc[last.sample], ringPerimeter);
-      for (std::size_t i = 0; i < around; ++i) {
-        const double position = forward(first.vertexPosition, static_cast<double>(i), vertexCount);
-        if (position >= vertexSpan)
-          continue;  // another anchor's span
-        const double waterlineFraction = arcFromAnchor(first, i) / waterlineSpan;
-        const double evenFraction = position / vertexSpan;
-        const double fraction = (1.0 - evenWeight) * waterlineFraction + evenWeight * evenFraction;
-        const Eigen::Vector2d point =
-            pointAtArcLength(ring, ringArc, std::fmod(ringStart + fraction * ringSpan, ringPerimeter));
-        vertices.row(static_cast<Eigen::Index>(k * around + i)) << point.x(), point.y(), 0.0;
-      }
+    for (std::size_t i = 0; i < around; ++i) {
+      const Placement& placement = placements[i];
+      const double ringStart = ringArc[anchors[placement.span].sample];
+      const double ringSpan =
+          forward(ringStart, ringArc[anchors[(placement.span + 1) % anchors.size()].sample], ringPerimeter);
+      const double fraction =
+          (1.0 - evenWeight) * placement.waterlineFraction + evenWeight * placement.evenFraction;
+      const Eigen::Vector2d point =
+          pointAtArcLength(ring, ringArc, std::fmod(ringStart + fraction * ringSpan, ringPerimeter));
+      vertices.row(static_cast<Eigen::Index>(k * around + i)) << point.x(), point.y(), 0.0;
     }
   }
 }
