@@ -117,4 +117,36 @@ void DenseLuSolver::solveInPlace(Eigen::Ref<Eigen::VectorXd> rightHandSideThenSo
   }
 }
 
+void DenseLuSolver::solveTransposedInPlace(Eigen::Ref<Eigen::MatrixXf> rightHandSidesThenSolutions) const {
+  if (precision_ != SolvePrecision::Single)
+    throw InputError("transposed solve: float right-hand sides need a single-precision factorisation");
+  if (rightHandSidesThenSolutions.rows() != size() ||
+      rightHandSidesThenSolutions.outerStride() != rightHandSidesThenSolutions.rows())
+    throw InputError("transposed solve: right-hand sides of the wrong size or layout");
+  if (size() == 0 || rightHandSidesThenSolutions.cols() == 0)
+    return;
+  const lapack_int n = static_cast<lapack_int>(size());
+  const lapack_int info = LAPACKE_sgetrs_work(
+      LAPACK_COL_MAJOR, 'T', n, static_cast<lapack_int>(rightHandSidesThenSolutions.cols()),
+      singleFactors_.data(), n, pivots_.data(), rightHandSidesThenSolutions.data(), n);
+  if (info != 0)
+    throw SolverDivergenceError("LAPACK sgetrs (transposed) failed (info " + std::to_string(info) + ")");
+}
+
+void DenseLuSolver::solveTransposedInPlace(Eigen::Ref<Eigen::MatrixXd> rightHandSidesThenSolutions) const {
+  if (precision_ != SolvePrecision::Double)
+    throw InputError("transposed solve: double right-hand sides need a double-precision factorisation");
+  if (rightHandSidesThenSolutions.rows() != size() ||
+      rightHandSidesThenSolutions.outerStride() != rightHandSidesThenSolutions.rows())
+    throw InputError("transposed solve: right-hand sides of the wrong size or layout");
+  if (size() == 0 || rightHandSidesThenSolutions.cols() == 0)
+    return;
+  const lapack_int n = static_cast<lapack_int>(size());
+  const lapack_int info = LAPACKE_dgetrs_work(
+      LAPACK_COL_MAJOR, 'T', n, static_cast<lapack_int>(rightHandSidesThenSolutions.cols()), factors_.data(),
+      n, pivots_.data(), rightHandSidesThenSolutions.data(), n);
+  if (info != 0)
+    throw SolverDivergenceError("LAPACK dgetrs (transposed) failed (info " + std::to_string(info) + ")");
+}
+
 }  // namespace helmwave::bem

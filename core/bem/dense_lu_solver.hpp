@@ -40,6 +40,12 @@ class DenseLuSolver {
   /// Solves A X = B for several right-hand sides (n x k) in one LAPACK call.
   Eigen::MatrixXd solve(const Eigen::MatrixXd& rightHandSides) const;
 
+  /// Solves A^T X = B in place for several right-hand sides (n x k; LAPACK getrs with 'T'), in the
+  /// precision of the factors: B must be float for a single-precision factorisation and double for a double
+  /// one (InputError otherwise, or for a wrong size). X^T = B^T A^-1, so that rows R become R A^-1.
+  void solveTransposedInPlace(Eigen::Ref<Eigen::MatrixXf> rightHandSidesThenSolutions) const;
+  void solveTransposedInPlace(Eigen::Ref<Eigen::MatrixXd> rightHandSidesThenSolutions) const;
+
   /// Order n of the system.
   Eigen::Index size() const { return static_cast<Eigen::Index>(pivots_.size()); }
   bool factored() const { return !pivots_.empty(); }

@@ -147,7 +147,8 @@ void DirectWaveLoads::record() {
   const seakeeping::WaveStepper& s = *stepper_;
   Sample sample;
   sample.time = s.time();
-  sample.sourceStrengths = s.sourceStrengths();
+  sample.rightHandSide = s.rightHandSide();
+  sample.velocities = s.velocities();
   const Eigen::Index ring = std::min<Eigen::Index>(
       s.freeSurfaceMesh().panelCount(), 2 * static_cast<Eigen::Index>(s.freeSurfaceGrid().around()));
   sample.waterlineElevation = s.freeSurfaceElevation().head(ring);
@@ -201,7 +202,8 @@ void DirectWaveLoads::refit(double maneuverTime) {
   const Eigen::VectorXcd weights = harmonicWeights(times, omegaE, false);
   const Eigen::VectorXcd trendWeights = harmonicWeights(times, omegaE, true);
   const Sample& last = history_.back();
-  Eigen::VectorXcd strengths = Eigen::VectorXcd::Zero(last.sourceStrengths.size());
+  Eigen::VectorXcd rightHandSide = Eigen::VectorXcd::Zero(last.rightHandSide.size());
+  Eigen::Matrix<Complex, 6, 1> velocities = Eigen::Matrix<Complex, 6, 1>::Zero();
   Eigen::VectorXcd ringElevation = Eigen::VectorXcd::Zero(last.waterlineElevation.size());
   Eigen::Matrix<Complex, 6, 1> motions = Eigen::Matrix<Complex, 6, 1>::Zero();
   Eigen::Matrix<Complex, 6, 1> forces = Eigen::Matrix<Complex, 6, 1>::Zero();
@@ -211,7 +213,8 @@ void DirectWaveLoads::refit(double maneuverTime) {
   for (std::size_t k = 0; k < periodSamples; ++k) {
     const Sample& sample = history_[history_.size() - periodSamples + k];
     const Eigen::Index index = static_cast<Eigen::Index>(k);
-    strengths += weights(index) * sample.sourceStrengths.cast<Complex>();
+    rightHandSide += weights(index) * sample.rightHandSide.cast<Complex>();
+    velocities += weights(index) * sample.velocities.cast<Complex>();
     ringElevation += weights(index) * sample.waterlineElevation.cast<Complex>();
     motions += trendWeights(index) * sample.motions.cast<Complex>();
     forces += weights(index) * sample.forces.cast<Complex>();
@@ -222,6 +225,10 @@ void DirectWaveLoads::refit(double maneuverTime) {
   for (int j = 0; j < 6; ++j)
     if (!options_.modes.free[static_cast<std::size_t>(j)])
       motions(j) = 0.0;
+  // The strengths of phi~ + xi'_j psi_j are linear in the right-hand side and the velocities: one solve per
+  // fit instead of one per step (seakeeping::TimeDomainOptions::transferSolve).
+  const Eigen::VectorXcd strengths = s.strengthsOfRightHandSides(rightHandSide) +
+                                     s.infiniteFrequencySourceStrengths().cast<Complex>() * velocities;
   // The elevation sampled at t_n belongs to t_n - dt/2 (seakeeping::FirstOrderFields).
   ringElevation *= std::polar(1.0, 0.5 * omegaE * dt);
 
@@ -255,6 +262,7 @@ void DirectWaveLoads::refit(double maneuverTime) {
   driftOptions.incidentVelocity = incidentVelocity;
   driftOptions.incidentConvectedVelocity = incidentConvected;
   driftOptions.incidentWaterlineElevation = incidentElevation;
+  driftOptions.fieldCache = &driftField_;
   if (s.doubleBody()) {
     driftOptions.basicFlowVelocity = Eigen::MatrixX3d::Zero(unitBasicVelocity_[0].rows(), 3);
     driftOptions.basicFlowNormalDerivative = driftOptions.basicFlowVelocity;

@@ -110,7 +110,10 @@ class DirectWaveLoads {
  private:
   struct Sample {
     double time = 0.0;  ///< seakeeping time [s]
-    Eigen::VectorXd sourceStrengths;
+    /// The right-hand side of phi~ (seakeeping::WaveStepper::rightHandSide) and the body velocities: the
+    /// source strengths are linear in them and are solved for once per fit (refit).
+    Eigen::VectorXd rightHandSide;
+    seakeeping::Vector6d velocities;
     Eigen::VectorXd waterlineElevation;  ///< the first two free-surface rings
     seakeeping::Vector6d motions;
     seakeeping::Vector6d forces;
@@ -148,6 +151,10 @@ class DirectWaveLoads {
   /// waterline segments [m] (body frame).
   Eigen::MatrixX3d hullPoints_;
   Eigen::MatrixX3d waterlinePoints_;
+  /// The source field's influences at the drift's evaluation points, built at the first refit (the grid
+  /// and the hull do not change): each refit is then a matrix product instead of #points x N exact
+  /// influences.
+  seakeeping::SourceFieldOperator driftField_;
   std::array<Eigen::MatrixX3d, 3> unitBasicVelocity_;
   std::array<Eigen::MatrixX3d, 3> unitBasicNormalDerivative_;
 };

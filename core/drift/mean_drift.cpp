@@ -433,7 +433,13 @@ MeanDriftLoads computeMeanDrift(const seakeeping::SeakeepingBody& body, const se
   strengths.rightCols(periods) = fields.sourceStrengthPeriods;
   Eigen::MatrixXcd potential;
   std::array<Eigen::MatrixXcd, 3> velocity;
-  field.evaluate(points, strengths, potential, velocity);
+  if (options.fieldCache != nullptr) {
+    if (!options.fieldCache->matches(points, field.panelCount()))
+      *options.fieldCache = seakeeping::SourceFieldOperator(hull, surface, points);
+    options.fieldCache->evaluate(strengths, potential, velocity);
+  } else {
+    field.evaluate(points, strengths, potential, velocity);
+  }
 
   // Disturbance elevation zeta_D and potential at the waterline points, per column (window, then the
   // periods): zeta_D from the grid, or -(i omega / g) phi of the source distribution (zero speed).

@@ -25,6 +25,7 @@
 #include <optional>
 #include <string>
 
+#include "core/seakeeping/source_field.hpp"
 #include "core/seakeeping/time_domain_solver.hpp"
 #include "core/waves/regular_wave.hpp"
 
@@ -126,6 +127,11 @@ struct MeanDriftOptions {
   Eigen::MatrixX3cd incidentVelocity;
   Eigen::MatrixX3cd incidentConvectedVelocity;
   Eigen::VectorXcd incidentWaterlineElevation;
+  /// A cache of the source field's influences at the evaluation points (hull collocation points and waterline
+  /// midpoints), for a caller that computes the drift of one hull and free-surface mesh many times (the
+  /// direct coupling's refits): built on the first call, rebuilt when the points or the panel count differ,
+  /// used instead of the exact per-call evaluation. Null: none.
+  seakeeping::SourceFieldOperator* fieldCache = nullptr;
 };
 
 /// Mean drift loads of a finished wave run (seakeeping::runWave) on body with incident wave `wave` (the

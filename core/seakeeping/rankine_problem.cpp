@@ -164,11 +164,139 @@ void RankineProblem::solve(const Eigen::VectorXd& hullNormalVelocity,
                            const Eigen::VectorXd& freeSurfacePotential, RankineSolution& solution) const {
   work_.head(hullCount_) = hullNormalVelocity;
   work_.tail(freeSurfaceCount_) = freeSurfacePotential;
+  if (transfer_) {
+    freeSurfaceRows(work_.data(), solution.freeSurfaceVerticalVelocity);
+    solver_.solveInPlace(work_);
+    solution.sourceStrengths = work_;
+    evaluateHullOutputs(solution);
+    return;
+  }
   solver_.solveInPlace(work_);
   evaluateOutputs(work_.data(), 1, outputWork_.data());
   solution.freeSurfaceVerticalVelocity = outputWork_.head(freeSurfaceCount_);
   solution.hullPotential = outputWork_.segment(freeSurfaceCount_, hullCount_);
   solution.sourceStrengths = work_;
+  fillDirectional(outputWork_.data(), solution);
+}
+
+Eigen::MatrixXd RankineProblem::functionalRows(int block, const Eigen::MatrixXd& weights) const {
+  if (block < 0 || block > fieldCount_)
+    throw InputError("Rankine problem: no hull output block " + std::to_string(block));
+  if (weights.rows() != hullCount_)
+    throw InputError("Rankine problem: functional weights need one row per hull panel");
+  const Eigen::Index first = freeSurfaceCount_ + hullCount_ * block;
+  if (singleOutputs_.size() == 0)
+    return weights.transpose() * outputs_.middleRows(first, hullCount_);
+  return weights.transpose() * singleOutputs_.middleRows(first, hullCount_).cast<double>();
+}
+
+void RankineProblem::freeSurfaceRows(const double* vector, Eigen::VectorXd& verticalVelocity) const {
+  const Eigen::Index n = hullCount_ + freeSurfaceCount_;
+  verticalVelocity.resize(freeSurfaceCount_);
+  const int rows = static_cast<int>(freeSurfaceCount_);
+  const int lead = static_cast<int>(outputRows_);
+  if (rows == 0)
+    return;
+  // The free-surface rows are the first #free surface rows of the column-major output matrix.
+  if (singleOutputs_.size() == 0) {
+    cblas_dgemv(CblasColMajor, CblasNoTrans, rows, static_cast<int>(n), 1.0, outputs_.data(), lead, vector, 1,
+                0.0, verticalVelocity.data(), 1);
+    return;
+  }
+  singleStrengths_ = Eigen::Map<const Eigen::VectorXd>(vector, n).cast<float>();
+  cblas_sgemv(CblasColMajor, CblasNoTrans, rows, static_cast<int>(n), 1.0f, singleOutputs_.data(), lead,
+              singleStrengths_.data(), 1, 0.0f, singleOutputWork_.data(), 1);
+  verticalVelocity = singleOutputWork_.head(freeSurfaceCount_).cast<double>();
+}
+
+void RankineProblem::solveFreeSurface(const Eigen::VectorXd& hullNormalVelocity,
+                                      const Eigen::VectorXd& freeSurfacePotential,
+                                      const Eigen::MatrixXd& functionalRows, RankineSolution& solution,
+                                      Eigen::VectorXd& functionals) const {
+  const Eigen::Index n = hullCount_ + freeSurfaceCount_;
+  if (hullNormalVelocity.size() != hullCount_ || freeSurfacePotential.size() != freeSurfaceCount_ ||
+      functionalRows.cols() != n)
+    throw InputError("Rankine problem: right-hand side or functional rows of the wrong size");
+  work_.head(hullCount_) = hullNormalVelocity;
+  work_.tail(freeSurfaceCount_) = freeSurfacePotential;
+  if (transfer_) {
+    solution.sourceStrengths.resize(0);
+  } else {
+    solver_.solveInPlace(work_);
+    solution.sourceStrengths = work_;
+  }
+  freeSurfaceRows(work_.data(), solution.freeSurfaceVerticalVelocity);
+  functionals.resize(functionalRows.rows());
+  functionals.noalias() = functionalRows * work_;
+  solution.hullPotential.resize(0);
+  solution.hullPotentialX.resize(0);
+  solution.hullDirectionalDerivatives.resize(0, 0);
+}
+
+void RankineProblem::useTransferForm() {
+  if (transfer_)
+    return;
+  // C_F A^-1 = (A^-T C_F^T)^T, in the precision of the factors.
+  if (singleOutputs_.size() == 0) {
+    Eigen::MatrixXd transposed = outputs_.topRows(freeSurfaceCount_).transpose();
+    solver_.solveTransposedInPlace(transposed);
+    outputs_.topRows(freeSurfaceCount_) = transposed.transpose();
+  } else {
+    Eigen::MatrixXf transposed = singleOutputs_.topRows(freeSurfaceCount_).transpose();
+    solver_.solveTransposedInPlace(transposed);
+    singleOutputs_.topRows(freeSurfaceCount_) = transposed.transpose();
+  }
+  transfer_ = true;
+}
+
+Eigen::MatrixXd RankineProblem::transferRows(const Eigen::MatrixXd& rows) const {
+  if (rows.cols() != unknownCount())
+    throw InputError("Rankine problem: rows to transfer need N columns");
+  if (solver_.precision() == bem::SolvePrecision::Double) {
+    Eigen::MatrixXd transposed = rows.transpose();
+    solver_.solveTransposedInPlace(transposed);
+    return transposed.transpose();
+  }
+  Eigen::MatrixXf transposed = rows.transpose().cast<float>();
+  solver_.solveTransposedInPlace(transposed);
+  return transposed.transpose().cast<double>();
+}
+
+Eigen::MatrixXcd RankineProblem::solveStrengths(const Eigen::MatrixXcd& rightHandSides) const {
+  const Eigen::Index k = rightHandSides.cols();
+  Eigen::MatrixXd parts(rightHandSides.rows(), 2 * k);
+  parts.leftCols(k) = rightHandSides.real();
+  parts.rightCols(k) = rightHandSides.imag();
+  const Eigen::MatrixXd strengths = solver_.solve(parts);
+  Eigen::MatrixXcd result(strengths.rows(), k);
+  result.real() = strengths.leftCols(k);
+  result.imag() = strengths.rightCols(k);
+  return result;
+}
+
+void RankineProblem::solveStrengthsInPlace(Eigen::Ref<Eigen::VectorXd> rightHandSideThenStrengths) const {
+  solver_.solveInPlace(rightHandSideThenStrengths);
+}
+
+void RankineProblem::evaluateHullOutputs(RankineSolution& solution) const {
+  const Eigen::Index n = hullCount_ + freeSurfaceCount_;
+  if (solution.sourceStrengths.size() != n)
+    throw InputError("Rankine problem: source strengths of the wrong size");
+  const int rows = static_cast<int>(outputRows_ - freeSurfaceCount_);
+  const int lead = static_cast<int>(outputRows_);
+  // The hull rows follow the free-surface rows; the result is written where evaluateOutputs puts it.
+  if (singleOutputs_.size() == 0) {
+    cblas_dgemv(CblasColMajor, CblasNoTrans, rows, static_cast<int>(n), 1.0,
+                outputs_.data() + freeSurfaceCount_, lead, solution.sourceStrengths.data(), 1, 0.0,
+                outputWork_.data() + freeSurfaceCount_, 1);
+  } else {
+    singleStrengths_ = solution.sourceStrengths.cast<float>();
+    cblas_sgemv(CblasColMajor, CblasNoTrans, rows, static_cast<int>(n), 1.0f,
+                singleOutputs_.data() + freeSurfaceCount_, lead, singleStrengths_.data(), 1, 0.0f,
+                singleOutputWork_.data() + freeSurfaceCount_, 1);
+    outputWork_.tail(rows) = singleOutputWork_.tail(rows).cast<double>();
+  }
+  solution.hullPotential = outputWork_.segment(freeSurfaceCount_, hullCount_);
   fillDirectional(outputWork_.data(), solution);
 }
 
@@ -203,6 +331,8 @@ void RankineProblem::fillDirectional(const double* outputs, RankineSolution& sol
 void RankineProblem::solveMany(const Eigen::MatrixXd& hullNormalVelocities,
                                const Eigen::MatrixXd& freeSurfacePotentials,
                                std::vector<RankineSolution>& solutions) const {
+  if (transfer_)
+    throw InputError("Rankine problem: solveMany is not available in the transfer form");
   const Eigen::Index n = hullCount_ + freeSurfaceCount_;
   const Eigen::Index k = hullNormalVelocities.cols();
   if (hullNormalVelocities.rows() != hullCount_ || freeSurfacePotentials.rows() != freeSurfaceCount_ ||

@@ -76,6 +76,47 @@ class RankineProblem {
   void solve(const Eigen::VectorXd& hullNormalVelocity, const Eigen::VectorXd& freeSurfacePotential,
              RankineSolution& solution) const;
 
+  /// Rows of linear functionals of one block of hull outputs, for solveFreeSurface: weights^T times the
+  /// output rows of the block (block 0: the hull potential; block 1 + k: direction field k), so that
+  /// functionalRows(0, W) sigma = W^T phi_hull without the #hull rows being read at every solve. weights is
+  /// #hull x m [any unit]; the result is m x N (double precision, whatever the solve precision). One pass
+  /// over the block's rows. Throws InputError for a wrong size or a block that does not exist.
+  Eigen::MatrixXd functionalRows(int block, const Eigen::MatrixXd& weights) const;
+
+  /// The lean solve of a time step: the source strengths, d phi/dz on the free surface and the functionals
+  /// functionalRows * sigma (m) of the hull outputs (in transfer form: functionalRows * right-hand side, and
+  /// no source strengths), without the hull outputs themselves (hullPotential,
+  /// hullPotentialX and hullDirectionalDerivatives are left empty; evaluateHullOutputs fills them from the
+  /// strengths when they are wanted). Per solve it reads the factors and the #free surface output rows, not
+  /// the 1 + fields blocks of #hull rows (30 % fewer bytes on the S-175 at speed; in the transfer form only
+  /// the free-surface rows: docs/seakeeping.md, "Transfer form"). No allocation once the outputs have their
+  /// sizes.
+  void solveFreeSurface(const Eigen::VectorXd& hullNormalVelocity,
+                        const Eigen::VectorXd& freeSurfacePotential, const Eigen::MatrixXd& functionalRows,
+                        RankineSolution& solution, Eigen::VectorXd& functionals) const;
+
+  /// Switches to the transfer form: the free-surface output rows C_F are replaced by C_F A^-1 (one LAPACK
+  /// getrs with #free surface right-hand sides, 2 N^2 #free surface flops, once), so that d phi/dz on the
+  /// free surface follows from the right-hand side by one matrix-vector product without the
+  /// back-substitution. From then on solveFreeSurface takes the functional rows in transfer form
+  /// (transferRows) and leaves the source strengths empty (solveStrengths gives them when they are wanted);
+  /// solve still gives every output, solveMany is refused (InputError). The memory does not grow. Idempotent.
+  void useTransferForm();
+  /// Whether useTransferForm was called.
+  bool transferForm() const { return transfer_; }
+  /// Rows R (m x N) times A^-1: functional rows of the source strengths made rows of the right-hand side
+  /// (getrs with 'T' and m right-hand sides).
+  Eigen::MatrixXd transferRows(const Eigen::MatrixXd& rows) const;
+  /// The source strengths of right-hand sides [hull normal velocity; free-surface potential], one column
+  /// each (N x k complex: real and imaginary parts are solved together).
+  Eigen::MatrixXcd solveStrengths(const Eigen::MatrixXcd& rightHandSides) const;
+  /// The same for one real right-hand side, in place (N).
+  void solveStrengthsInPlace(Eigen::Ref<Eigen::VectorXd> rightHandSideThenStrengths) const;
+
+  /// Fills the hull outputs (hullPotential, hullPotentialX, hullDirectionalDerivatives, as solve does) of a
+  /// solution from its source strengths. Throws InputError when the strengths have the wrong size.
+  void evaluateHullOutputs(RankineSolution& solution) const;
+
   /// The same for several independent problems at once (one column each: hull normal velocities #hull x k,
   /// free-surface potentials #free surface x k): one LAPACK back-substitution and one matrix product for all
   /// k, so the factors and the output matrix are read once per step instead of k times. solutions gets k
@@ -115,6 +156,10 @@ class RankineProblem {
   /// outputs = rows x strengths (n x k) for the precision in use.
   void evaluateOutputs(const double* strengths, Eigen::Index columns, double* outputs) const;
   mutable Eigen::VectorXf singleStrengths_;
+  bool transfer_ = false;
+  /// d phi/dz at the free-surface centroids from the first #free surface output rows applied to vector (N):
+  /// the source strengths, or the right-hand side in transfer form.
+  void freeSurfaceRows(const double* vector, Eigen::VectorXd& verticalVelocity) const;
   mutable Eigen::VectorXf singleOutputWork_;
   double assemblySeconds_ = 0.0;
   double factorSeconds_ = 0.0;

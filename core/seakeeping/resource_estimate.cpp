@@ -59,7 +59,7 @@ std::size_t availableMemoryBytes() {
 }
 
 ResourceEstimate estimateResources(const FreeSurfaceGrid& grid, Eigen::Index hullPanels, double omegaE,
-                                   const TimeDomainOptions& options) {
+                                   const TimeDomainOptions& options, bool transferForm) {
   ResourceEstimate estimate;
   const bool atSpeed = options.speed != 0.0;
   const double nH = static_cast<double>(hullPanels);
@@ -70,8 +70,11 @@ ResourceEstimate estimateResources(const FreeSurfaceGrid& grid, Eigen::Index hul
   estimate.unknowns = unknowns;
   estimate.outputRows = outputRows;
   const double scalarBytes = options.solvePrecision == bem::SolvePrecision::Single ? 4.0 : 8.0;
-  estimate.runBytes = static_cast<std::size_t>(scalarBytes * (n * n + rows * n) + 4.0 * n) +
-                      kBytesPerUnknown * static_cast<std::size_t>(unknowns);
+  const double surfaceRows = static_cast<double>(grid.panelCount());
+  estimate.runBytes =
+      static_cast<std::size_t>(scalarBytes * (n * n + rows * n + (transferForm ? surfaceRows * n : 0.0)) +
+                               4.0 * n) +
+      kBytesPerUnknown * static_cast<std::size_t>(unknowns);
   estimate.memoryBytes = residentMemoryBytes() + estimate.runBytes;
   estimate.availableBytes = availableMemoryBytes();
 
@@ -104,9 +107,18 @@ ResourceEstimate estimateResources(const FreeSurfaceGrid& grid, Eigen::Index hul
   const double precisionRate = options.solvePrecision == bem::SolvePrecision::Single ? 2.0 : 1.0;
   estimate.factorSeconds =
       (2.0 / 3.0) * (n * n * n / precisionRate + (basicFlow ? nH * nH * nH : 0.0)) / kLuFlops;
-  estimate.steppingSeconds = (static_cast<double>(estimate.steps) + kSetupSolves) *
-                             (2.0 * n * n + 2.0 * rows * n) / (precisionRate * kSolveFlops);
-  estimate.seconds = estimate.assemblySeconds + estimate.factorSeconds + estimate.steppingSeconds;
+  const double solveFlops = 2.0 * n * n + 2.0 * rows * n;
+  if (transferForm) {
+    estimate.transferSeconds = 2.0 * n * n * surfaceRows / (precisionRate * kLuFlops);
+    estimate.steppingSeconds = (kSetupSolves * solveFlops +
+                                static_cast<double>(estimate.steps) * (2.0 * surfaceRows * n + 24.0 * n)) /
+                               (precisionRate * kSolveFlops);
+  } else {
+    estimate.steppingSeconds =
+        (static_cast<double>(estimate.steps) + kSetupSolves) * solveFlops / (precisionRate * kSolveFlops);
+  }
+  estimate.seconds =
+      estimate.assemblySeconds + estimate.factorSeconds + estimate.transferSeconds + estimate.steppingSeconds;
   return estimate;
 }
 
@@ -119,8 +131,10 @@ std::string describeEstimate(const ResourceEstimate& estimate) {
     text << ", " << gigabytes(static_cast<double>(estimate.availableBytes)) << " available";
   text << ")";
   text << " and " << std::setprecision(2) << std::fixed << estimate.seconds << " s (assembly "
-       << estimate.assemblySeconds << " s, LU " << estimate.factorSeconds << " s, " << estimate.steps
-       << " steps " << estimate.steppingSeconds << " s)";
+       << estimate.assemblySeconds << " s, LU " << estimate.factorSeconds << " s, ";
+  if (estimate.transferSeconds > 0.0)
+    text << "transfer " << estimate.transferSeconds << " s, ";
+  text << estimate.steps << " steps " << estimate.steppingSeconds << " s)";
   return text.str();
 }
 

@@ -14,7 +14,10 @@
 ///            each solve 2 N^2 + 2 R N flops at kSolveFlops (memory-bandwidth bound), both rates twice as
 ///            high in single precision (half the bytes; sgetrf 2.1-2.3 times dgetrf), for the power iteration
 ///            (40 solves), the infinite-frequency potentials (6) and every time step; the double-body basic
-///            flow adds 2 N_hull^2 evaluations and (2/3) N_hull^3 flops. The time-step count uses the
+///            flow adds 2 N_hull^2 evaluations and (2/3) N_hull^3 flops. In the transfer form of the
+///            regular-wave runs (TimeDomainOptions::transferSolve) a step is 2 F N flops (F free-surface
+///            rows) at the same rate, the transfer itself 2 N^2 F flops at the LU rate, and its transposed
+///            copy of the free-surface rows (s F N) adds to the peak memory. The time-step count uses the
 ///            continuous Dirichlet-to-Neumann estimate lambda_max = pi / dx_min in place of the power
 ///            iteration the solver runs after the LU.
 /// The rates are stated constants measured on the project's 2-core machine (docs/seakeeping.md).
@@ -59,6 +62,8 @@ struct ResourceEstimate {
   /// iteration and time stepping), and their sum.
   double assemblySeconds = 0.0;
   double factorSeconds = 0.0;
+  /// The transfer of the free-surface rows (transfer form only, else 0) [s].
+  double transferSeconds = 0.0;
   double steppingSeconds = 0.0;
   double seconds = 0.0;
 };
@@ -73,8 +78,10 @@ std::size_t availableMemoryBytes();
 
 /// The estimate for a run on grid with hullPanels hull panels at encounter frequency omegaE [rad/s] and the
 /// given options (speed, linearisation, steps per period, periods, step fractions).
+/// transferForm: the run steps in the transfer form (a regular-wave run with
+/// TimeDomainOptions::transferSolve).
 ResourceEstimate estimateResources(const FreeSurfaceGrid& grid, Eigen::Index hullPanels, double omegaE,
-                                   const TimeDomainOptions& options);
+                                   const TimeDomainOptions& options, bool transferForm = false);
 
 /// One line for logs and progress reports, e.g. "N = 5616 unknowns, about 0.58 GB of memory and 65 s".
 std::string describeEstimate(const ResourceEstimate& estimate);

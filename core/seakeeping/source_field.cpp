@@ -3,6 +3,8 @@
 #include <array>
 #include <complex>
 
+#include <cblas.h>
+
 #include "core/common/errors.hpp"
 #include "core/common/parallel_for.hpp"
 
@@ -92,6 +94,62 @@ void SourceField::evaluateHessian(const Eigen::MatrixX3d& points, const Eigen::M
     for (int c = 0; c < 6; ++c)
       hessian[static_cast<std::size_t>(c)].row(i) = sums[static_cast<std::size_t>(c)];
   });
+}
+
+SourceFieldOperator::SourceFieldOperator(const mesh::PanelMesh& hull, const mesh::PanelMesh& freeSurface,
+                                         const Eigen::MatrixX3d& points)
+    : points_(points) {
+  std::vector<bem::SourcePanel> panels = sourcePanels(hull);
+  const std::vector<bem::SourcePanel> surface = sourcePanels(freeSurface);
+  panels.insert(panels.end(), surface.begin(), surface.end());
+  panelCount_ = static_cast<Eigen::Index>(panels.size());
+  for (Eigen::MatrixXf& influence : influences_)
+    influence.resize(panelCount_, points.rows());
+  const bem::SourcePanelOptions options;
+  parallelFor(0, static_cast<std::size_t>(points.rows()), [&](std::size_t index) {
+    const Eigen::Index i = static_cast<Eigen::Index>(index);
+    const Eigen::Vector3d x = points.row(i).transpose();
+    for (std::size_t j = 0; j < panels.size(); ++j) {
+      const bem::SourceInfluence influence = bem::sourceInfluence(panels[j], x, options);
+      const Eigen::Index row = static_cast<Eigen::Index>(j);
+      influences_[0](row, i) = static_cast<float>(influence.potential);
+      for (int c = 0; c < 3; ++c)
+        influences_[static_cast<std::size_t>(c) + 1](row, i) = static_cast<float>(influence.gradient(c));
+    }
+  });
+}
+
+bool SourceFieldOperator::matches(const Eigen::MatrixX3d& points, Eigen::Index panelCount) const {
+  return panelCount == panelCount_ && points.rows() == points_.rows() && points == points_;
+}
+
+void SourceFieldOperator::evaluate(const Eigen::MatrixXcd& strengths, Eigen::MatrixXcd& potential,
+                                   std::array<Eigen::MatrixXcd, 3>& velocity) const {
+  if (strengths.rows() != panelCount_ || panelCount_ == 0)
+    throw InputError("source field operator: the strengths need one row per hull and free-surface panel");
+  const Eigen::Index k = strengths.cols();
+  // Real and imaginary parts as 2 k real columns.
+  Eigen::MatrixXf parts(panelCount_, 2 * k);
+  parts.leftCols(k) = strengths.real().cast<float>();
+  parts.rightCols(k) = strengths.imag().cast<float>();
+  const Eigen::Index count = points_.rows();
+  Eigen::MatrixXf product(count, 2 * k);
+  for (std::size_t c = 0; c < influences_.size(); ++c) {
+    cblas_sgemm(CblasColMajor, CblasTrans, CblasNoTrans, static_cast<int>(count), static_cast<int>(2 * k),
+                static_cast<int>(panelCount_), 1.0f, influences_[c].data(), static_cast<int>(panelCount_),
+                parts.data(), static_cast<int>(panelCount_), 0.0f, product.data(), static_cast<int>(count));
+    Eigen::MatrixXcd& target = c == 0 ? potential : velocity[c - 1];
+    target.resize(count, k);
+    target.real() = product.leftCols(k).cast<double>();
+    target.imag() = product.rightCols(k).cast<double>();
+  }
+}
+
+std::size_t SourceFieldOperator::memoryBytes() const {
+  std::size_t bytes = 0;
+  for (const Eigen::MatrixXf& influence : influences_)
+    bytes += sizeof(float) * static_cast<std::size_t>(influence.size());
+  return bytes;
 }
 
 }  // namespace helmwave::seakeeping

@@ -48,4 +48,34 @@ class SourceField {
   Eigen::Index hullCount_ = 0;
 };
 
+/// The potential and velocity of a source distribution at fixed points as dense influence matrices (single
+/// precision storage, 16 bytes per panel and point): for a caller that evaluates many distributions at the
+/// same points one after another, such as the drift refits of the direct coupling (a few hundred per
+/// maneuver), where SourceField::evaluate would redo #points x #panels exact influences each time. Built once
+/// (the same work as one SourceField::evaluate), then each evaluation is one matrix product. The results
+/// agree with SourceField::evaluate to the single-precision rounding of the coefficients and strengths (about
+/// 1e-6 relative).
+class SourceFieldOperator {
+ public:
+  SourceFieldOperator() = default;
+  /// The operator of the hull and free-surface meshes' sources (SourceField order) at points (#points x 3,
+  /// body frame [m]). Parallel over the points.
+  SourceFieldOperator(const mesh::PanelMesh& hull, const mesh::PanelMesh& freeSurface,
+                      const Eigen::MatrixX3d& points);
+
+  /// Whether this operator was built for these points and this many panels (exact comparison).
+  bool matches(const Eigen::MatrixX3d& points, Eigen::Index panelCount) const;
+  /// As SourceField::evaluate at the operator's points. Throws InputError for strengths of the wrong size.
+  void evaluate(const Eigen::MatrixXcd& strengths, Eigen::MatrixXcd& potential,
+                std::array<Eigen::MatrixXcd, 3>& velocity) const;
+  /// Memory held [bytes].
+  std::size_t memoryBytes() const;
+
+ private:
+  Eigen::MatrixX3d points_;
+  Eigen::Index panelCount_ = 0;
+  /// Potential and velocity x, y, z influences, one column per point (#panels x #points).
+  std::array<Eigen::MatrixXf, 4> influences_;
+};
+
 }  // namespace helmwave::seakeeping

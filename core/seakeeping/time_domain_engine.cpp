@@ -41,7 +41,7 @@ void validateOptions(const TimeDomainOptions& options, double omega) {
 
 TimeDomainEngine::TimeDomainEngine(const SeakeepingBody& body, double omegaE, double shortestWaveLength,
                                    const TimeDomainOptions& options, ProgressSink* progress,
-                                   const FrequencyBand* band)
+                                   const FrequencyBand* band, bool transferForm)
     : options_(options), hull_(body.wetted.mesh) {
   // The copy keeps no caller callback (it may capture objects that do not outlive the engine); the estimate
   // is reported through the caller's options below, once.
@@ -82,7 +82,7 @@ TimeDomainEngine::TimeDomainEngine(const SeakeepingBody& body, double omegaE, do
   gridOptions_ = gridOptions;
   nH_ = hull_.panelCount();
   nF_ = grid_->panelCount();
-  report_.estimate = estimateResources(*grid_, nH_, omegaE, options);
+  report_.estimate = estimateResources(*grid_, nH_, omegaE, options, transferForm);
   refuseIfMemoryExceeded(report_.estimate, gridOptions, nH_);
   if (options.estimateReady)
     options.estimateReady(report_.estimate);

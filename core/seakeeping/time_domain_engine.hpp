@@ -52,10 +52,11 @@ struct FrequencyBand {
 /// (steps per period of omegaE); without a band it also sets the domain, beach and resolved wave length.
 class TimeDomainEngine {
  public:
-  /// Throws InputError for bad options, MeshError for a hull without waterline, CancelledError.
+  /// Throws InputError for bad options, MeshError for a hull without waterline, CancelledError. transferForm:
+  /// the caller will switch the problem to the transfer form (for the resource estimate).
   TimeDomainEngine(const SeakeepingBody& body, double omegaE, double shortestWaveLength,
                    const TimeDomainOptions& options, ProgressSink* progress,
-                   const FrequencyBand* band = nullptr);
+                   const FrequencyBand* band = nullptr, bool transferForm = false);
   TimeDomainEngine(const TimeDomainEngine&) = delete;
   TimeDomainEngine& operator=(const TimeDomainEngine&) = delete;
 

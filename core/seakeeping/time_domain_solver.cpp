@@ -690,14 +690,17 @@ WaveResult runWave(const SeakeepingBody& body, const waves::RegularWaveParameter
   result.infiniteFrequencyAddedMass = stepper.infiniteFrequencyAddedMass();
   const int snapshotEvery = std::max(1, stepsPerPeriod / 16);
   // First harmonics of the source strengths and the free-surface elevation, period by period
-  // (FirstOrderFields).
-  PeriodHarmonics strengthHarmonics(nH + nF, omegaE, stepsPerPeriod, options.periods);
+  // (FirstOrderFields). The strengths sigma~ + xi'_j sigma_j of psi_j are linear in the right-hand side of
+  // phi~ and in the velocities: their harmonics are accumulated and solved for once, after the loop, so that
+  // the steps need no back-substitution (TimeDomainOptions::transferSolve).
+  PeriodHarmonics rightHandSideHarmonics(nH + nF, omegaE, stepsPerPeriod, options.periods);
+  PeriodHarmonics velocityHarmonics(6, omegaE, stepsPerPeriod, options.periods);
   PeriodHarmonics elevationHarmonics(nF, omegaE, stepsPerPeriod, options.periods);
   for (;;) {
     const int n = stepper.stepIndex();
     const double t = stepper.time();
-    strengthHarmonics.add(n, stepper.solution().sourceStrengths, stepper.infiniteFrequencySourceStrengths(),
-                          stepper.velocities());
+    rightHandSideHarmonics.add(n, stepper.rightHandSide());
+    velocityHarmonics.add(n, stepper.velocities());
     elevationHarmonics.add(n, stepper.freeSurfaceElevation());
     result.times.push_back(t);
     result.motions.push_back(stepper.motions());
@@ -783,8 +786,12 @@ WaveResult runWave(const SeakeepingBody& body, const waves::RegularWaveParameter
   const std::complex<double> halfStepLead = std::polar(1.0, 0.5 * omegaE * stepper.timeStep());
   fields.waterlineRingElevationPeriods =
       halfStepLead * elevationHarmonics.blocks().block(0, firstPeriod, ringPanels, lastPeriod - firstPeriod);
-  fields.sourceStrengths = strengthHarmonics.amplitude(firstPeriod, lastPeriod);
-  fields.sourceStrengthPeriods = strengthHarmonics.blocks().middleCols(firstPeriod, lastPeriod - firstPeriod);
+  fields.sourceStrengthPeriods =
+      stepper.strengthsOfRightHandSides(
+          rightHandSideHarmonics.blocks().middleCols(firstPeriod, lastPeriod - firstPeriod)) +
+      stepper.infiniteFrequencySourceStrengths().cast<std::complex<double>>() *
+          velocityHarmonics.blocks().middleCols(firstPeriod, lastPeriod - firstPeriod);
+  fields.sourceStrengths = fields.sourceStrengthPeriods.rowwise().mean();
   fields.freeSurfaceElevation = halfStepLead * elevationHarmonics.amplitude(firstPeriod, lastPeriod);
   fields.motionPeriods = Eigen::MatrixXcd::Zero(6, lastPeriod - firstPeriod);
   fields.forcePeriods = Eigen::MatrixXcd::Zero(6, lastPeriod - firstPeriod);

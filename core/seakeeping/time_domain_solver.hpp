@@ -117,6 +117,14 @@ struct TimeDomainOptions {
   /// matrices once per step, at the memory bandwidth); the results differ from double precision by about
   /// 1e-6 relative (docs/seakeeping.md, "Single-precision solve").
   bem::SolvePrecision solvePrecision = bem::SolvePrecision::Single;
+  /// Regular-wave runs (WaveStepper, runWave, the direct coupling): step in the transfer form
+  /// (RankineProblem::useTransferForm). The free-surface rows become C_F A^-1 once at set-up (2 N^2 #free
+  /// surface flops, about 1-10 s), and each step reads only them: no back-substitution, no hull rows (the
+  /// force comes from 12 functional rows); the source strengths are solved only where they are used (period
+  /// harmonics, pressure snapshots). About 3 times fewer bytes per step on the S-175 at speed; the results
+  /// agree with the back-substitution form to the rounding of the solve precision (docs/seakeeping.md,
+  /// "Transfer form").
+  bool transferSolve = true;
   /// When grid.firstSpacing is 0: start the free-surface grid at the height of the hull's top panel row
   /// (waterlinePanelHeight) instead of the waterline segment length. With a hull mesh graded toward the
   /// waterline this shrinks the panels on both sides of the hull/free-surface junction, whose error is first

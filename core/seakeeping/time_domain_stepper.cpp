@@ -34,7 +34,8 @@ WaveStepper::WaveStepper(const SeakeepingBody& body, const waves::RegularWavePar
             << " rad/s is not positive (following seas faster than the wave); not supported";
     throw InputError(message.str());
   }
-  engine_ = std::make_unique<detail::TimeDomainEngine>(body, omegaE, wave_.waveLength(), options, progress);
+  engine_ = std::make_unique<detail::TimeDomainEngine>(body, omegaE, wave_.waveLength(), options, progress,
+                                                       nullptr, options.transferSolve);
   detail::TimeDomainEngine& engine = *engine_;
   engine.divergenceLimit_ = 1e3 * parameters.amplitude * std::max(1.0, wave_.waveNumber() * body.length);
   // The motions' own limits: 100 times the wave amplitude (translations, m) and 100 times the wave slope
@@ -87,7 +88,40 @@ WaveStepper::WaveStepper(const SeakeepingBody& body, const waves::RegularWavePar
   engine.potential_ = Eigen::VectorXd::Zero(nF);
   hullCondition_.resize(nH);
   incidentPressure_.resize(nH);
-  hullPotentialTotal_ = Eigen::VectorXd::Zero(nH);
+  // The functionals of the lean solve: the impulse, and the convective integral per steady flow.
+  const Eigen::Index n = nH + nF;
+  functionalRows_ = Eigen::MatrixXd::Zero(moving ? 12 : 6, n);
+  functionalRows_.topRows(6) = engine.problem_->functionalRows(0, engine.weightedNormals_);
+  if (moving) {
+    const std::size_t flows = engine.unitFlows_.empty() ? 1 : engine.unitFlows_.size();
+    for (std::size_t k = 0; k < flows; ++k) {
+      if (engine.convectiveForce_ == ConvectiveForceForm::TuckMTerms) {
+        // -int m_i phi dS, with the m-terms of unit flow k (they superpose like the flows).
+        const Eigen::MatrixXd weightedMTerms =
+            engine.unitFlows_.empty() ? engine.weightedMTerms_
+                                      : Eigen::MatrixXd(engine.unitFlows_[k].mTerms.array().colwise() *
+                                                        engine.hull_.areas().array());
+        flowConvectiveRows_.push_back(-engine.problem_->functionalRows(0, weightedMTerms));
+      } else {
+        flowConvectiveRows_.push_back(
+            engine.problem_->functionalRows(1 + static_cast<int>(k), engine.weightedNormals_));
+      }
+    }
+  }
+  if (engine.options_.transferSolve) {
+    if (progress != nullptr)
+      progress->report(0.09, "transfer form of the free-surface rows");
+    const detail::Clock::time_point transferStart = detail::Clock::now();
+    engine.problem_->useTransferForm();
+    functionalRows_.topRows(6) = engine.problem_->transferRows(functionalRows_.topRows(6));
+    for (Eigen::MatrixXd& rows : flowConvectiveRows_)
+      rows = engine.problem_->transferRows(rows);
+    engine.report_.setupSeconds += detail::secondsSince(transferStart);
+    throwIfCancelled(progress);
+  }
+  if (moving)
+    combineConvectiveRows();
+  rightHandSide_.resize(n);
   kinematicForcing_ = Eigen::VectorXd::Zero(engine.doubleBody_ ? nF : 0);
   dynamicForcing_ = Eigen::VectorXd::Zero(engine.doubleBody_ ? nF : 0);
   evaluate();
@@ -117,9 +151,21 @@ void WaveStepper::factorInertia() {
   inertiaSolver_.compute(inertia);
 }
 
+void WaveStepper::combineConvectiveRows() {
+  const detail::TimeDomainEngine& engine = *engine_;
+  if (engine.unitFlows_.empty()) {
+    functionalRows_.bottomRows(6) = flowConvectiveRows_.front();
+    return;
+  }
+  functionalRows_.bottomRows(6).setZero();
+  for (std::size_t k = 0; k < flowConvectiveRows_.size(); ++k)
+    functionalRows_.bottomRows(6) += engine.slowState_(static_cast<Eigen::Index>(k)) * flowConvectiveRows_[k];
+}
+
 void WaveStepper::setSlowState(double u, double v, double r) {
   detail::TimeDomainEngine& engine = *engine_;
   engine.applySlowState(u, v, r);
+  combineConvectiveRows();
   const Eigen::Vector3d weights(u, v, r);
   for (int j = 0; j < 6; ++j) {
     const Eigen::MatrixXd& directional = psiDirectional_[static_cast<std::size_t>(j)];
@@ -171,10 +217,15 @@ void WaveStepper::evaluate() {
   }
   if (moving)
     hullCondition_ += engine.mTerms_ * position_;
-  engine.problem_->solve(hullCondition_, engine.potential_, solution_);
-  Vector6d p0;
-  for (int i = 0; i < 6; ++i)
-    p0(i) = rho * engine.weightedNormals_.col(i).dot(solution_.hullPotential);
+  if (n > 0)
+    previousRightHandSide_.swap(rightHandSide_);
+  rightHandSide_.resize(nH + engine.nF_);
+  rightHandSide_.head(nH) = hullCondition_;
+  rightHandSide_.tail(engine.nF_) = engine.potential_;
+  engine.problem_->solveFreeSurface(hullCondition_, engine.potential_, functionalRows_, solution_,
+                                    functionals_);
+  hullOutputsCurrent_ = false;
+  const Vector6d p0 = rho * functionals_.head<6>();
   impulse_[0] = impulse_[1];
   impulse_[1] = impulse_[2];
   impulse_[2] = p0;
@@ -187,7 +238,7 @@ void WaveStepper::evaluate() {
   Vector6d froudeKrylov = -(engine.weightedNormals_.transpose() * incidentPressure_);
   Vector6d convective = Vector6d::Zero();
   if (moving)
-    convective = rho * engine.convectiveIntegral(solution_.hullPotential, solution_.hullPotentialX);
+    convective = rho * functionals_.segment<6>(6);
   // Hydrodynamic force without the impulsive A_inf xi'' part.
   const Vector6d wetForce = froudeKrylov + impulseRate + convective + convectiveDamping_ * velocity_;
   acceleration_ = Vector6d::Zero();
@@ -216,8 +267,26 @@ void WaveStepper::evaluate() {
             << engine.slowState_(0) << ", " << engine.slowState_(1) << ", " << engine.slowState_(2) << ")";
     throw SolverDivergenceError(message.str());
   }
-  std::swap(previousHullPotentialTotal_, hullPotentialTotal_);
-  hullPotentialTotal_ = solution_.hullPotential + psiHull_ * velocity_;
+}
+
+void WaveStepper::ensureStrengths() const {
+  if (solution_.sourceStrengths.size() == rightHandSide_.size())
+    return;
+  solution_.sourceStrengths = rightHandSide_;
+  engine_->problem_->solveStrengthsInPlace(solution_.sourceStrengths);
+}
+
+Eigen::MatrixXcd WaveStepper::strengthsOfRightHandSides(const Eigen::MatrixXcd& rightHandSides) const {
+  return engine_->problem_->solveStrengths(rightHandSides);
+}
+
+const RankineSolution& WaveStepper::solution() const {
+  ensureStrengths();
+  if (!hullOutputsCurrent_) {
+    engine_->problem_->evaluateHullOutputs(solution_);
+    hullOutputsCurrent_ = true;
+  }
+  return solution_;
 }
 
 void WaveStepper::step() {
@@ -233,12 +302,9 @@ void WaveStepper::step() {
     // leaves the forcing Phi_zz zeta_I - grad Phi_B . grad zeta_I (kinematic) and -grad Phi_B . grad phi_I
     // (dynamic) on the disturbance (docs/seakeeping.md).
     const Eigen::MatrixX3d& surfaceCentroids = engine.grid_->mesh().centroids();
-    const double delta = 1e-4 * wave_.waveLength();
     for (Eigen::Index p = 0; p < nF; ++p) {
       const double x = surfaceCentroids(p, 0), y = surfaceCentroids(p, 1);
-      const Eigen::Vector2d elevationGradient(
-          (wave_.elevation(x + delta, y, t) - wave_.elevation(x - delta, y, t)) / (2.0 * delta),
-          (wave_.elevation(x, y + delta, t) - wave_.elevation(x, y - delta, t)) / (2.0 * delta));
+      const Eigen::Vector2d elevationGradient = wave_.elevationGradient(x, y, t);
       const Eigen::Vector2d basicVelocity = engine.basicFlowSurfaceVelocity_.row(p).transpose();
       kinematicForcing_(p) =
           r * (engine.surfaceStrain_(p) * wave_.elevation(x, y, t) - basicVelocity.dot(elevationGradient));
@@ -246,6 +312,7 @@ void WaveStepper::step() {
     }
   }
   engine.advanceFreeSurface(verticalVelocity, t, kinematicForcing_, dynamicForcing_);
+  previousVelocity_ = velocity_;
   velocity_ += dt * acceleration_;
   position_ += dt * velocity_;
   ++step_;
@@ -280,14 +347,25 @@ Eigen::VectorXd WaveStepper::totalFreeSurfaceElevation() const {
 
 Eigen::VectorXd WaveStepper::hullPressure() const {
   const double rho = engine_->options_.rho;
-  Eigen::VectorXd pressure =
-      incidentPressure_ - rho * (hullPotentialTotal_ - previousHullPotentialTotal_) / engine_->dt_;
+  // phi~ + xi'_j psi_j on the hull at this step and the previous one (zero before step 0).
+  const RankineSolution& current = solution();
+  const Eigen::VectorXd total = current.hullPotential + psiHull_ * velocity_;
+  Eigen::VectorXd previousTotal = Eigen::VectorXd::Zero(total.size());
+  if (previousRightHandSide_.size() > 0) {
+    RankineSolution previous;
+    previous.sourceStrengths = previousRightHandSide_;
+    engine_->problem_->solveStrengthsInPlace(previous.sourceStrengths);
+    engine_->problem_->evaluateHullOutputs(previous);
+    previousTotal = previous.hullPotential + psiHull_ * previousVelocity_;
+  }
+  Eigen::VectorXd pressure = incidentPressure_ - rho * (total - previousTotal) / engine_->dt_;
   if (engine_->moving_)
-    pressure -= rho * (solution_.hullPotentialX + psiHullConvective_ * velocity_);
+    pressure -= rho * (current.hullPotentialX + psiHullConvective_ * velocity_);
   return pressure;
 }
 
 Eigen::VectorXd WaveStepper::sourceStrengths() const {
+  ensureStrengths();
   return solution_.sourceStrengths + psiStrengths_ * velocity_;
 }
 

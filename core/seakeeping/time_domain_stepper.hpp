@@ -144,7 +144,14 @@ class WaveStepper {
   Eigen::VectorXd hullPressure() const;
   /// The solve of the current step for phi~ = phi - sum_j xi'_j psi_j: hull potential, W.grad phi~ on the
   /// hull (forward speed only), d phi~/dz on the free surface and its source strengths (rankine_problem.hpp).
-  const RankineSolution& solution() const { return solution_; }
+  const RankineSolution& solution() const;
+  /// Right-hand side of the current step's mixed problem [hull normal velocity d phi~/dn (#hull, m/s);
+  /// free-surface potential (#free surface, m^2/s)] (RankineProblem order). The source strengths of phi~ are
+  /// linear in it: a caller that wants only their period harmonics accumulates these and solves once
+  /// (strengthsOfRightHandSides), instead of a back-substitution per step (TimeDomainOptions::transferSolve).
+  const Eigen::VectorXd& rightHandSide() const { return rightHandSide_; }
+  /// The source strengths of phi~ for right-hand sides in that layout (N x k complex) [m/s].
+  Eigen::MatrixXcd strengthsOfRightHandSides(const Eigen::MatrixXcd& rightHandSides) const;
   /// Source strengths of psi_j, one column per mode ((#hull + #free surface) x 6) [m/s per unit xi'_j].
   const Eigen::MatrixXd& infiniteFrequencySourceStrengths() const { return psiStrengths_; }
   /// Source strengths of the whole disturbance potential phi = phi~ + sum_j xi'_j psi_j [m/s] (#hull + #free
@@ -215,13 +222,28 @@ class WaveStepper {
   /// Incident hull condition -d phi_I/dn (plus the m-terms of the motion) [m/s] and pressure [Pa] (#hull).
   Eigen::VectorXd hullCondition_;
   Eigen::VectorXd incidentPressure_;
-  /// phi~ + xi'_j psi_j on the hull at the current and the previous step [m^2/s].
-  Eigen::VectorXd hullPotentialTotal_;
-  Eigen::VectorXd previousHullPotentialTotal_;
+  /// Functional rows of the lean solve (RankineProblem::solveFreeSurface), N columns: rows 0-5 the impulse
+  /// int phi~ n_i dS, rows 6-11 the convective integral int (W.grad phi~) n_i dS (ConvectiveForceForm) of the
+  /// current slow state; and, per unit flow (variableSlowState) or for the one steady flow, the convective
+  /// rows of that flow (superposed by the slow state in combineConvectiveRows).
+  Eigen::MatrixXd functionalRows_;
+  std::vector<Eigen::MatrixXd> flowConvectiveRows_;
+  Eigen::VectorXd functionals_;
+  /// Superposes flowConvectiveRows_ with the slow state into rows 6-11 of functionalRows_.
+  void combineConvectiveRows();
+  /// Right-hand sides of the current and the previous step (the previous one is empty at step 0), and the
+  /// velocities of the previous step (the backward difference of hullPressure).
+  Eigen::VectorXd rightHandSide_;
+  Eigen::VectorXd previousRightHandSide_;
+  Vector6d previousVelocity_ = Vector6d::Zero();
+  /// Whether solution_ holds the hull outputs of the current step (they are evaluated on demand).
+  mutable bool hullOutputsCurrent_ = false;
+  /// Solves for the current step's source strengths into solution_ when the transfer form left them out.
+  void ensureStrengths() const;
   /// Double-body forcing of the incident wave on the free surface [m/s, m^2/s^2] (empty otherwise).
   Eigen::VectorXd kinematicForcing_;
   Eigen::VectorXd dynamicForcing_;
-  RankineSolution solution_;
+  mutable RankineSolution solution_;
   double stepSeconds_ = 0.0;
 };
 

@@ -53,6 +53,12 @@ double RegularWave::elevation(double x, double y, double t) const {
   return parameters_.amplitude * std::cos(phase(x, y, t));
 }
 
+Eigen::Vector2d RegularWave::elevationGradient(double x, double y, double t) const {
+  // d theta/dx = -k cos chi, d theta/dy = -k sin chi.
+  const double slope = parameters_.amplitude * k_ * std::sin(phase(x, y, t));
+  return Eigen::Vector2d(slope * cosHeading_, slope * sinHeading_);
+}
+
 double RegularWave::potential(const Eigen::Vector3d& p, double t) const {
   return -kGravity * parameters_.amplitude / parameters_.omega * depthFactor(p.z()) *
          std::sin(phase(p.x(), p.y(), t));

@@ -55,6 +55,8 @@ class RegularWave {
   double phase(double x, double y, double t) const;
   /// Elevation zeta_I [m] at (x, y) and time t.
   double elevation(double x, double y, double t) const;
+  /// Horizontal gradient (d zeta_I/dx, d zeta_I/dy) of the elevation at (x, y) and time t [-].
+  Eigen::Vector2d elevationGradient(double x, double y, double t) const;
   /// Potential phi_I [m^2/s] at point p (z <= 0).
   double potential(const Eigen::Vector3d& p, double t) const;
   /// Fluid velocity grad(phi_I) [m/s] at point p.

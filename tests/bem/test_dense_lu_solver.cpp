@@ -89,3 +89,28 @@ TEST(DenseLuSolver, SinglePrecisionSolvesToFloatAccuracyInHalfTheMemory) {
   EXPECT_NEAR(single.reciprocalCondition(), reference.reciprocalCondition(),
               1e-3 * reference.reciprocalCondition());
 }
+
+// The transposed solve A^T X = B (rows R become R A^-1, RankineProblem's transfer form) in both precisions,
+// against right-hand sides built from known solutions; a float right-hand side is refused by a double
+// factorisation and the other way round.
+TEST(DenseLuSolver, TransposedSolveRecoversTheExactSolution) {
+  const Eigen::Index n = 150;
+  const Eigen::MatrixXd matrix = diagonallyDominant(n);
+  Eigen::MatrixXd exact(n, 3);
+  exact.col(0) = Eigen::VectorXd::LinSpaced(n, -1.0, 2.0);
+  exact.col(1) = Eigen::VectorXd::Ones(n);
+  exact.col(2) = Eigen::VectorXd::LinSpaced(n, 3.0, 0.5).array().sin();
+  const DenseLuSolver solver{Eigen::MatrixXd(matrix)};
+  Eigen::MatrixXd x = matrix.transpose() * exact;
+  solver.solveTransposedInPlace(x);
+  EXPECT_LT((x - exact).norm() / exact.norm(), 1e-12);
+  const DenseLuSolver single{Eigen::MatrixXf(matrix.cast<float>())};
+  Eigen::MatrixXf y = (matrix.transpose() * exact).cast<float>();
+  single.solveTransposedInPlace(y);
+  EXPECT_LT((y.cast<double>() - exact).norm() / exact.norm(), 1e-5);
+  Eigen::MatrixXf wrongPrecision = y;
+  EXPECT_THROW(solver.solveTransposedInPlace(wrongPrecision), helmwave::InputError);
+  EXPECT_THROW(single.solveTransposedInPlace(x), helmwave::InputError);
+  Eigen::MatrixXd wrongSize(n - 1, 2);
+  EXPECT_THROW(solver.solveTransposedInPlace(wrongSize), helmwave::InputError);
+}

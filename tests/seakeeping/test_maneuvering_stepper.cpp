@@ -127,6 +127,38 @@ TEST(ManeuveringStepper, SetSlowStateEqualsTheRunBuiltAtThatState) {
   EXPECT_THROW(fixedState.setSlowState(u, v, r), InputError);
 }
 
+// The superposed unit flows against a run built for one fixed slow state (no unit flows: its steady flow, its
+// direction field W.grad on the hull and its convective force rows are made directly for (u, v, r)), for the
+// same drifting and turning Wigley as above. This is the check of the superposition of the convective force
+// rows of the unit flows (WaveStepper's functional rows, weighted by u, v, r at every setSlowState), which
+// the two runs above share: weighting the sway and yaw-rate rows by 0 instead of v and r moves the forces by
+// 4 % of the largest one and fails it. Agreement to 1e-8 of the largest values over 2.5 periods, all six
+// force components.
+TEST(ManeuveringStepper, SuperposedUnitFlowsEqualTheRunOfOneSlowState) {
+  StepperCase setup = coarseWigleyAtSpeed();
+  const double speed = setup.options.speed;
+  const double beta = degreesToRadians(3.0);
+  const double u = speed * std::cos(beta);
+  const double v = speed * std::sin(beta);
+  const double r = 0.1 * speed / 3.0;
+  setup.wave.heading = kPi + 0.5 * beta;
+  TimeDomainOptions fixedState = setup.options;
+  fixedState.speed = u;
+  fixedState.sway = v;
+  fixedState.yawRate = r;
+  TimeDomainOptions variable = fixedState;
+  variable.variableSlowState = true;
+  WaveStepper single(setup.body, setup.wave, setup.modes, fixedState);
+  WaveStepper superposed(setup.body, setup.wave, setup.modes, variable);
+  ASSERT_EQ(single.timeStep(), superposed.timeStep());
+  ASSERT_EQ(single.freeSurfaceMesh().panelCount(), superposed.freeSurfaceMesh().panelCount());
+  const Difference difference = stepTogether(superposed, single, 300);
+  ASSERT_GT(difference.motionSize(2), 1e-3);
+  EXPECT_GT(difference.forceSize(1), 1e-3 * difference.forceSize(2));
+  EXPECT_LT(difference.motion, 1e-8 * difference.motionSize.maxCoeff());
+  EXPECT_LT(difference.force, 1e-8 * difference.forceSize.maxCoeff());
+}
+
 // A vertical cylinder (four-fold symmetric mesh) moving sideways, v = U, in a wave of heading chi + 90 deg
 // is the cylinder moving ahead, u = U, in a wave of heading chi, turned by 90 degrees: the same encounter
 // frequency, and forces F_x(B) = -F_y(A), F_y(B) = F_x(A), heave and yaw moment equal. Neumann-Kelvin, body

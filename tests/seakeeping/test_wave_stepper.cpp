@@ -216,3 +216,76 @@ TEST(WaveStepper, AGrowingModeIsReportedByNameAtItsOwnLimit) {
     stable.step();
   EXPECT_LT(std::abs(stable.motions()(2)), 10.0 * sound.wave.amplitude);
 }
+
+// The transfer form (TimeDomainOptions::transferSolve: d phi/dz on the free surface and the force functionals
+// from the right-hand side, no back-substitution per step, the source strengths solved only when asked for)
+// against the back-substitution form on the same case, in double precision: forces, motions, hull pressure,
+// source strengths and the free-surface elevation agree to 1e-9 of their largest values, on a straight course
+// (Tuck's m-term force, one steady flow) and with a slow state that changes during the run (the three unit
+// flows superposed, the pressure-integral force), where the convective functional rows are recombined at
+// every setSlowState. Both forms use the same functional rows; those are checked against the full hull
+// outputs by the pre-refactor record above (straight course) and by
+// ManeuveringStepper.SuperposedUnitFlowsEqualTheRunOfOneSlowState (changing slow state). Dropping the
+// transfer of the functional rows (rows of the strengths applied to the right-hand side) fails this test.
+TEST(WaveStepper, TransferFormGivesTheBackSubstitutionResult) {
+  for (const bool maneuvering : {false, true}) {
+    StepperCase setup = coarseWigleyAtSpeed();
+    if (maneuvering)
+      setup.options.variableSlowState = true;
+    TimeDomainOptions backSubstitution = setup.options;
+    backSubstitution.transferSolve = false;
+    WaveStepper transfer(setup.body, setup.wave, setup.modes, setup.options);
+    WaveStepper reference(setup.body, setup.wave, setup.modes, backSubstitution);
+    const int steps = 3 * transfer.stepsPerPeriod();
+    std::vector<Vector6d> forces, referenceForces, motions, referenceMotions;
+    double pressureError = 0.0, pressureScale = 0.0, strengthError = 0.0, strengthScale = 0.0;
+    double elevationError = 0.0, elevationScale = 0.0;
+    for (int n = 0; n < steps; ++n) {
+      if (maneuvering && n == steps / 2) {
+        // A drifting, yawing ship from half-way on.
+        const double u = setup.options.speed;
+        transfer.setSlowState(0.95 * u, 0.05 * u, 0.1 * u / 3.0);
+        reference.setSlowState(0.95 * u, 0.05 * u, 0.1 * u / 3.0);
+      }
+      transfer.step();
+      reference.step();
+      forces.push_back(transfer.force());
+      referenceForces.push_back(reference.force());
+      motions.push_back(transfer.motions());
+      referenceMotions.push_back(reference.motions());
+      if (n % 37 == 0) {
+        const Eigen::VectorXd pressure = reference.hullPressure();
+        pressureError = std::max(pressureError, (transfer.hullPressure() - pressure).cwiseAbs().maxCoeff());
+        pressureScale = std::max(pressureScale, pressure.cwiseAbs().maxCoeff());
+        const Eigen::VectorXd strengths = reference.sourceStrengths();
+        strengthError =
+            std::max(strengthError, (transfer.sourceStrengths() - strengths).cwiseAbs().maxCoeff());
+        strengthScale = std::max(strengthScale, strengths.cwiseAbs().maxCoeff());
+        EXPECT_LE(
+            (transfer.solution().hullPotential - reference.solution().hullPotential).cwiseAbs().maxCoeff(),
+            1e-9 * reference.solution().hullPotential.cwiseAbs().maxCoeff());
+      }
+      elevationError = std::max(
+          elevationError,
+          (transfer.freeSurfaceElevation() - reference.freeSurfaceElevation()).cwiseAbs().maxCoeff());
+      elevationScale = std::max(elevationScale, reference.freeSurfaceElevation().cwiseAbs().maxCoeff());
+    }
+    for (const int i : {0, 2, 4}) {
+      const double scale = largestOf(referenceForces, i);
+      ASSERT_GT(scale, 0.0);
+      for (std::size_t s = 0; s < forces.size(); ++s)
+        ASSERT_NEAR(forces[s](i), referenceForces[s](i), 1e-9 * scale) << "force " << i << " at step " << s;
+    }
+    for (const int i : {2, 4}) {
+      const double scale = largestOf(referenceMotions, i);
+      for (std::size_t s = 0; s < motions.size(); ++s)
+        ASSERT_NEAR(motions[s](i), referenceMotions[s](i), 1e-9 * scale)
+            << "motion " << i << " at step " << s;
+    }
+    EXPECT_LE(pressureError, 1e-9 * pressureScale);
+    EXPECT_LE(strengthError, 1e-9 * strengthScale);
+    EXPECT_LE(elevationError, 1e-9 * elevationScale);
+    EXPECT_GT(pressureScale, 0.0);
+    EXPECT_GT(elevationScale, 0.0);
+  }
+}

@@ -149,3 +149,27 @@ TEST(IncidentWave, HeadSeasPhaseConvention) {
   EXPECT_NEAR(wave.phase(1.0, 0.0, 0.0), k * 1.0, 1e-14);
   EXPECT_NEAR(wave.encounterFrequency(), 1.0, 1e-15);
 }
+
+// The analytic slope of the elevation against central differences, at an oblique heading and a phase offset,
+// with forward speed (the double-body forcing of the free surface uses it, WaveStepper).
+TEST(IncidentWave, ElevationGradientIsTheSlopeOfTheElevation) {
+  RegularWaveParameters parameters;
+  parameters.omega = 0.8;
+  parameters.amplitude = 1.5;
+  parameters.heading = 2.2;
+  parameters.speed = 4.0;
+  parameters.phase = 0.7;
+  const RegularWave wave(parameters);
+  const double delta = 1e-5 * wave.waveLength();
+  for (const double x : {-30.0, 0.0, 17.0}) {
+    for (const double t : {0.0, 3.3}) {
+      const double y = 0.4 * x - 5.0;
+      const Eigen::Vector2d slope = wave.elevationGradient(x, y, t);
+      const double dx = (wave.elevation(x + delta, y, t) - wave.elevation(x - delta, y, t)) / (2.0 * delta);
+      const double dy = (wave.elevation(x, y + delta, t) - wave.elevation(x, y - delta, t)) / (2.0 * delta);
+      const double scale = parameters.amplitude * wave.waveNumber();
+      EXPECT_NEAR(slope.x(), dx, 1e-7 * scale);
+      EXPECT_NEAR(slope.y(), dy, 1e-7 * scale);
+    }
+  }
+}
