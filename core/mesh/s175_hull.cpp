@@ -167,12 +167,23 @@ PanelMesh graduatedEndFace(const std::vector<Eigen::Vector3d>& starboardColumn,
         panels.push_back(Panel::quad(below + j, above + j, above + j + 1, below + j + 1));
       continue;
     }
-    // Zip the two rows together by their fractions across, one triangle per step of either row.
+    // Zip the two rows together by the fractions across of their segments' midpoints, one triangle per
+    // step of either row, the segment whose midpoint comes first stepping first. Merging by midpoints is
+    // mirror-symmetric (fraction f -> 1 - f reverses the order); two midpoints at the same fraction (the
+    // segments straddling the centre plane) make one quadrilateral, which a triangle could not split
+    // symmetrically. A zip by the segments' ends from starboard made the face asymmetric, and with it every
+    // oblique-sea result: C_YW(150 deg) and -C_YW(210 deg) differed by 1.2 % (docs/drift.md).
     int a = 0;
     int b = 0;
     while (a < m || b < n) {
-      const bool stepAbove = a == m || (b < n && (b + 1) * m <= (a + 1) * n);
-      if (stepAbove) {
+      // Compare (b + 1/2) / n with (a + 1/2) / m in integers: (2 b + 1) m against (2 a + 1) n.
+      const long long aboveMidpoint = static_cast<long long>(2 * b + 1) * m;
+      const long long belowMidpoint = static_cast<long long>(2 * a + 1) * n;
+      if (a < m && b < n && aboveMidpoint == belowMidpoint) {
+        panels.push_back(Panel::quad(below + a, above + b, above + b + 1, below + a + 1));
+        ++a;
+        ++b;
+      } else if (a == m || (b < n && aboveMidpoint < belowMidpoint)) {
         panels.push_back(Panel::triangle(below + a, above + b, above + b + 1));
         ++b;
       } else {

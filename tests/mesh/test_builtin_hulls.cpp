@@ -177,6 +177,37 @@ TEST(BuiltinHulls, S175ClosedAndClippable) {
   EXPECT_GT(signedArea(trimmed.wetted.waterlines.front()), 0.0);
 }
 
+// The S-175 wetted surface is mirror-symmetric about y = 0 (every panel's vertex set has a mirror panel), at
+// the design draught and a shallow one, for two panel counts: the ship is, and a drift table's C_YW(chi) =
+// -C_YW(360 - chi) needs it. The end faces used to be zipped from starboard to port where two rows have
+// different division counts (the bow face below the waterline), which left three panels without a mirror.
+TEST(BuiltinHulls, S175WettedSurfaceIsMirrorSymmetric) {
+  for (const int panels : {800, 2000}) {
+    for (const double draft : {6.0, 9.5}) {
+      const BuiltinHull hull = build("s175", panels, draft);
+      const PanelMesh& mesh = hull.wetted.mesh;
+      // Panel centroids from the distinct corners (a triangle's repeated corner counted once).
+      std::vector<Eigen::Vector3d> centroids;
+      for (Eigen::Index p = 0; p < mesh.panelCount(); ++p) {
+        const int corners = mesh.panels()[static_cast<std::size_t>(p)].cornerCount();
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        for (int c = 0; c < corners; ++c)
+          sum += mesh.corner(p, c);
+        centroids.push_back(sum / corners);
+      }
+      int unmatched = 0;
+      for (const Eigen::Vector3d& centroid : centroids) {
+        const Eigen::Vector3d mirrored(centroid.x(), -centroid.y(), centroid.z());
+        double nearest = 1e300;
+        for (const Eigen::Vector3d& other : centroids)
+          nearest = std::min(nearest, (other - mirrored).norm());
+        unmatched += nearest > 1e-9 * hull.length ? 1 : 0;
+      }
+      EXPECT_EQ(unmatched, 0) << panels << " panels, draft " << draft;
+    }
+  }
+}
+
 // The S-175's waterline has no near-coincident vertices at the FP face or the transom: the free-surface grid
 // starts on this waterline (core/seakeeping/free_surface_grid.cpp), so its shortest segment is the grid's
 // smallest spacing and sets the seakeeping time step. The FP face is 2 x 0.105 m wide on the waterline at the

@@ -9,11 +9,11 @@
 #include <complex>
 #include <random>
 
+#include "core/common/errors.hpp"
 #include "core/common/parameter_spec.hpp"
 #include "core/mesh/builtin_hulls.hpp"
 #include "core/seakeeping/free_surface_grid.hpp"
 #include "core/seakeeping/source_field.hpp"
-#include "core/common/errors.hpp"
 
 using namespace helmwave;
 using namespace helmwave::seakeeping;
@@ -45,7 +45,8 @@ TEST(SourceFieldOperator, GivesTheExactEvaluationToSinglePrecision) {
   EXPECT_TRUE(fieldOperator.matches(points, field.panelCount()));
   EXPECT_FALSE(fieldOperator.matches(points.topRows(4), field.panelCount()));
   EXPECT_FALSE(fieldOperator.matches(points, field.panelCount() - 1));
-  EXPECT_EQ(fieldOperator.memoryBytes(), 4 * sizeof(float) * static_cast<std::size_t>(field.panelCount() * 5));
+  EXPECT_EQ(fieldOperator.memoryBytes(),
+            4 * sizeof(float) * static_cast<std::size_t>(field.panelCount() * 5));
   fieldOperator.evaluate(strengths, potential, velocity);
   ASSERT_EQ(potential.rows(), 5);
   ASSERT_EQ(potential.cols(), 2);
