@@ -117,36 +117,41 @@ void DenseLuSolver::solveInPlace(Eigen::Ref<Eigen::VectorXd> rightHandSideThenSo
   }
 }
 
+namespace {
+
+/// A^T X = B in place with LAPACK getrs ('T') of the matching precision (sgetrs or dgetrs); checks the size
+/// and the contiguous column-major layout that LAPACK needs.
+template <typename Scalar, typename Getrs>
+void transposedSolve(Eigen::Ref<Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>> rightHandSides,
+                     const Scalar* factors, const std::vector<int>& pivots, Getrs getrs,
+                     const char* routine) {
+  const Eigen::Index n = static_cast<Eigen::Index>(pivots.size());
+  if (rightHandSides.rows() != n || rightHandSides.outerStride() != rightHandSides.rows())
+    throw InputError("transposed solve: right-hand sides of the wrong size or layout");
+  if (n == 0 || rightHandSides.cols() == 0)
+    return;
+  const lapack_int order = static_cast<lapack_int>(n);
+  const lapack_int info = getrs(LAPACK_COL_MAJOR, 'T', order, static_cast<lapack_int>(rightHandSides.cols()),
+                                factors, order, pivots.data(), rightHandSides.data(), order);
+  if (info != 0)
+    throw SolverDivergenceError(std::string("LAPACK ") + routine + " (transposed) failed (info " +
+                                std::to_string(info) + ")");
+}
+
+}  // namespace
+
 void DenseLuSolver::solveTransposedInPlace(Eigen::Ref<Eigen::MatrixXf> rightHandSidesThenSolutions) const {
   if (precision_ != SolvePrecision::Single)
     throw InputError("transposed solve: float right-hand sides need a single-precision factorisation");
-  if (rightHandSidesThenSolutions.rows() != size() ||
-      rightHandSidesThenSolutions.outerStride() != rightHandSidesThenSolutions.rows())
-    throw InputError("transposed solve: right-hand sides of the wrong size or layout");
-  if (size() == 0 || rightHandSidesThenSolutions.cols() == 0)
-    return;
-  const lapack_int n = static_cast<lapack_int>(size());
-  const lapack_int info = LAPACKE_sgetrs_work(
-      LAPACK_COL_MAJOR, 'T', n, static_cast<lapack_int>(rightHandSidesThenSolutions.cols()),
-      singleFactors_.data(), n, pivots_.data(), rightHandSidesThenSolutions.data(), n);
-  if (info != 0)
-    throw SolverDivergenceError("LAPACK sgetrs (transposed) failed (info " + std::to_string(info) + ")");
+  transposedSolve<float>(rightHandSidesThenSolutions, singleFactors_.data(), pivots_, LAPACKE_sgetrs_work,
+                         "sgetrs");
 }
 
 void DenseLuSolver::solveTransposedInPlace(Eigen::Ref<Eigen::MatrixXd> rightHandSidesThenSolutions) const {
   if (precision_ != SolvePrecision::Double)
     throw InputError("transposed solve: double right-hand sides need a double-precision factorisation");
-  if (rightHandSidesThenSolutions.rows() != size() ||
-      rightHandSidesThenSolutions.outerStride() != rightHandSidesThenSolutions.rows())
-    throw InputError("transposed solve: right-hand sides of the wrong size or layout");
-  if (size() == 0 || rightHandSidesThenSolutions.cols() == 0)
-    return;
-  const lapack_int n = static_cast<lapack_int>(size());
-  const lapack_int info = LAPACKE_dgetrs_work(
-      LAPACK_COL_MAJOR, 'T', n, static_cast<lapack_int>(rightHandSidesThenSolutions.cols()), factors_.data(),
-      n, pivots_.data(), rightHandSidesThenSolutions.data(), n);
-  if (info != 0)
-    throw SolverDivergenceError("LAPACK dgetrs (transposed) failed (info " + std::to_string(info) + ")");
+  transposedSolve<double>(rightHandSidesThenSolutions, factors_.data(), pivots_, LAPACKE_dgetrs_work,
+                          "dgetrs");
 }
 
 }  // namespace helmwave::bem

@@ -58,6 +58,16 @@ Difference stepTogether(WaveStepper& a, WaveStepper& b, int steps) {
   return difference;
 }
 
+/// The drifting and turning Wigley of the slow-state tests: drift angle 3 deg at the case's speed U and
+/// r = 0.1 U / L, the wave turned to heading pi + beta / 2 so that the encounter frequency stays that of the
+/// straight course. Returns (u, v, r) [m/s, m/s, rad/s].
+Eigen::Vector3d driftingTurn(StepperCase& setup) {
+  const double speed = setup.options.speed;
+  const double beta = degreesToRadians(3.0);
+  setup.wave.heading = kPi + 0.5 * beta;
+  return Eigen::Vector3d(speed * std::cos(beta), speed * std::sin(beta), 0.1 * speed / 3.0);
+}
+
 }  // namespace
 
 // A run prepared for a changing slow state (three unit flows with the lifting double body, three blocks of
@@ -95,12 +105,8 @@ TEST(ManeuveringStepper, UnitFlowsAtTheStraightCourseGiveTheStraightRun) {
 TEST(ManeuveringStepper, SetSlowStateEqualsTheRunBuiltAtThatState) {
   StepperCase setup = coarseWigleyAtSpeed();
   setup.options.variableSlowState = true;
-  const double speed = setup.options.speed;
-  const double beta = degreesToRadians(3.0);
-  const double u = speed * std::cos(beta);
-  const double v = speed * std::sin(beta);
-  const double r = 0.1 * speed / 3.0;
-  setup.wave.heading = kPi + 0.5 * beta;
+  const Eigen::Vector3d state = driftingTurn(setup);
+  const double u = state(0), v = state(1), r = state(2);
   TimeDomainOptions turning = setup.options;
   turning.speed = u;
   turning.sway = v;
@@ -136,16 +142,11 @@ TEST(ManeuveringStepper, SetSlowStateEqualsTheRunBuiltAtThatState) {
 // force components.
 TEST(ManeuveringStepper, SuperposedUnitFlowsEqualTheRunOfOneSlowState) {
   StepperCase setup = coarseWigleyAtSpeed();
-  const double speed = setup.options.speed;
-  const double beta = degreesToRadians(3.0);
-  const double u = speed * std::cos(beta);
-  const double v = speed * std::sin(beta);
-  const double r = 0.1 * speed / 3.0;
-  setup.wave.heading = kPi + 0.5 * beta;
+  const Eigen::Vector3d state = driftingTurn(setup);
   TimeDomainOptions fixedState = setup.options;
-  fixedState.speed = u;
-  fixedState.sway = v;
-  fixedState.yawRate = r;
+  fixedState.speed = state(0);
+  fixedState.sway = state(1);
+  fixedState.yawRate = state(2);
   TimeDomainOptions variable = fixedState;
   variable.variableSlowState = true;
   WaveStepper single(setup.body, setup.wave, setup.modes, fixedState);
