@@ -11,6 +11,8 @@
 //    reports the solver's own DiscretisationReport (setupSeconds, stepSeconds).
 //  - BM_SeakeepingSetup: the set-up split into grid, parallel influence-matrix assembly and LU
 //    (RankineProblem timings), with the LU rate (2/3 N^3 flops).
+//  - BM_RankineTransferSolve: one step's solve in the transfer form (free-surface rows times A^-1 and 12
+//    functional rows applied to the right-hand side), with the transfer time;
 //  - BM_RankineSolve: one back-substitution + output product (2 N^2 + 2 rows N flops, N^2 + rows N doubles
 //    read: memory bound).
 //  - BM_SeakeepingTimeStep: one solve + the free-surface update (what one step of the time loop does besides
@@ -254,6 +256,52 @@ void BM_SeakeepingTimeStep(benchmark::State& state) {
   addSizeCounters(state, rankine.hullCount(), rankine.freeSurfaceCount(), rankine.memoryBytes());
 }
 BENCHMARK(BM_SeakeepingTimeStep)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
+
+/// The same problem in the transfer form (RankineProblem::useTransferForm), built once on first use, with the
+/// transfer time.
+struct TransferProblem {
+  std::unique_ptr<seakeeping::RankineProblem> problem;
+  double transferSeconds = 0.0;
+};
+
+const TransferProblem& transferProblem() {
+  static const std::unique_ptr<TransferProblem> instance = [] {
+    auto t = std::make_unique<TransferProblem>();
+    const S175Problem& p = problem();
+    t->problem = std::make_unique<seakeeping::RankineProblem>(s175().wetted.mesh, p.grid->mesh(), true);
+    const Clock::time_point start = Clock::now();
+    t->problem->useTransferForm();
+    t->transferSeconds = secondsSince(start);
+    return t;
+  }();
+  return *instance;
+}
+
+// One step's solve in the transfer form (the default of the wave runs): d phi/dz on the free surface and 12
+// functional rows from the right-hand side, 2 (F + 12) N flops and F N matrix entries read; no
+// back-substitution.
+void BM_RankineTransferSolve(benchmark::State& state) {
+  const TransferProblem& t = transferProblem();
+  const seakeeping::RankineProblem& rankine = *t.problem;
+  const Eigen::VectorXd hullNormalVelocity = Eigen::VectorXd::Random(rankine.hullCount());
+  const Eigen::VectorXd surfacePotential = Eigen::VectorXd::Random(rankine.freeSurfaceCount());
+  const Eigen::MatrixXd functionalRows = Eigen::MatrixXd::Random(12, rankine.unknownCount());
+  seakeeping::RankineSolution solution;
+  Eigen::VectorXd functionals;
+  for (auto _ : state) {
+    rankine.solveFreeSurface(hullNormalVelocity, surfacePotential, functionalRows, solution, functionals);
+    benchmark::DoNotOptimize(solution.freeSurfaceVerticalVelocity.data());
+  }
+  const double iterations = static_cast<double>(state.iterations());
+  const double n = static_cast<double>(rankine.unknownCount());
+  const double rows = static_cast<double>(rankine.freeSurfaceCount()) + 12.0;
+  state.counters["solves_per_s"] = benchmark::Counter(iterations, benchmark::Counter::kIsRate);
+  state.counters["GFLOP_per_s"] =
+      benchmark::Counter(iterations * 2.0 * rows * n / 1e9, benchmark::Counter::kIsRate);
+  state.counters["transfer_s"] = t.transferSeconds;
+  state.counters["N"] = n;
+}
+BENCHMARK(BM_RankineTransferSolve)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
 
 }  // namespace
 

@@ -433,12 +433,22 @@ MeanDriftLoads computeMeanDrift(const seakeeping::SeakeepingBody& body, const se
   strengths.rightCols(periods) = fields.sourceStrengthPeriods;
   Eigen::MatrixXcd potential;
   std::array<Eigen::MatrixXcd, 3> velocity;
+  // One period that is the whole window (the direct coupling's refits): its column equals the window's, so
+  // it is evaluated once.
+  const bool periodIsTheWindow =
+      periods == 1 && fields.sourceStrengthPeriods.col(0) == fields.sourceStrengths;
+  const Eigen::MatrixXcd distinct = periodIsTheWindow ? Eigen::MatrixXcd(strengths.leftCols(1)) : strengths;
   if (options.fieldCache != nullptr) {
     if (!options.fieldCache->matches(points, field.panelCount()))
       *options.fieldCache = seakeeping::SourceFieldOperator(hull, surface, points);
-    options.fieldCache->evaluate(strengths, potential, velocity);
+    options.fieldCache->evaluate(distinct, potential, velocity);
   } else {
-    field.evaluate(points, strengths, potential, velocity);
+    field.evaluate(points, distinct, potential, velocity);
+  }
+  if (periodIsTheWindow) {
+    potential = potential.replicate(1, 2).eval();
+    for (Eigen::MatrixXcd& component : velocity)
+      component = component.replicate(1, 2).eval();
   }
 
   // Disturbance elevation zeta_D and potential at the waterline points, per column (window, then the

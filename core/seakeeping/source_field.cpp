@@ -3,8 +3,6 @@
 #include <array>
 #include <complex>
 
-#include <cblas.h>
-
 #include "core/common/errors.hpp"
 #include "core/common/parallel_for.hpp"
 
@@ -128,21 +126,25 @@ void SourceFieldOperator::evaluate(const Eigen::MatrixXcd& strengths, Eigen::Mat
   if (strengths.rows() != panelCount_ || panelCount_ == 0)
     throw InputError("source field operator: the strengths need one row per hull and free-surface panel");
   const Eigen::Index k = strengths.cols();
-  // Real and imaginary parts as 2 k real columns.
+  const Eigen::Index count = points_.rows();
+  // Real and imaginary parts as 2 k float columns. One pass over the influences, one point's column at a
+  // time (it stays in cache for the 2 k dot products): memory-bound, where a BLAS product with so few
+  // columns spends its time packing the matrices (20 ms against about 6 ms on the S-175's 2400 points).
   Eigen::MatrixXf parts(panelCount_, 2 * k);
   parts.leftCols(k) = strengths.real().cast<float>();
   parts.rightCols(k) = strengths.imag().cast<float>();
-  const Eigen::Index count = points_.rows();
-  Eigen::MatrixXf product(count, 2 * k);
-  for (std::size_t c = 0; c < influences_.size(); ++c) {
-    cblas_sgemm(CblasColMajor, CblasTrans, CblasNoTrans, static_cast<int>(count), static_cast<int>(2 * k),
-                static_cast<int>(panelCount_), 1.0f, influences_[c].data(), static_cast<int>(panelCount_),
-                parts.data(), static_cast<int>(panelCount_), 0.0f, product.data(), static_cast<int>(count));
-    Eigen::MatrixXcd& target = c == 0 ? potential : velocity[c - 1];
-    target.resize(count, k);
-    target.real() = product.leftCols(k).cast<double>();
-    target.imag() = product.rightCols(k).cast<double>();
-  }
+  potential.resize(count, k);
+  for (Eigen::MatrixXcd& component : velocity)
+    component.resize(count, k);
+  parallelFor(0, static_cast<std::size_t>(count), [&](std::size_t index) {
+    const Eigen::Index i = static_cast<Eigen::Index>(index);
+    for (std::size_t c = 0; c < influences_.size(); ++c) {
+      const auto column = influences_[c].col(i);
+      Eigen::MatrixXcd& target = c == 0 ? potential : velocity[c - 1];
+      for (Eigen::Index q = 0; q < k; ++q)
+        target(i, q) = std::complex<double>(column.dot(parts.col(q)), column.dot(parts.col(k + q)));
+    }
+  });
 }
 
 std::size_t SourceFieldOperator::memoryBytes() const {
