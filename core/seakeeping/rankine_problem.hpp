@@ -6,7 +6,9 @@
 /// centroids. The influence matrix depends on geometry only: it is assembled once (in parallel) and
 /// LU-factored once (bem::DenseLuSolver, LAPACK dgetrf); each solve is one back-substitution (dgetrs, 2 N^2
 /// flops) and one matrix-vector product for the outputs (hull potential, optional hull x-velocity,
-/// free-surface vertical velocity; 2 outputRows() N flops), with no allocation.
+/// free-surface vertical velocity; 2 outputRows() N flops), with no allocation. The time steps of the
+/// regular-wave runs use the transfer form instead (useTransferForm, solveFreeSurface): the free-surface rows
+/// times A^-1 applied to the right-hand side, no back-substitution (docs/seakeeping.md, "Transfer form").
 
 #include <Eigen/Core>
 #include <vector>

@@ -144,6 +144,9 @@ class WaveStepper {
   Eigen::VectorXd hullPressure() const;
   /// The solve of the current step for phi~ = phi - sum_j xi'_j psi_j: hull potential, W.grad phi~ on the
   /// hull (forward speed only), d phi~/dz on the free surface and its source strengths (rankine_problem.hpp).
+  /// The step itself needs only d phi/dz and 12 functionals of the hull outputs; the strengths and the hull
+  /// outputs are evaluated here on the first call after a step (one back-substitution and one product with
+  /// the hull rows), so a caller that wants them at every step pays that at every step.
   const RankineSolution& solution() const;
   /// Right-hand side of the current step's mixed problem [hull normal velocity d phi~/dn (#hull, m/s);
   /// free-surface potential (#free surface, m^2/s)] (RankineProblem order). The source strengths of phi~ are
