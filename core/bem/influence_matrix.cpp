@@ -72,16 +72,33 @@ SourcePanel mirroredInZ(const SourcePanel& panel) {
 PanelQuadrature panelQuadrature(const SourcePanel& panel) {
   PanelQuadrature quadrature;
   const TriangleRule& rule = dunavant7();
-  const int triangles = panel.cornerCount - 2;
-  for (int t = 0; t < triangles; ++t) {
-    const Eigen::Vector3d& a = panel.corners[0];
-    const Eigen::Vector3d& b = panel.corners[static_cast<std::size_t>(t + 1)];
-    const Eigen::Vector3d& c = panel.corners[static_cast<std::size_t>(t + 2)];
+  const auto addTriangle = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                               double share) {
     const double area = 0.5 * (b - a).cross(c - a).norm();
     for (std::size_t k = 0; k < rule.weights.size(); ++k) {
       quadrature.points.push_back(rule.points[k][0] * a + rule.points[k][1] * b + rule.points[k][2] * c);
-      quadrature.weights.push_back(rule.weights[k] * area);
+      quadrature.weights.push_back(share * rule.weights[k] * area);
     }
+  };
+  const auto& v = panel.corners;
+  if (panel.cornerCount == 4) {
+    // Split along the shorter diagonal (a property of the shape, not of where the vertex list starts; a
+    // mirror image computes the same lengths from the same coordinates up to sign), or along both with half
+    // the weight each when they are exactly equal (a rectangle).
+    const double first = (v[2] - v[0]).squaredNorm();
+    const double second = (v[3] - v[1]).squaredNorm();
+    if (first <= second) {
+      const double share = first == second ? 0.5 : 1.0;
+      addTriangle(v[0], v[1], v[2], share);
+      addTriangle(v[0], v[2], v[3], share);
+    }
+    if (second <= first) {
+      const double share = first == second ? 0.5 : 1.0;
+      addTriangle(v[1], v[2], v[3], share);
+      addTriangle(v[1], v[3], v[0], share);
+    }
+  } else {
+    addTriangle(v[0], v[1], v[2], 1.0);
   }
   return quadrature;
 }

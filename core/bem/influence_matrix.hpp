@@ -75,7 +75,11 @@ InfluenceMatrices assembleSelfInfluence(const std::vector<SourcePanel>& panels,
                                         const AssemblyRequest& request, ProgressSink* progress = nullptr);
 
 /// Quadrature points xi [m] and weights (weight times area [m^2]) on a panel: the 7-point Dunavant rule
-/// (degree 5) on each triangle (a quadrilateral is split along its 0-2 diagonal).
+/// (degree 5) on each triangle. A quadrilateral is split along its shorter diagonal (along both, with half
+/// the weight each, when they are exactly equal), so that the rule does not depend on which corner the
+/// panel's vertex list starts at: a mirror image panel (its list starts at another corner) gets the mirror
+/// image points. With the 0-2 diagonal always, a trapezoid and its mirror image got different points, which
+/// made the S-175's double-body flow 10 % asymmetric on its bow face (test BasicFlowMirror).
 struct PanelQuadrature {
   std::vector<Eigen::Vector3d> points;
   std::vector<double> weights;

@@ -54,7 +54,8 @@ void expectRelative(double actual, double expected, double relative, const char*
 // differently), and the accessors have the sizes of the meshes.
 //
 // Both are also checked against the record of runWave before the refactor into the stepper (main at
-// 296567b, this case built there and printed with 17 digits; given here to 10): RAOs and exciting-force
+// 296567b, this case built there and printed with 17 digits; given here to 10; re-made once since, for the
+// symmetric panel quadrature of 24 Dec, see below): RAOs and exciting-force
 // amplitudes, and the heave/pitch motions and forces at steps 385 (3.5 periods) and 657. The refactor left
 // them bit-identical on the project machine; the 1e-8 relative tolerance leaves room for other BLAS kernels
 // (LU and back-substitution round-off), and scaling the BDF2 impulse rate by 1 + 1e-6 already fails it.
@@ -140,25 +141,28 @@ TEST(WaveStepper, SteppedByHandEqualsRunWaveAndThePreRefactorRecord) {
     EXPECT_EQ(motion(5), 0.0);
   }
 
-  // The record of runWave before the refactor (main at 296567b).
+  // The record of runWave before the refactor (main at 296567b), re-made on 24 Dec when bem::panelQuadrature
+  // began to split quadrilaterals along their shorter diagonal (the double-body flow's averaged influences;
+  // the values moved by 1e-6 to 2e-4 relative, the heave force's imaginary part most), with the code
+  // otherwise unchanged: the time loop is still guarded to 1e-8.
   constexpr double kOld = 1e-8;
   expectRelative(reference.discretisation.timeStep, 0.009564025103821120, 1e-12, "dt");
   const std::complex<double> heaveRao = reference.rao[2], pitchRao = reference.rao[4];
-  expectRelative(heaveRao.real(), 1.052443821, kOld, "heave RAO re");
-  expectRelative(heaveRao.imag(), -0.05705363238, kOld, "heave RAO im");
-  expectRelative(pitchRao.real(), -1.035834721, kOld, "pitch RAO re");
-  expectRelative(pitchRao.imag(), -2.403248729, kOld, "pitch RAO im");
-  expectRelative(reference.force[2].real(), 3571.974870, kOld, "heave force re");
-  expectRelative(reference.force[2].imag(), -211.9545688, kOld, "heave force im");
-  expectRelative(reference.force[4].real(), -1324.425100, kOld, "pitch moment re");
-  expectRelative(reference.force[4].imag(), -3026.692494, kOld, "pitch moment im");
+  expectRelative(heaveRao.real(), 1.052445092, kOld, "heave RAO re");
+  expectRelative(heaveRao.imag(), -0.05706561861, kOld, "heave RAO im");
+  expectRelative(pitchRao.real(), -1.035835611, kOld, "pitch RAO re");
+  expectRelative(pitchRao.imag(), -2.403223865, kOld, "pitch RAO im");
+  expectRelative(reference.force[2].real(), 3571.977672, kOld, "heave force re");
+  expectRelative(reference.force[2].imag(), -211.9944381, kOld, "heave force im");
+  expectRelative(reference.force[4].real(), -1324.430714, kOld, "pitch moment re");
+  expectRelative(reference.force[4].imag(), -3026.661136, kOld, "pitch moment im");
   struct Sample {
     std::size_t step;
     double heave, pitch, heaveForce, pitchMoment, surgeForce;
   };
   for (const Sample& old :
-       {Sample{385, -0.01137920083, 0.01218256670, -37.76316290, 14.84961075, 1.640441447},
-        Sample{657, 0.009803145285, -0.01274305756, 33.44458264, -16.64170377, -2.237785536}}) {
+       {Sample{385, -0.01137919480, 0.01218258709, -37.76313582, 14.84967464, 1.640706570},
+        Sample{657, 0.009803141488, -0.01274306570, 33.44457073, -16.64173523, -2.238048809}}) {
     SCOPED_TRACE("step " + std::to_string(old.step));
     expectRelative(motions[old.step](2), old.heave, kOld, "heave");
     expectRelative(motions[old.step](4), old.pitch, kOld, "pitch");
