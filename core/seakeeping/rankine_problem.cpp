@@ -134,22 +134,14 @@ RankineProblem::RankineProblem(const mesh::PanelMesh& hull, const mesh::PanelMes
 void RankineProblem::evaluateOutputs(const double* strengths, Eigen::Index columns, double* outputs) const {
   const Eigen::Index n = hullCount_ + freeSurfaceCount_;
   const int rows = static_cast<int>(outputRows_);
-  if (singleOutputs_.size() == 0) {
-    if (columns == 1) {
-      cblas_dgemv(CblasColMajor, CblasNoTrans, rows, static_cast<int>(n), 1.0, outputs_.data(), rows,
-                  strengths, 1, 0.0, outputs, 1);
-    } else {
-      cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, rows, static_cast<int>(columns),
-                  static_cast<int>(n), 1.0, outputs_.data(), rows, strengths, static_cast<int>(n), 0.0,
-                  outputs, rows);
-    }
+  if (columns == 1) {
+    applyRows(0, outputRows_, strengths, outputs);
     return;
   }
-  if (columns == 1) {
-    singleStrengths_ = Eigen::Map<const Eigen::VectorXd>(strengths, n).cast<float>();
-    cblas_sgemv(CblasColMajor, CblasNoTrans, rows, static_cast<int>(n), 1.0f, singleOutputs_.data(), rows,
-                singleStrengths_.data(), 1, 0.0f, singleOutputWork_.data(), 1);
-    Eigen::Map<Eigen::VectorXd>(outputs, outputRows_) = singleOutputWork_.cast<double>();
+  if (singleOutputs_.size() == 0) {
+    cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, rows, static_cast<int>(columns),
+                static_cast<int>(n), 1.0, outputs_.data(), rows, strengths, static_cast<int>(n), 0.0, outputs,
+                rows);
     return;
   }
   const Eigen::MatrixXf single = Eigen::Map<const Eigen::MatrixXd>(strengths, n, columns).cast<float>();
@@ -165,7 +157,8 @@ void RankineProblem::solve(const Eigen::VectorXd& hullNormalVelocity,
   work_.head(hullCount_) = hullNormalVelocity;
   work_.tail(freeSurfaceCount_) = freeSurfacePotential;
   if (transfer_) {
-    freeSurfaceRows(work_.data(), solution.freeSurfaceVerticalVelocity);
+    solution.freeSurfaceVerticalVelocity.resize(freeSurfaceCount_);
+    applyRows(0, freeSurfaceCount_, work_.data(), solution.freeSurfaceVerticalVelocity.data());
     solver_.solveInPlace(work_);
     solution.sourceStrengths = work_;
     evaluateHullOutputs(solution);
@@ -190,23 +183,22 @@ Eigen::MatrixXd RankineProblem::functionalRows(int block, const Eigen::MatrixXd&
   return weights.transpose() * singleOutputs_.middleRows(first, hullCount_).cast<double>();
 }
 
-void RankineProblem::freeSurfaceRows(const double* vector, Eigen::VectorXd& verticalVelocity) const {
-  const Eigen::Index n = hullCount_ + freeSurfaceCount_;
-  verticalVelocity.resize(freeSurfaceCount_);
-  const int rows = static_cast<int>(freeSurfaceCount_);
-  const int lead = static_cast<int>(outputRows_);
-  if (rows == 0)
+void RankineProblem::applyRows(Eigen::Index firstRow, Eigen::Index rowCount, const double* vector,
+                               double* out) const {
+  if (rowCount == 0)
     return;
-  // The free-surface rows are the first #free surface rows of the column-major output matrix.
+  const int rows = static_cast<int>(rowCount);
+  const int n = static_cast<int>(hullCount_ + freeSurfaceCount_);
+  const int lead = static_cast<int>(outputRows_);
   if (singleOutputs_.size() == 0) {
-    cblas_dgemv(CblasColMajor, CblasNoTrans, rows, static_cast<int>(n), 1.0, outputs_.data(), lead, vector, 1,
-                0.0, verticalVelocity.data(), 1);
+    cblas_dgemv(CblasColMajor, CblasNoTrans, rows, n, 1.0, outputs_.data() + firstRow, lead, vector, 1, 0.0,
+                out, 1);
     return;
   }
   singleStrengths_ = Eigen::Map<const Eigen::VectorXd>(vector, n).cast<float>();
-  cblas_sgemv(CblasColMajor, CblasNoTrans, rows, static_cast<int>(n), 1.0f, singleOutputs_.data(), lead,
+  cblas_sgemv(CblasColMajor, CblasNoTrans, rows, n, 1.0f, singleOutputs_.data() + firstRow, lead,
               singleStrengths_.data(), 1, 0.0f, singleOutputWork_.data(), 1);
-  verticalVelocity = singleOutputWork_.head(freeSurfaceCount_).cast<double>();
+  Eigen::Map<Eigen::VectorXd>(out, rowCount) = singleOutputWork_.head(rowCount).cast<double>();
 }
 
 void RankineProblem::solveFreeSurface(const Eigen::VectorXd& hullNormalVelocity,
@@ -225,7 +217,8 @@ void RankineProblem::solveFreeSurface(const Eigen::VectorXd& hullNormalVelocity,
     solver_.solveInPlace(work_);
     solution.sourceStrengths = work_;
   }
-  freeSurfaceRows(work_.data(), solution.freeSurfaceVerticalVelocity);
+  solution.freeSurfaceVerticalVelocity.resize(freeSurfaceCount_);
+  applyRows(0, freeSurfaceCount_, work_.data(), solution.freeSurfaceVerticalVelocity.data());
   functionals.resize(functionalRows.rows());
   functionals.noalias() = functionalRows * work_;
   solution.hullPotential.resize(0);
@@ -294,20 +287,9 @@ void RankineProblem::evaluateHullOutputs(RankineSolution& solution) const {
   const Eigen::Index n = hullCount_ + freeSurfaceCount_;
   if (solution.sourceStrengths.size() != n)
     throw InputError("Rankine problem: source strengths of the wrong size");
-  const int rows = static_cast<int>(outputRows_ - freeSurfaceCount_);
-  const int lead = static_cast<int>(outputRows_);
   // The hull rows follow the free-surface rows; the result is written where evaluateOutputs puts it.
-  if (singleOutputs_.size() == 0) {
-    cblas_dgemv(CblasColMajor, CblasNoTrans, rows, static_cast<int>(n), 1.0,
-                outputs_.data() + freeSurfaceCount_, lead, solution.sourceStrengths.data(), 1, 0.0,
-                outputWork_.data() + freeSurfaceCount_, 1);
-  } else {
-    singleStrengths_ = solution.sourceStrengths.cast<float>();
-    cblas_sgemv(CblasColMajor, CblasNoTrans, rows, static_cast<int>(n), 1.0f,
-                singleOutputs_.data() + freeSurfaceCount_, lead, singleStrengths_.data(), 1, 0.0f,
-                singleOutputWork_.data() + freeSurfaceCount_, 1);
-    outputWork_.tail(rows) = singleOutputWork_.tail(rows).cast<double>();
-  }
+  applyRows(freeSurfaceCount_, outputRows_ - freeSurfaceCount_, solution.sourceStrengths.data(),
+            outputWork_.data() + freeSurfaceCount_);
   solution.hullPotential = outputWork_.segment(freeSurfaceCount_, hullCount_);
   fillDirectional(outputWork_.data(), solution);
 }

@@ -159,9 +159,10 @@ class RankineProblem {
   void evaluateOutputs(const double* strengths, Eigen::Index columns, double* outputs) const;
   mutable Eigen::VectorXf singleStrengths_;
   bool transfer_ = false;
-  /// d phi/dz at the free-surface centroids from the first #free surface output rows applied to vector (N):
-  /// the source strengths, or the right-hand side in transfer form.
-  void freeSurfaceRows(const double* vector, Eigen::VectorXd& verticalVelocity) const;
+  /// out (rowCount) = output rows [firstRow, firstRow + rowCount) times vector (N: the source strengths, or
+  /// the right-hand side for the free-surface rows in transfer form), in the storage precision. One BLAS
+  /// gemv.
+  void applyRows(Eigen::Index firstRow, Eigen::Index rowCount, const double* vector, double* out) const;
   mutable Eigen::VectorXf singleOutputWork_;
   double assemblySeconds_ = 0.0;
   double factorSeconds_ = 0.0;
