@@ -42,6 +42,26 @@ Eigen::VectorXcd harmonicWeights(const std::vector<double>& times, double omega,
 
 }  // namespace
 
+std::vector<std::array<Complex, 2>> harmonicRunCoefficients(const std::vector<double>& times,
+                                                            const Eigen::VectorXcd& weights,
+                                                            const std::vector<HarmonicRun>& runs) {
+  std::vector<std::array<Complex, 2>> coefficients;
+  coefficients.reserve(runs.size());
+  for (const HarmonicRun& run : runs) {
+    if (run.first + run.count > times.size() ||
+        run.first + run.count > static_cast<std::size_t>(weights.size()))
+      throw InputError("harmonic runs: a run reaches past the samples");
+    Complex alpha = 0.0, beta = 0.0;
+    for (std::size_t n = run.first; n < run.first + run.count; ++n) {
+      const Complex w = weights(static_cast<Eigen::Index>(n));
+      alpha += 0.5 * w * std::polar(1.0, run.omega * times[n]);
+      beta += 0.5 * w * std::polar(1.0, -run.omega * times[n]);
+    }
+    coefficients.push_back({alpha, beta});
+  }
+  return coefficients;
+}
+
 DirectWaveLoads::DirectWaveLoads(const seakeeping::SeakeepingBody& body, const EarthWave& wave,
                                  double approachSpeed, const DirectCouplingOptions& options,
                                  ProgressSink* progress)
@@ -141,6 +161,22 @@ void DirectWaveLoads::freeze(const maneuvering::BodyFrameState& state, double se
   parameters.phase = std::remainder(earthPhase - body.encounterFrequency() * seakeepingTime, 2.0 * kPi);
   frozenWave_ = parameters;
   stepper_->setIncidentWave(parameters);
+  // The incident drift terms of this interval, from two instants a quarter encounter period apart.
+  const seakeeping::WaveStepper& s = *stepper_;
+  auto interval = std::make_shared<IncidentInterval>();
+  interval->omegaE = s.incidentWave().encounterFrequency();
+  const drift::IncidentDriftTerms atZero = drift::incidentDriftTerms(
+      s.incidentWave(), hullPoints_, s.hullRelativeVelocity(), waterlinePoints_, 0.0);
+  const drift::IncidentDriftTerms atQuarter =
+      drift::incidentDriftTerms(s.incidentWave(), hullPoints_, s.hullRelativeVelocity(), waterlinePoints_,
+                                0.5 * kPi / interval->omegaE);
+  const Complex i(0.0, 1.0);
+  interval->velocity = atZero.velocity.cast<Complex>() - i * atQuarter.velocity.cast<Complex>();
+  interval->convectedVelocity =
+      atZero.convectedVelocity.cast<Complex>() - i * atQuarter.convectedVelocity.cast<Complex>();
+  interval->waterlineElevation =
+      atZero.waterlineElevation.cast<Complex>() - i * atQuarter.waterlineElevation.cast<Complex>();
+  currentIncident_ = std::move(interval);
 }
 
 void DirectWaveLoads::record() {
@@ -154,13 +190,7 @@ void DirectWaveLoads::record() {
   sample.waterlineElevation = s.freeSurfaceElevation().head(ring);
   sample.motions = s.motions();
   sample.forces = s.force();
-  // The incident wave as the drift needs it, at this instant (so that it is fitted over the same period as
-  // the disturbance, also while chi changes in a turn).
-  drift::IncidentDriftTerms incident = drift::incidentDriftTerms(
-      s.incidentWave(), hullPoints_, s.hullRelativeVelocity(), waterlinePoints_, s.time());
-  sample.incidentVelocity = std::move(incident.velocity);
-  sample.incidentConvectedVelocity = std::move(incident.convectedVelocity);
-  sample.incidentWaterlineElevation = std::move(incident.waterlineElevation);
+  sample.incident = currentIncident_;
   history_.push_back(std::move(sample));
   while (history_.size() > historyLength_)
     history_.pop_front();
@@ -210,6 +240,25 @@ void DirectWaveLoads::refit(double maneuverTime) {
   Eigen::MatrixX3cd incidentVelocity = Eigen::MatrixX3cd::Zero(hullPoints_.rows(), 3);
   Eigen::MatrixX3cd incidentConvected = Eigen::MatrixX3cd::Zero(hullPoints_.rows(), 3);
   Eigen::VectorXcd incidentElevation = Eigen::VectorXcd::Zero(waterlinePoints_.rows());
+  // The incident terms, interval by interval (harmonicRunCoefficients).
+  std::vector<HarmonicRun> runs;
+  std::vector<const IncidentInterval*> intervals;
+  for (std::size_t k = 0; k < periodSamples; ++k) {
+    const IncidentInterval* interval = history_[history_.size() - periodSamples + k].incident.get();
+    if (intervals.empty() || intervals.back() != interval) {
+      runs.push_back(HarmonicRun{k, 0, interval->omegaE});
+      intervals.push_back(interval);
+    }
+    ++runs.back().count;
+  }
+  const std::vector<std::array<Complex, 2>> runCoefficients = harmonicRunCoefficients(times, weights, runs);
+  for (std::size_t run = 0; run < runs.size(); ++run) {
+    const IncidentInterval& interval = *intervals[run];
+    const Complex alpha = runCoefficients[run][0], beta = runCoefficients[run][1];
+    incidentVelocity += alpha * interval.velocity + beta * interval.velocity.conjugate();
+    incidentConvected += alpha * interval.convectedVelocity + beta * interval.convectedVelocity.conjugate();
+    incidentElevation += alpha * interval.waterlineElevation + beta * interval.waterlineElevation.conjugate();
+  }
   for (std::size_t k = 0; k < periodSamples; ++k) {
     const Sample& sample = history_[history_.size() - periodSamples + k];
     const Eigen::Index index = static_cast<Eigen::Index>(k);
@@ -218,9 +267,6 @@ void DirectWaveLoads::refit(double maneuverTime) {
     ringElevation += weights(index) * sample.waterlineElevation.cast<Complex>();
     motions += trendWeights(index) * sample.motions.cast<Complex>();
     forces += weights(index) * sample.forces.cast<Complex>();
-    incidentVelocity += weights(index) * sample.incidentVelocity.cast<Complex>();
-    incidentConvected += weights(index) * sample.incidentConvectedVelocity.cast<Complex>();
-    incidentElevation += weights(index) * sample.incidentWaterlineElevation.cast<Complex>();
   }
   for (int j = 0; j < 6; ++j)
     if (!options_.modes.free[static_cast<std::size_t>(j)])

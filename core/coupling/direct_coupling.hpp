@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <complex>
 #include <deque>
 #include <memory>
 #include <vector>
@@ -70,6 +71,19 @@ struct DirectCouplingRecord {
   double pitchAmplitude = 0.0;
 };
 
+/// Consecutive samples first .. first + count - 1 of one harmonic q_n = Re{Q e^{i omega t_n}} (one frozen
+/// interval of the direct coupling) [-, -, rad/s].
+struct HarmonicRun {
+  std::size_t first = 0;
+  std::size_t count = 0;
+  double omega = 0.0;
+};
+/// A weighted sum of samples that come in runs of one harmonic each, sum_n w_n q_n = sum_runs (alpha Q +
+/// beta conj(Q)), without the samples: returns {alpha, beta} per run, alpha = sum_n w_n e^{i omega t_n} / 2,
+/// beta = sum_n w_n e^{-i omega t_n} / 2 over the run's samples (times [s], weights w_n).
+std::vector<std::array<std::complex<double>, 2>> harmonicRunCoefficients(
+    const std::vector<double>& times, const Eigen::VectorXcd& weights, const std::vector<HarmonicRun>& runs);
+
 /// The seakeeping solver advanced with the maneuver. Construction sets up the wave problem (grid, factored
 /// Rankine problem, unit flows of u, v, r) and runs the warm-up on the approach course; then every accepted
 /// maneuvering sample advance()s it. Not thread-safe; the maneuver must call advance() once per accepted
@@ -108,6 +122,18 @@ class DirectWaveLoads {
   const seakeeping::WaveStepper& stepper() const { return *stepper_; }
 
  private:
+  /// The incident wave's drift terms over one frozen interval. There the body-frame wave is one harmonic of
+  /// omega_e, so each term is q(t) = Re{Q e^{i omega_e t}}: grad phi_I and (W.grad) grad phi_I at the hull
+  /// collocation points (#hull x 3 each), zeta_I at the grid's waterline midpoints (#around), as complex
+  /// amplitudes Q = q(0) - i q(T_e/4) (drift::incidentDriftTerms at two instants). A sample's values are
+  /// then known without evaluating the wave at every step, and a fit over the samples is a sum over
+  /// intervals.
+  struct IncidentInterval {
+    double omegaE = 0.0;  ///< [rad/s]
+    Eigen::MatrixX3cd velocity;
+    Eigen::MatrixX3cd convectedVelocity;
+    Eigen::VectorXcd waterlineElevation;
+  };
   struct Sample {
     double time = 0.0;  ///< seakeeping time [s]
     /// The right-hand side of phi~ (seakeeping::WaveStepper::rightHandSide) and the body velocities: the
@@ -117,12 +143,10 @@ class DirectWaveLoads {
     Eigen::VectorXd waterlineElevation;  ///< the first two free-surface rings
     seakeeping::Vector6d motions;
     seakeeping::Vector6d forces;
-    /// The incident wave's drift terms at this instant: grad phi_I and (W.grad) grad phi_I at the hull
-    /// collocation points (#hull x 3 each), zeta_I at the grid's waterline midpoints (#around).
-    Eigen::MatrixX3d incidentVelocity;
-    Eigen::MatrixX3d incidentConvectedVelocity;
-    Eigen::VectorXd incidentWaterlineElevation;
+    /// The frozen interval the sample belongs to (its incident wave).
+    std::shared_ptr<const IncidentInterval> incident;
   };
+
   /// Freezes (u, v, r) and chi of the state for the next steps (pose at seakeeping time t).
   void freeze(const maneuvering::BodyFrameState& state, double seakeepingTime);
   /// One seakeeping step, recorded.
@@ -141,6 +165,8 @@ class DirectWaveLoads {
   /// Seakeeping time of maneuver time 0 [s].
   double warmUpTime_ = 0.0;
   std::deque<Sample> history_;
+  /// The incident interval of the current frozen state (freeze sets it, record() refers to it).
+  std::shared_ptr<const IncidentInterval> currentIncident_;
   std::size_t historyLength_ = 0;
   double lastFitTime_ = -1e300;
   maneuvering::BodyFrameLoads loads_;

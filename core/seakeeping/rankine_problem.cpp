@@ -185,30 +185,57 @@ Eigen::MatrixXd RankineProblem::functionalRows(int block, const Eigen::MatrixXd&
 
 void RankineProblem::applyRows(Eigen::Index firstRow, Eigen::Index rowCount, const double* vector,
                                double* out) const {
+  applyBlock(firstRow, rowCount, 0, hullCount_ + freeSurfaceCount_, vector, out);
+}
+
+void RankineProblem::applyBlock(Eigen::Index firstRow, Eigen::Index rowCount, Eigen::Index firstColumn,
+                                Eigen::Index columnCount, const double* vector, double* out) const {
   if (rowCount == 0)
     return;
   const int rows = static_cast<int>(rowCount);
-  const int n = static_cast<int>(hullCount_ + freeSurfaceCount_);
-  const int lead = static_cast<int>(outputRows_);
+  const int columns = static_cast<int>(columnCount);
+  const Eigen::Index lead = outputRows_;
+  const Eigen::Index offset = firstRow + firstColumn * lead;
   if (singleOutputs_.size() == 0) {
-    cblas_dgemv(CblasColMajor, CblasNoTrans, rows, n, 1.0, outputs_.data() + firstRow, lead, vector, 1, 0.0,
-                out, 1);
+    cblas_dgemv(CblasColMajor, CblasNoTrans, rows, columns, 1.0, outputs_.data() + offset,
+                static_cast<int>(lead), vector, 1, 0.0, out, 1);
     return;
   }
-  singleStrengths_ = Eigen::Map<const Eigen::VectorXd>(vector, n).cast<float>();
-  cblas_sgemv(CblasColMajor, CblasNoTrans, rows, n, 1.0f, singleOutputs_.data() + firstRow, lead,
-              singleStrengths_.data(), 1, 0.0f, singleOutputWork_.data(), 1);
+  singleStrengths_.head(columnCount) = Eigen::Map<const Eigen::VectorXd>(vector, columnCount).cast<float>();
+  cblas_sgemv(CblasColMajor, CblasNoTrans, rows, columns, 1.0f, singleOutputs_.data() + offset,
+              static_cast<int>(lead), singleStrengths_.data(), 1, 0.0f, singleOutputWork_.data(), 1);
   Eigen::Map<Eigen::VectorXd>(out, rowCount) = singleOutputWork_.head(rowCount).cast<double>();
+}
+
+Eigen::MatrixXd RankineProblem::transferHullColumns(const Eigen::MatrixXd& hullVectors) const {
+  if (!transfer_)
+    throw InputError("Rankine problem: the hull columns of the transfer form need useTransferForm");
+  if (hullVectors.rows() != hullCount_)
+    throw InputError("Rankine problem: hull vectors of the wrong size");
+  const Eigen::Index k = hullVectors.cols();
+  Eigen::MatrixXd product(freeSurfaceCount_, k);
+  if (k == 0 || freeSurfaceCount_ == 0)
+    return product;
+  // One gemv per column: the block is read once per column, but BLAS gemm with so few columns first copies
+  // (packs) the whole block and was 2.4 times slower for two columns on the S-175 (3768 x 2109 floats).
+  for (Eigen::Index column = 0; column < k; ++column)
+    applyBlock(0, freeSurfaceCount_, 0, hullCount_, hullVectors.col(column).data(),
+               product.col(column).data());
+  return product;
 }
 
 void RankineProblem::solveFreeSurface(const Eigen::VectorXd& hullNormalVelocity,
                                       const Eigen::VectorXd& freeSurfacePotential,
                                       const Eigen::MatrixXd& functionalRows, RankineSolution& solution,
-                                      Eigen::VectorXd& functionals) const {
+                                      Eigen::VectorXd& functionals,
+                                      const Eigen::VectorXd* hullColumnsProduct) const {
   const Eigen::Index n = hullCount_ + freeSurfaceCount_;
   if (hullNormalVelocity.size() != hullCount_ || freeSurfacePotential.size() != freeSurfaceCount_ ||
       functionalRows.cols() != n)
     throw InputError("Rankine problem: right-hand side or functional rows of the wrong size");
+  if (hullColumnsProduct != nullptr && (!transfer_ || hullColumnsProduct->size() != freeSurfaceCount_))
+    throw InputError(
+        "Rankine problem: a hull-column product needs the transfer form and #free surface values");
   work_.head(hullCount_) = hullNormalVelocity;
   work_.tail(freeSurfaceCount_) = freeSurfacePotential;
   if (transfer_) {
@@ -218,7 +245,13 @@ void RankineProblem::solveFreeSurface(const Eigen::VectorXd& hullNormalVelocity,
     solution.sourceStrengths = work_;
   }
   solution.freeSurfaceVerticalVelocity.resize(freeSurfaceCount_);
-  applyRows(0, freeSurfaceCount_, work_.data(), solution.freeSurfaceVerticalVelocity.data());
+  if (hullColumnsProduct != nullptr) {
+    applyBlock(0, freeSurfaceCount_, hullCount_, freeSurfaceCount_, work_.data() + hullCount_,
+               solution.freeSurfaceVerticalVelocity.data());
+    solution.freeSurfaceVerticalVelocity += *hullColumnsProduct;
+  } else {
+    applyRows(0, freeSurfaceCount_, work_.data(), solution.freeSurfaceVerticalVelocity.data());
+  }
   functionals.resize(functionalRows.rows());
   functionals.noalias() = functionalRows * work_;
   solution.hullPotential.resize(0);

@@ -93,9 +93,19 @@ class RankineProblem {
   /// the 1 + fields blocks of #hull rows (30 % fewer bytes on the S-175 at speed; in the transfer form only
   /// the free-surface rows: docs/seakeeping.md, "Transfer form"). No allocation once the outputs have their
   /// sizes.
+  ///
+  /// hullColumnsProduct (transfer form only; else InputError): when given, the product of the free-surface
+  /// rows' hull columns with hullNormalVelocity, precomputed by the caller (transferHullColumns of the
+  /// parts the hull condition is made of). The step then reads only the #free surface x #free surface block
+  /// of the rows (36 % fewer bytes on the S-175 at the defaults). hullNormalVelocity still enters the
+  /// functionals.
   void solveFreeSurface(const Eigen::VectorXd& hullNormalVelocity,
                         const Eigen::VectorXd& freeSurfacePotential, const Eigen::MatrixXd& functionalRows,
-                        RankineSolution& solution, Eigen::VectorXd& functionals) const;
+                        RankineSolution& solution, Eigen::VectorXd& functionals,
+                        const Eigen::VectorXd* hullColumnsProduct = nullptr) const;
+  /// Transfer form only (else InputError): the hull columns of the free-surface rows, (C_F A^-1)(:, hull),
+  /// times #hull x k vectors, in the storage precision (one BLAS gemm over that block): #free surface x k.
+  Eigen::MatrixXd transferHullColumns(const Eigen::MatrixXd& hullVectors) const;
 
   /// Switches to the transfer form: the free-surface output rows C_F are replaced by C_F A^-1 (one LAPACK
   /// getrs with #free surface right-hand sides, 2 N^2 #free surface flops, once), so that d phi/dz on the
@@ -163,6 +173,10 @@ class RankineProblem {
   /// the right-hand side for the free-surface rows in transfer form), in the storage precision. One BLAS
   /// gemv.
   void applyRows(Eigen::Index firstRow, Eigen::Index rowCount, const double* vector, double* out) const;
+  /// The same over the columns [firstColumn, firstColumn + columnCount) only (vector has columnCount
+  /// entries).
+  void applyBlock(Eigen::Index firstRow, Eigen::Index rowCount, Eigen::Index firstColumn,
+                  Eigen::Index columnCount, const double* vector, double* out) const;
   mutable Eigen::VectorXf singleOutputWork_;
   double assemblySeconds_ = 0.0;
   double factorSeconds_ = 0.0;

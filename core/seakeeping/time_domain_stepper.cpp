@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <sstream>
 
 #include "core/common/conventions.hpp"
@@ -12,6 +13,8 @@
 namespace helmwave::seakeeping {
 
 namespace {
+
+using Complex = std::complex<double>;
 
 /// The wave seen in the frame moving at the run's speed (and sway velocity).
 waves::RegularWave waveAtSpeed(const waves::RegularWaveParameters& wave, const TimeDomainOptions& options) {
@@ -116,6 +119,7 @@ WaveStepper::WaveStepper(const SeakeepingBody& body, const waves::RegularWavePar
     functionalRows_.topRows(6) = engine.problem_->transferRows(functionalRows_.topRows(6));
     for (Eigen::MatrixXd& rows : flowConvectiveRows_)
       rows = engine.problem_->transferRows(rows);
+    updateTransferMTerms();
     engine.report_.setupSeconds += detail::secondsSince(transferStart);
     throwIfCancelled(progress);
   }
@@ -166,6 +170,8 @@ void WaveStepper::setSlowState(double u, double v, double r) {
   detail::TimeDomainEngine& engine = *engine_;
   engine.applySlowState(u, v, r);
   combineConvectiveRows();
+  incidentHarmonicsCurrent_ = false;
+  updateTransferMTerms();
   const Eigen::Vector3d weights(u, v, r);
   for (int j = 0; j < 6; ++j) {
     const Eigen::MatrixXd& directional = psiDirectional_[static_cast<std::size_t>(j)];
@@ -188,6 +194,97 @@ void WaveStepper::setIncidentWave(const waves::RegularWaveParameters& parameters
         "seakeeping: a new incident wave must keep the frequency, amplitude and depth of the run");
   }
   wave_ = waves::RegularWave(parameters);
+  incidentHarmonicsCurrent_ = false;
+}
+
+void WaveStepper::incidentForcingAt(const waves::RegularWave& wave, double t,
+                                    IncidentForcing& forcing) const {
+  const detail::TimeDomainEngine& engine = *engine_;
+  const Eigen::Index nH = engine.nH_;
+  const double rho = engine.options_.rho;
+  const basic_flow::Motion frame{engine.slowState_(0), engine.slowState_(1), engine.slowState_(2)};
+  const Eigen::MatrixX3d& centroids = engine.hull_.centroids();
+  forcing.hullCondition.resize(nH);
+  forcing.hullPressure.resize(nH);
+  for (Eigen::Index p = 0; p < nH; ++p) {
+    const Eigen::Vector3d x = centroids.row(p).transpose();
+    const Eigen::Vector3d incidentVelocity = wave.velocity(x, t);
+    forcing.hullCondition(p) = -engine.hull_.normals().row(p).dot(incidentVelocity.transpose());
+    forcing.hullPressure(p) = wave.dynamicPressure(x, t, rho);
+    if (engine.doubleBody_) {
+      // p_I = -rho (d/dt + W.grad) phi_I: the Neumann-Kelvin part is dynamicPressure; the double body adds
+      // -rho grad Phi_B . grad phi_I, grad Phi_B = W + V(x), V = (u - r y, v + r x, 0).
+      const Eigen::Vector3d basicVelocity =
+          engine.hullRelativeVelocity_.row(p).transpose() + frame.bodyVelocity(x);
+      forcing.hullPressure(p) -= rho * basicVelocity.dot(incidentVelocity);
+    }
+  }
+  if (!engine.doubleBody_) {
+    forcing.kinematic.resize(0);
+    forcing.dynamic.resize(0);
+    return;
+  }
+  // The incident wave satisfies the Neumann-Kelvin free-surface conditions; in the double-body ones it
+  // leaves the forcing Phi_zz zeta_I - grad Phi_B . grad zeta_I (kinematic) and -grad Phi_B . grad phi_I
+  // (dynamic) on the disturbance (docs/seakeeping.md).
+  const Eigen::Index nF = engine.nF_;
+  const Eigen::MatrixX3d& surfaceCentroids = engine.grid_->mesh().centroids();
+  forcing.kinematic.resize(nF);
+  forcing.dynamic.resize(nF);
+  for (Eigen::Index p = 0; p < nF; ++p) {
+    const double x = surfaceCentroids(p, 0), y = surfaceCentroids(p, 1);
+    const Eigen::Vector2d elevationGradient = wave.elevationGradient(x, y, t);
+    const Eigen::Vector2d basicVelocity = engine.basicFlowSurfaceVelocity_.row(p).transpose();
+    forcing.kinematic(p) =
+        engine.surfaceStrain_(p) * wave.elevation(x, y, t) - basicVelocity.dot(elevationGradient);
+    forcing.dynamic(p) = -basicVelocity.dot(wave.velocity(Eigen::Vector3d(x, y, 0.0), t).head<2>());
+  }
+}
+
+void WaveStepper::refreshIncidentHarmonics() {
+  if (incidentHarmonicsCurrent_)
+    return;
+  // q(t) = A cos(omega_e t + theta) gives Q = A e^{i theta} = q(0) + i q(0 with the wave's phase less
+  // pi/2), for any omega_e.
+  IncidentForcing inPhase;
+  IncidentForcing quadrature;
+  incidentForcingAt(wave_, 0.0, inPhase);
+  waves::RegularWaveParameters shifted = wave_.parameters();
+  shifted.phase -= 0.5 * kPi;
+  incidentForcingAt(waves::RegularWave(shifted), 0.0, quadrature);
+  const Complex i(0.0, 1.0);
+  incidentHarmonics_.hullCondition = inPhase.hullCondition.cast<Complex>() + i * quadrature.hullCondition;
+  incidentHarmonics_.hullPressure = inPhase.hullPressure.cast<Complex>() + i * quadrature.hullPressure;
+  incidentHarmonics_.kinematic = inPhase.kinematic.cast<Complex>() + i * quadrature.kinematic;
+  incidentHarmonics_.dynamic = inPhase.dynamic.cast<Complex>() + i * quadrature.dynamic;
+  const detail::TimeDomainEngine& engine = *engine_;
+  if (engine.problem_->transferForm()) {
+    Eigen::MatrixXd parts(engine.nH_, 2);
+    parts.col(0) = inPhase.hullCondition;
+    parts.col(1) = quadrature.hullCondition;
+    const Eigen::MatrixXd product = engine.problem_->transferHullColumns(parts);
+    transferIncident_ = product.col(0).cast<Complex>() + i * product.col(1);
+  }
+  incidentHarmonicsCurrent_ = true;
+}
+
+void WaveStepper::updateTransferMTerms() {
+  const detail::TimeDomainEngine& engine = *engine_;
+  if (!engine.problem_->transferForm() || !engine.moving_) {
+    transferMTerms_.resize(0, 0);
+    return;
+  }
+  if (engine.unitFlows_.empty()) {
+    transferMTerms_ = engine.problem_->transferHullColumns(engine.mTerms_);
+    return;
+  }
+  // The m-terms are the unit flows' superposed with the slow state (TimeDomainEngine::superposedFlow).
+  if (unitTransferMTerms_.empty())
+    for (const detail::TimeDomainEngine::SteadyFlowFields& unitFlow : engine.unitFlows_)
+      unitTransferMTerms_.push_back(engine.problem_->transferHullColumns(unitFlow.mTerms));
+  transferMTerms_ = Eigen::MatrixXd::Zero(engine.nF_, 6);
+  for (std::size_t k = 0; k < unitTransferMTerms_.size(); ++k)
+    transferMTerms_ += engine.slowState_(static_cast<Eigen::Index>(k)) * unitTransferMTerms_[k];
 }
 
 void WaveStepper::evaluate() {
@@ -195,35 +292,34 @@ void WaveStepper::evaluate() {
   const Eigen::Index nH = engine.nH_;
   const double rho = engine.options_.rho;
   const bool moving = engine.moving_;
-  const basic_flow::Motion frame{engine.slowState_(0), engine.slowState_(1), engine.slowState_(2)};
   const double dt = engine.dt_;
   const int n = step_;
   const double t = n * dt;
   const double r = detail::Ramp{rampLength_}.value(t);
   ramp_ = r;
-  const Eigen::MatrixX3d& centroids = engine.hull_.centroids();
-  for (Eigen::Index p = 0; p < nH; ++p) {
-    const Eigen::Vector3d x = centroids.row(p).transpose();
-    const Eigen::Vector3d incidentVelocity = wave_.velocity(x, t);
-    hullCondition_(p) = -r * engine.hull_.normals().row(p).dot(incidentVelocity.transpose());
-    incidentPressure_(p) = r * wave_.dynamicPressure(x, t, rho);
-    if (engine.doubleBody_) {
-      // p_I = -rho (d/dt + W.grad) phi_I: the Neumann-Kelvin part is dynamicPressure; the double body adds
-      // -rho grad Phi_B . grad phi_I, grad Phi_B = W + V(x), V = (u - r y, v + r x, 0).
-      const Eigen::Vector3d basicVelocity =
-          engine.hullRelativeVelocity_.row(p).transpose() + frame.bodyVelocity(x);
-      incidentPressure_(p) -= r * rho * basicVelocity.dot(incidentVelocity);
-    }
+  refreshIncidentHarmonics();
+  const bool hullColumnsPrecomputed = engine.problem_->transferForm() &&
+                                      transferIncident_.size() == engine.nF_ &&
+                                      (!moving || transferMTerms_.rows() == engine.nF_);
+  {
+    const Complex rotation = r * std::polar(1.0, wave_.encounterFrequency() * t);
+    hullCondition_ = (incidentHarmonics_.hullCondition * rotation).real();
+    incidentPressure_ = (incidentHarmonics_.hullPressure * rotation).real();
+    if (hullColumnsPrecomputed)
+      transferHullProduct_ = (transferIncident_ * rotation).real();
   }
-  if (moving)
+  if (moving) {
     hullCondition_ += engine.mTerms_ * position_;
+    if (hullColumnsPrecomputed)
+      transferHullProduct_ += transferMTerms_ * position_;
+  }
   if (n > 0)
     previousRightHandSide_.swap(rightHandSide_);
   rightHandSide_.resize(nH + engine.nF_);
   rightHandSide_.head(nH) = hullCondition_;
   rightHandSide_.tail(engine.nF_) = engine.potential_;
   engine.problem_->solveFreeSurface(hullCondition_, engine.potential_, functionalRows_, solution_,
-                                    functionals_);
+                                    functionals_, hullColumnsPrecomputed ? &transferHullProduct_ : nullptr);
   hullOutputsCurrent_ = false;
   const Vector6d p0 = rho * functionals_.head<6>();
   impulse_[0] = impulse_[1];
@@ -292,24 +388,15 @@ const RankineSolution& WaveStepper::solution() const {
 void WaveStepper::step() {
   const detail::Clock::time_point start = detail::Clock::now();
   detail::TimeDomainEngine& engine = *engine_;
-  const Eigen::Index nF = engine.nF_;
   const double dt = engine.dt_;
   const double t = time();
   const double r = ramp_;
   const Eigen::VectorXd verticalVelocity = solution_.freeSurfaceVerticalVelocity + psiVertical_ * velocity_;
   if (engine.doubleBody_) {
-    // The incident wave satisfies the Neumann-Kelvin free-surface conditions; in the double-body ones it
-    // leaves the forcing Phi_zz zeta_I - grad Phi_B . grad zeta_I (kinematic) and -grad Phi_B . grad phi_I
-    // (dynamic) on the disturbance (docs/seakeeping.md).
-    const Eigen::MatrixX3d& surfaceCentroids = engine.grid_->mesh().centroids();
-    for (Eigen::Index p = 0; p < nF; ++p) {
-      const double x = surfaceCentroids(p, 0), y = surfaceCentroids(p, 1);
-      const Eigen::Vector2d elevationGradient = wave_.elevationGradient(x, y, t);
-      const Eigen::Vector2d basicVelocity = engine.basicFlowSurfaceVelocity_.row(p).transpose();
-      kinematicForcing_(p) =
-          r * (engine.surfaceStrain_(p) * wave_.elevation(x, y, t) - basicVelocity.dot(elevationGradient));
-      dynamicForcing_(p) = -r * basicVelocity.dot(wave_.velocity(Eigen::Vector3d(x, y, 0.0), t).head<2>());
-    }
+    refreshIncidentHarmonics();
+    const Complex rotation = r * std::polar(1.0, wave_.encounterFrequency() * t);
+    kinematicForcing_ = (incidentHarmonics_.kinematic * rotation).real();
+    dynamicForcing_ = (incidentHarmonics_.dynamic * rotation).real();
   }
   engine.advanceFreeSurface(verticalVelocity, t, kinematicForcing_, dynamicForcing_);
   previousVelocity_ = velocity_;

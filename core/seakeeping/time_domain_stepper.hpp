@@ -246,6 +246,40 @@ class WaveStepper {
   /// Double-body forcing of the incident wave on the free surface [m/s, m^2/s^2] (empty otherwise).
   Eigen::VectorXd kinematicForcing_;
   Eigen::VectorXd dynamicForcing_;
+  /// The incident forcing without the ramp: hull condition -n.grad phi_I [m/s], hull pressure [Pa] (#hull),
+  /// and with the double body the free-surface forcing [m/s, m^2/s^2] (#free surface; else empty).
+  struct IncidentForcing {
+    Eigen::VectorXd hullCondition;
+    Eigen::VectorXd hullPressure;
+    Eigen::VectorXd kinematic;
+    Eigen::VectorXd dynamic;
+  };
+  /// The forcing of `wave` at time t [s] (the formulas, evaluated point by point).
+  void incidentForcingAt(const waves::RegularWave& wave, double t, IncidentForcing& forcing) const;
+  /// In the body frame every term of the forcing is one harmonic of omega_e, q(t) = Re{Q e^{i omega_e t}}:
+  /// its complex amplitudes Q, made from two evaluations when the incident wave or the slow state changes, so
+  /// that a step costs one sincos instead of the wave's exponentials and sines at every panel.
+  struct IncidentHarmonics {
+    Eigen::VectorXcd hullCondition;
+    Eigen::VectorXcd hullPressure;
+    Eigen::VectorXcd kinematic;
+    Eigen::VectorXcd dynamic;
+  };
+  IncidentHarmonics incidentHarmonics_;
+  bool incidentHarmonicsCurrent_ = false;
+  /// Transfer form: the hull columns of the free-surface rows times the parts of the hull condition, (C_F
+  /// A^-1)(:, hull) Q_hull (#free surface, complex; refreshed with incidentHarmonics_) and, at speed, times
+  /// the m-terms (#free surface x 6; with a changing slow state superposed from the products of the unit
+  /// flows' m-terms, made once), so that a step multiplies only the free-surface columns with the
+  /// free-surface potential. Empty otherwise.
+  Eigen::VectorXcd transferIncident_;
+  Eigen::MatrixXd transferMTerms_;
+  std::vector<Eigen::MatrixXd> unitTransferMTerms_;
+  Eigen::VectorXd transferHullProduct_;
+  /// Makes transferMTerms_ for the current slow state (transfer form at speed; else nothing).
+  void updateTransferMTerms();
+  /// Makes incidentHarmonics_ for the current wave and slow state if they changed.
+  void refreshIncidentHarmonics();
   mutable RankineSolution solution_;
   double stepSeconds_ = 0.0;
 };

@@ -188,3 +188,34 @@ TEST(DirectCoupling, AManeuveringShipsConvectiveForceIsThePressureIntegral) {
   EXPECT_EQ(form(true), "pressure-integral");
   EXPECT_EQ(form(false), "tuck-m-terms");
 }
+
+// The direct coupling fits the incident wave's drift terms interval by interval: within a frozen interval the
+// body-frame wave is one harmonic, so the weighted sum of the samples is alpha Q + beta conj(Q) per interval
+// (coupling::harmonicRunCoefficients). Against the sum over the samples themselves for three runs of
+// different frequencies (a turn changes omega_e from one interval to the next) and arbitrary complex
+// weights: equal to 1e-13. Leaving out beta (which vanishes only when the run's frequency is the fit's and
+// the window one whole period) fails it by O(1).
+TEST(DirectCoupling, IntervalSumsOfTheIncidentTermsAreTheSumsOverTheSamples) {
+  const std::vector<coupling::HarmonicRun> runs{{0, 7, 0.81}, {7, 11, 0.78}, {18, 5, 0.74}};
+  const std::vector<std::complex<double>> amplitudes{{1.3, -0.4}, {-0.2, 0.9}, {0.5, 0.5}};
+  std::vector<double> times;
+  Eigen::VectorXcd weights(23);
+  for (int n = 0; n < 23; ++n) {
+    times.push_back(40.0 + 0.37 * n);
+    weights(n) = std::complex<double>(std::cos(0.3 * n) + 0.1, std::sin(0.7 * n));
+  }
+  std::complex<double> direct = 0.0;
+  for (std::size_t run = 0; run < runs.size(); ++run)
+    for (std::size_t n = runs[run].first; n < runs[run].first + runs[run].count; ++n)
+      direct += weights(static_cast<Eigen::Index>(n)) *
+                (amplitudes[run] * std::polar(1.0, runs[run].omega * times[n])).real();
+  const std::vector<std::array<std::complex<double>, 2>> coefficients =
+      coupling::harmonicRunCoefficients(times, weights, runs);
+  ASSERT_EQ(coefficients.size(), runs.size());
+  std::complex<double> byRuns = 0.0;
+  for (std::size_t run = 0; run < runs.size(); ++run)
+    byRuns += coefficients[run][0] * amplitudes[run] + coefficients[run][1] * std::conj(amplitudes[run]);
+  EXPECT_LT(std::abs(byRuns - direct), 1e-13 * std::abs(direct));
+  EXPECT_GT(std::abs(direct), 1.0);
+  EXPECT_THROW(coupling::harmonicRunCoefficients(times, weights, {{20, 5, 0.7}}), InputError);
+}

@@ -133,6 +133,48 @@ TEST(ManeuveringStepper, SetSlowStateEqualsTheRunBuiltAtThatState) {
   EXPECT_THROW(fixedState.setSlowState(u, v, r), InputError);
 }
 
+// The incident forcing (hull condition, incident pressure, double-body forcing on the free surface) is made
+// from its complex amplitudes once per incident wave and slow state, not evaluated at every step
+// (WaveStepper::refreshIncidentHarmonics). Each of setIncidentWave and setSlowState must make them anew:
+// - a new wave alone (the phase moved by 1 rad, which leaves the grid and the time step as they are) gives
+// the
+//   run built with that wave;
+// - a new slow state alone (a yaw rate, which leaves the wave in the moving frame as it is) gives the run
+//   built at that state.
+// Both to 1e-9 of the largest values over 2.5 periods. Keeping the amplitudes of the old wave or of the old
+// slow state fails them (checked by removing either renewal).
+TEST(ManeuveringStepper, ANewWaveOrSlowStateAloneRenewsTheIncidentForcing) {
+  {
+    StepperCase setup = coarseWigleyAtSpeed();
+    waves::RegularWaveParameters moved = setup.wave;
+    moved.phase = 1.0;
+    StepperCase builtCase = setup;
+    builtCase.wave = moved;
+    WaveStepper built(builtCase.body, builtCase.wave, builtCase.modes, builtCase.options);
+    WaveStepper switched(setup.body, setup.wave, setup.modes, setup.options);
+    moved.speed = setup.options.speed;
+    switched.setIncidentWave(moved);
+    const Difference difference = stepTogether(switched, built, 300);
+    ASSERT_GT(difference.motionSize(2), 1e-3);
+    EXPECT_LT(difference.motion, 1e-9 * difference.motionSize.maxCoeff()) << "new wave";
+    EXPECT_LT(difference.force, 1e-9 * difference.forceSize.maxCoeff()) << "new wave";
+  }
+  {
+    StepperCase setup = coarseWigleyAtSpeed();
+    setup.options.variableSlowState = true;
+    const double yawRate = 0.1 * setup.options.speed / 3.0;
+    TimeDomainOptions turning = setup.options;
+    turning.yawRate = yawRate;
+    WaveStepper built(setup.body, setup.wave, setup.modes, turning);
+    WaveStepper switched(setup.body, setup.wave, setup.modes, setup.options);
+    switched.setSlowState(setup.options.speed, 0.0, yawRate);
+    const Difference difference = stepTogether(switched, built, 300);
+    ASSERT_GT(difference.motionSize(2), 1e-3);
+    EXPECT_LT(difference.motion, 1e-9 * difference.motionSize.maxCoeff()) << "new slow state";
+    EXPECT_LT(difference.force, 1e-9 * difference.forceSize.maxCoeff()) << "new slow state";
+  }
+}
+
 // The superposed unit flows against a run built for one fixed slow state (no unit flows: its steady flow, its
 // direction field W.grad on the hull and its convective force rows are made directly for (u, v, r)), for the
 // same drifting and turning Wigley as above. This is the check of the superposition of the convective force
