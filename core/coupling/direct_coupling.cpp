@@ -183,7 +183,11 @@ void DirectWaveLoads::record() {
   const seakeeping::WaveStepper& s = *stepper_;
   Sample sample;
   sample.time = s.time();
-  sample.rightHandSide = s.rightHandSide();
+  if (rightHandSideHistory_.cols() == 0)
+    rightHandSideHistory_.resize(s.rightHandSide().size(), static_cast<Eigen::Index>(historyLength_) + 1);
+  sample.rightHandSideColumn = nextRightHandSideColumn_;
+  rightHandSideHistory_.col(nextRightHandSideColumn_) = s.rightHandSide();
+  nextRightHandSideColumn_ = (nextRightHandSideColumn_ + 1) % rightHandSideHistory_.cols();
   sample.velocities = s.velocities();
   const Eigen::Index ring = std::min<Eigen::Index>(
       s.freeSurfaceMesh().panelCount(), 2 * static_cast<Eigen::Index>(s.freeSurfaceGrid().around()));
@@ -232,7 +236,8 @@ void DirectWaveLoads::refit(double maneuverTime) {
   const Eigen::VectorXcd weights = harmonicWeights(times, omegaE, false);
   const Eigen::VectorXcd trendWeights = harmonicWeights(times, omegaE, true);
   const Sample& last = history_.back();
-  Eigen::VectorXcd rightHandSide = Eigen::VectorXcd::Zero(last.rightHandSide.size());
+  // The fit of the right-hand sides: the ring of columns times the weights of its samples (zero elsewhere).
+  Eigen::MatrixXd columnWeights = Eigen::MatrixXd::Zero(rightHandSideHistory_.cols(), 2);
   Eigen::Matrix<Complex, 6, 1> velocities = Eigen::Matrix<Complex, 6, 1>::Zero();
   Eigen::VectorXcd ringElevation = Eigen::VectorXcd::Zero(last.waterlineElevation.size());
   Eigen::Matrix<Complex, 6, 1> motions = Eigen::Matrix<Complex, 6, 1>::Zero();
@@ -262,7 +267,8 @@ void DirectWaveLoads::refit(double maneuverTime) {
   for (std::size_t k = 0; k < periodSamples; ++k) {
     const Sample& sample = history_[history_.size() - periodSamples + k];
     const Eigen::Index index = static_cast<Eigen::Index>(k);
-    rightHandSide += weights(index) * sample.rightHandSide.cast<Complex>();
+    columnWeights(sample.rightHandSideColumn, 0) = weights(index).real();
+    columnWeights(sample.rightHandSideColumn, 1) = weights(index).imag();
     velocities += weights(index) * sample.velocities.cast<Complex>();
     ringElevation += weights(index) * sample.waterlineElevation.cast<Complex>();
     motions += trendWeights(index) * sample.motions.cast<Complex>();
@@ -273,6 +279,9 @@ void DirectWaveLoads::refit(double maneuverTime) {
       motions(j) = 0.0;
   // The strengths of phi~ + xi'_j psi_j are linear in the right-hand side and the velocities: one solve per
   // fit instead of one per step (seakeeping::TimeDomainOptions::transferSolve).
+  const Eigen::MatrixXd fittedParts = rightHandSideHistory_ * columnWeights;
+  const Eigen::VectorXcd rightHandSide =
+      fittedParts.col(0).cast<Complex>() + Complex(0.0, 1.0) * fittedParts.col(1);
   const Eigen::VectorXcd strengths = s.strengthsOfRightHandSides(rightHandSide) +
                                      s.infiniteFrequencySourceStrengths().cast<Complex>() * velocities;
   // The elevation sampled at t_n belongs to t_n - dt/2 (seakeeping::FirstOrderFields).

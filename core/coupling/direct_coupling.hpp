@@ -136,9 +136,10 @@ class DirectWaveLoads {
   };
   struct Sample {
     double time = 0.0;  ///< seakeeping time [s]
-    /// The right-hand side of phi~ (seakeeping::WaveStepper::rightHandSide) and the body velocities: the
-    /// source strengths are linear in them and are solved for once per fit (refit).
-    Eigen::VectorXd rightHandSide;
+    /// The right-hand side of phi~ (seakeeping::WaveStepper::rightHandSide; the column of
+    /// rightHandSideHistory_ that holds it) and the body velocities: the source strengths are linear in them
+    /// and are solved for once per fit (refit).
+    Eigen::Index rightHandSideColumn = 0;
     seakeeping::Vector6d velocities;
     Eigen::VectorXd waterlineElevation;  ///< the first two free-surface rings
     seakeeping::Vector6d motions;
@@ -165,6 +166,10 @@ class DirectWaveLoads {
   /// Seakeeping time of maneuver time 0 [s].
   double warmUpTime_ = 0.0;
   std::deque<Sample> history_;
+  /// The samples' right-hand sides, one column each, used as a ring (N x historyLength_ + 1): the fit over
+  /// them is one matrix product.
+  Eigen::MatrixXd rightHandSideHistory_;
+  Eigen::Index nextRightHandSideColumn_ = 0;
   /// The incident interval of the current frozen state (freeze sets it, record() refers to it).
   std::shared_ptr<const IncidentInterval> currentIncident_;
   std::size_t historyLength_ = 0;
