@@ -41,7 +41,12 @@ struct DriftTableOptions {
   /// at 5 % of critical (potential flow alone leaves the roll resonance undamped).
   FloatingBodyOptions body{"heave,roll,pitch", "", 0.05};
   double rho = kSeaWaterDensity;
-  seakeeping::TimeDomainOptions numerics = timeDomainCliDefaults();
+  /// The solver's defaults with the drift-table ramp (coupling::kDriftTableRampPeriods).
+  seakeeping::TimeDomainOptions numerics = [] {
+    seakeeping::TimeDomainOptions defaults = timeDomainCliDefaults();
+    defaults.rampPeriods = coupling::kDriftTableRampPeriods;
+    return defaults;
+  }();
   std::string out;
   bool resume = false;
 };

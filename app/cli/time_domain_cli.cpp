@@ -74,6 +74,12 @@ void addTimeDomainNumericsOptions(CLI::App* command, seakeeping::TimeDomainOptio
       ->capture_default_str();
   command->add_option("--periods", numerics.periods, periodsHelp)->capture_default_str();
   command
+      ->add_option("--ramp-periods", numerics.rampPeriods,
+                   "length of the start-up ramp of the forcing in encounter periods (a smooth 0.5 (1 - cos) "
+                   "ramp); a longer ramp excites less of the free modes' own transient (roll)")
+      ->check(CLI::Range(0.5, 100.0))
+      ->capture_default_str();
+  command
       ->add_option_function<std::string>(
           "--free-surface",
           [&numerics](const std::string& name) {

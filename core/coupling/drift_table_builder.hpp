@@ -40,6 +40,13 @@ struct DriftTableGrid {
   std::vector<DriftTableRowRequest> rows() const;
 };
 
+/// Start-up ramp of a drift-table row [encounter periods] (TimeDomainOptions::rampPeriods; the solver's
+/// own default is 2). The rows have roll free with 5 % of critical damping, and a 2-period ramp excites a
+/// roll transient that does not decay within the 14 periods: on the S-175 13 x 3 table at Fn 0.15 (docs/
+/// drift.md) 8 of 38 rows settled with 2 periods, 22 with 4, the settled values within 0.3 % of each other
+/// and of a 42-period run, at the same cost.
+inline constexpr double kDriftTableRampPeriods = 4.0;
+
 /// What every row of a table shares: the free modes, the numerics (their rho is the table's density; speed,
 /// sway and yaw rate are set per row), the wave amplitude and the normalisation lengths.
 struct DriftTableRunSettings {

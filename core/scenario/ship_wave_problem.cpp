@@ -140,6 +140,7 @@ OnDemandDriftTableInputs onDemandDriftTableInputs(const maneuvering::MmgShip& sh
   coupling::DriftTableRunSettings& settings = inputs.settings;
   settings.modes = shipWaveProblemModes();
   settings.numerics = waveProblemNumerics(waveProblem, ship.density);
+  settings.numerics.rampPeriods = coupling::kDriftTableRampPeriods;
   const io::LoadedHull& hull = inputs.ship.hull;
   settings.length = hull.length > 0.0 ? hull.length : ship.lpp;
   settings.beam = hull.beam > 0.0 ? hull.beam : ship.beam;

@@ -94,6 +94,23 @@ TEST(ShipWaveProblem, DefaultGridHas28RowsStraightAnd252Maneuvering) {
             std::string::npos);
 }
 
+// The table made on demand has the wave problem of the direct coupling (its numerics, free modes and the
+// reference amplitude lambda/100), except the start-up ramp: 4 periods (coupling::kDriftTableRampPeriods,
+// docs/drift.md), which lets the rows with free roll settle in their 14 periods. Also the ramp of
+// `drift-table`; the direct coupling keeps the solver's 2.
+TEST(ShipWaveProblem, OnDemandTableRowsRampOverFourPeriods) {
+  const maneuvering::MmgShip ship = maneuvering::loadShip("s175");
+  WaveProblemFields waveProblem;
+  waveProblem.panels = 300;
+  const OnDemandDriftTableInputs inputs =
+      onDemandDriftTableInputs(ship, 6.2, 175.0, waveProblem, OnDemandTableFields{}, "test");
+  EXPECT_EQ(inputs.settings.numerics.rampPeriods, coupling::kDriftTableRampPeriods);
+  EXPECT_EQ(coupling::kDriftTableRampPeriods, 4.0);
+  EXPECT_DOUBLE_EQ(inputs.settings.amplitude, 1.75);
+  EXPECT_EQ(shipDirectCouplingOptions(waveProblem, ship.density, std::nullopt, true).numerics.rampPeriods,
+            seakeeping::TimeDomainOptions{}.rampPeriods);
+}
+
 TEST(ShipWaveProblem, ScenarioFieldsAreReadTypedAndWrittenBack) {
   const Scenario s = loadScenario(couplingScenario(
       "good.json",
