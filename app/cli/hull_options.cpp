@@ -125,7 +125,10 @@ void warnIfUnsettled(bool settled, int simulatedPeriods, const std::string& what
         << "helmwave-cli: warning: " << what << " did not settle within the " << simulatedPeriods
         << " simulated periods: the fit over the last ones is approximate. More periods are needed; try "
            "--periods "
-        << 2 * simulatedPeriods << " (twice as many) and check that it then settles" << std::endl;
+        << 2 * simulatedPeriods
+        << " (twice as many) and check that it then settles; with roll free, a longer start-up ramp "
+           "(--ramp-periods 4, no extra cost) often lets it settle (docs/drift.md)"
+        << std::endl;
   }
 }
 
