@@ -33,19 +33,21 @@ TEST(ScenarioWaveLoads, TheS175HeadSeaExampleGivesTheTableCoupledWave) {
   EXPECT_NEAR(model->wave.direction, kPi, 1e-12);
   EXPECT_EQ(model->mode, "table");
   EXPECT_TRUE(std::filesystem::exists(model->driftTable)) << model->driftTable;
-  // The shipped table says which of its rows did not settle (resources/ships/s175/README.md): 300 of 315.
-  EXPECT_EQ(model->unsettledRows, 300U);
+  // The shipped table says which of its rows did not settle (resources/ships/s175/README.md): 188 of 315.
+  EXPECT_EQ(model->unsettledRows, 188U);
   ASSERT_EQ(warnings.size(), 1U);
-  EXPECT_NE(warnings[0].find("300 of 315 rows did not settle"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find("188 of 315 rows did not settle"), std::string::npos) << warnings[0];
   // Head seas at the approach speed 6.214 m/s, straight course: the table's C_XW(180 deg) interpolated
-  // linearly between its rows at 5 m/s (-6.8287) and 6.25 m/s (-9.3688), i.e. an added resistance of
-  // rho g zeta_a^2 B^2/L C_XW, and a side force of nearly zero (C_YW -0.0178 and -0.0397 there).
+  // linearly between its rows at 5 m/s (-4.4794600) and 6.25 m/s (-6.6626413), i.e. an added resistance of
+  // rho g zeta_a^2 B^2/L C_XW, and no side force (C_YW within 3e-6 of zero there: the hull, its flow and
+  // head seas are mirror-symmetric).
   maneuvering::BodyFrameState state;
   state.u = resolved.settings.approachSpeed;
   const auto loads = (*model->loads)(state);
   const double scale = 1025.0 * kGravity * 1.75 * 1.75 * 25.4 * 25.4 / 175.0;
-  EXPECT_NEAR(loads.X / scale, -9.2956330, 1e-6);
-  EXPECT_NEAR(loads.Y / scale, -0.0390724, 1e-6);
+  const double fraction = (state.u - 5.0) / 1.25;
+  EXPECT_NEAR(loads.X / scale, -4.4794600 + fraction * (-6.6626413 + 4.4794600), 1e-6);
+  EXPECT_NEAR(loads.Y / scale, 0.0, 3e-6);
   // attachTo plugs exactly these loads into the maneuver.
   maneuvering::ManeuverSettings settings;
   model->attachTo(settings);
