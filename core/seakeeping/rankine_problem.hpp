@@ -104,7 +104,8 @@ class RankineProblem {
                         RankineSolution& solution, Eigen::VectorXd& functionals,
                         const Eigen::VectorXd* hullColumnsProduct = nullptr) const;
   /// Transfer form only (else InputError): the hull columns of the free-surface rows, (C_F A^-1)(:, hull),
-  /// times #hull x k vectors, in the storage precision (one BLAS gemm over that block): #free surface x k.
+  /// times #hull x k vectors, in the storage precision (one BLAS gemv over that block per column; for the
+  /// few columns a step needs, gemm's packing of the block costs more): #free surface x k.
   Eigen::MatrixXd transferHullColumns(const Eigen::MatrixXd& hullVectors) const;
 
   /// Switches to the transfer form: the free-surface output rows C_F are replaced by C_F A^-1 (one LAPACK
