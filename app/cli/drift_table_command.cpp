@@ -49,6 +49,7 @@ struct DriftTableOptions {
   }();
   std::string out;
   bool resume = false;
+  bool noMirror = false;
 };
 
 void runDriftTableCommand(const DriftTableOptions& options) {
@@ -107,6 +108,7 @@ void runDriftTableCommand(const DriftTableOptions& options) {
   settings.amplitude = options.amplitude;
   settings.length = length;
   settings.beam = beam;
+  settings.mirrorHeadings = !options.noMirror;
   coupling::DriftTable table;
   if (options.resume && std::filesystem::exists(out)) {
     table = coupling::readDriftTable(out);
@@ -130,6 +132,14 @@ void runDriftTableCommand(const DriftTableOptions& options) {
     if (maneuvering)
       std::cerr << ", drift angle " << row.driftAngleDeg << " deg, yaw rate " << row.yawRate << " rad/s";
     std::cerr << "\n";
+  };
+  events.rowMirrored = [&](const coupling::DriftTableRowRequest& row,
+                           const coupling::DriftTableRowRequest& mirror, std::size_t position,
+                           std::size_t total) {
+    std::cerr << "drift-table: row " << position << "/" << total << ": heading " << row.headingDeg << " deg, "
+              << (mirror.headingDeg == 0.0 && row.headingDeg != 0.0 ? "the same heading as "
+                                                                    : "the mirror image of ")
+              << "heading " << mirror.headingDeg << " deg (--no-mirror computes it)\n";
   };
   events.rowProgress = [&]() -> ProgressSink* {
     progress = std::make_unique<TerminalProgress>();
@@ -190,6 +200,11 @@ void registerDriftTableCommand(CLI::App& application) {
   addTimeDomainNumericsOptions(command, options->numerics, "simulated encounter periods per row");
   command->add_option("--out", options->out, "drift table CSV to write")->required();
   command->add_flag("--resume", options->resume, "continue an existing table: rows already in it are kept");
+  command->add_flag(
+      "--no-mirror", options->noMirror,
+      "compute every heading; by default a row at a heading over 180 deg is the mirror image of "
+      "the one at 360 - heading (drift angle and yaw rate reversed, C_YW and C_NW negated) when "
+      "the hull and its loading are mirror-symmetric, which halves a 0-360 deg table");
   command->callback([options]() { runDriftTableCommand(*options); });
 }
 

@@ -116,13 +116,73 @@ DriftTableRow computeDriftTableRow(const seakeeping::SeakeepingBody& body,
   return row;
 }
 
-bool containsRow(const DriftTable& table, const DriftTableRowRequest& request) {
+bool mirrorSymmetricBody(const seakeeping::SeakeepingBody& body) {
+  const mesh::PanelMesh& mesh = body.wetted.mesh;
+  const Eigen::MatrixX3d& centroids = mesh.centroids();
+  const Eigen::Index n = mesh.panelCount();
+  if (n == 0)
+    return false;
+  const double size = (centroids.colwise().maxCoeff() - centroids.colwise().minCoeff()).maxCoeff();
+  const double tolerance = 1e-9 * std::max(size, 1e-300);
+  if (std::abs(body.reference.y()) > tolerance)
+    return false;
+  // Centroids sorted by x, so that each mirror point is looked for among the few of nearly the same x.
+  std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
+  for (Eigen::Index p = 0; p < n; ++p)
+    order[static_cast<std::size_t>(p)] = p;
+  std::sort(order.begin(), order.end(),
+            [&centroids](Eigen::Index a, Eigen::Index b) { return centroids(a, 0) < centroids(b, 0); });
+  for (Eigen::Index p = 0; p < n; ++p) {
+    const Eigen::Vector3d mirror(centroids(p, 0), -centroids(p, 1), centroids(p, 2));
+    auto first = std::lower_bound(order.begin(), order.end(), mirror.x() - tolerance,
+                                  [&centroids](Eigen::Index q, double x) { return centroids(q, 0) < x; });
+    bool found = false;
+    for (auto it = first; it != order.end() && centroids(*it, 0) <= mirror.x() + tolerance; ++it) {
+      if ((centroids.row(*it).transpose() - mirror).norm() <= tolerance &&
+          std::abs(mesh.areas()(*it) - mesh.areas()(p)) <= tolerance * size) {
+        found = true;
+        break;
+      }
+    }
+    if (!found)
+      return false;
+  }
+  // Symmetric modes 0, 2, 4 against antisymmetric 1, 3, 5.
+  for (const seakeeping::Matrix6d* matrix : {&body.mass, &body.restoring}) {
+    const double scale = matrix->cwiseAbs().maxCoeff();
+    for (int i : {0, 2, 4})
+      for (int j : {1, 3, 5})
+        if (std::abs((*matrix)(i, j)) > 1e-9 * scale || std::abs((*matrix)(j, i)) > 1e-9 * scale)
+          return false;
+  }
+  return true;
+}
+
+namespace {
+
+/// The same grid point to 1e-9 relative (the yaw rate to 1e-12 rad/s).
+template <typename Point>
+bool sameGridPoint(const Point& point, const DriftTableRowRequest& request) {
   const auto close = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); };
-  return std::any_of(table.rows.begin(), table.rows.end(), [&](const DriftTableRow& row) {
-    return close(row.speed, request.speed) && close(row.headingDeg, request.headingDeg) &&
-           close(row.waveLength, request.waveLength) && close(row.driftAngleDeg, request.driftAngleDeg) &&
-           std::abs(row.yawRate - request.yawRate) <= 1e-12;
-  });
+  return close(point.speed, request.speed) && close(point.headingDeg, request.headingDeg) &&
+         close(point.waveLength, request.waveLength) && close(point.driftAngleDeg, request.driftAngleDeg) &&
+         std::abs(point.yawRate - request.yawRate) <= 1e-12;
+}
+
+/// The mirror image of a grid point: chi -> 360 - chi, beta -> -beta, r -> -r.
+DriftTableRowRequest mirrorImage(const DriftTableRowRequest& request) {
+  DriftTableRowRequest mirror = request;
+  mirror.headingDeg = 360.0 - request.headingDeg;
+  mirror.driftAngleDeg = -request.driftAngleDeg;
+  mirror.yawRate = -request.yawRate;
+  return mirror;
+}
+
+}  // namespace
+
+bool containsRow(const DriftTable& table, const DriftTableRowRequest& request) {
+  return std::any_of(table.rows.begin(), table.rows.end(),
+                     [&](const DriftTableRow& row) { return sameGridPoint(row, request); });
 }
 
 void fillDriftTable(DriftTable& table, const seakeeping::SeakeepingBody& body,
@@ -147,18 +207,71 @@ void fillDriftTable(DriftTable& table, const seakeeping::SeakeepingBody& body,
     });
     events.filling(static_cast<std::size_t>(missing), requests.size());
   }
-  for (std::size_t index = 0; index < requests.size(); ++index) {
-    const DriftTableRowRequest& request = requests[index];
-    if (containsRow(table, request))
-      continue;
-    if (events.rowStarting)
-      events.rowStarting(request, index + 1, requests.size());
-    DriftTableRow row =
-        computeDriftTableRow(body, rowSettings, request, events.rowProgress ? events.rowProgress() : nullptr);
-    row.extras.resize(table.extraColumns.size(), 0.0);
-    table.rows.push_back(std::move(row));
-    if (events.rowAdded)
-      events.rowAdded(table, table.rows.back());
+  // Rows at headings over 180 deg whose mirror image is a grid row are taken from it (mirrorHeadings).
+  // A row at 360 deg is the row at 0 deg itself (the same heading), not its mirror image.
+  const bool mirrorRows = settings.mirrorHeadings && mirrorSymmetricBody(body);
+  const auto periodic = [](const DriftTableRowRequest& request) {
+    return std::abs(request.headingDeg - 360.0) <= 1e-9 * 360.0;
+  };
+  const auto imageOf = [&](const DriftTableRowRequest& request) {
+    if (!periodic(request))
+      return mirrorImage(request);
+    DriftTableRowRequest same = request;
+    same.headingDeg = 0.0;
+    return same;
+  };
+  const auto mirroredFromGrid = [&](const DriftTableRowRequest& request) {
+    if (!mirrorRows || !(request.headingDeg > 180.0 + 1e-9) || request.headingDeg > 360.0 + 1e-9)
+      return false;
+    const DriftTableRowRequest mirror = imageOf(request);
+    return std::any_of(requests.begin(), requests.end(),
+                       [&](const DriftTableRowRequest& other) { return sameGridPoint(other, mirror); });
+  };
+  // Pass 0: the rows that are computed; pass 1: those taken from their mirror image.
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t index = 0; index < requests.size(); ++index) {
+      const DriftTableRowRequest& request = requests[index];
+      const bool mirrored = mirroredFromGrid(request);
+      if (mirrored != (pass == 1) || containsRow(table, request))
+        continue;
+      if (mirrored) {
+        const DriftTableRowRequest mirror = imageOf(request);
+        const auto source = std::find_if(table.rows.begin(), table.rows.end(), [&](const DriftTableRow& row) {
+          return sameGridPoint(row, mirror);
+        });
+        if (source != table.rows.end()) {
+          if (std::none_of(table.metadata.other.begin(), table.metadata.other.end(),
+                           [](const auto& entry) { return entry.first == "mirrored_rows"; }))
+            table.metadata.other.emplace_back(
+                "mirrored_rows",
+                "rows at headings over 180 deg are the mirror images of those at 360 - chi (beta and r "
+                "reversed, C_YW and C_NW negated): the body is mirror-symmetric");
+          if (events.rowMirrored)
+            events.rowMirrored(request, mirror, index + 1, requests.size());
+          DriftTableRow row = *source;
+          row.headingDeg = request.headingDeg;
+          row.driftAngleDeg = request.driftAngleDeg;
+          row.yawRate = request.yawRate;
+          if (!periodic(request)) {
+            row.cyw = -row.cyw;
+            row.cnw = -row.cnw;
+          }
+          row.extras.resize(table.extraColumns.size(), 0.0);  // surge terms: the same in the mirror image
+          table.rows.push_back(std::move(row));
+          if (events.rowAdded)
+            events.rowAdded(table, table.rows.back());
+          continue;
+        }
+      }
+      if (events.rowStarting)
+        events.rowStarting(request, index + 1, requests.size());
+      DriftTableRow row = computeDriftTableRow(body, rowSettings, request,
+                                               events.rowProgress ? events.rowProgress() : nullptr);
+      row.extras.resize(table.extraColumns.size(), 0.0);
+      table.rows.push_back(std::move(row));
+      if (events.rowAdded)
+        events.rowAdded(table, table.rows.back());
+    }
   }
 }
 

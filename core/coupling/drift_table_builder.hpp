@@ -55,7 +55,18 @@ struct DriftTableRunSettings {
   double amplitude = 0.0;  ///< zeta_a of the runs [m] (the coefficients do not depend on it: linear runs)
   double length = 0.0;     ///< L of the normalisation [m]
   double beam = 0.0;       ///< B of the normalisation [m]
+  /// Take a row at heading chi in (180, 360] deg from its mirror image (360 - chi, -beta, -r) when the body
+  /// is mirror-symmetric (mirrorSymmetricBody) and the grid holds that row: C_XW and the surge terms the
+  /// same, C_YW and C_NW with the opposite sign. Halves a 0-360 deg table. False computes every row (to
+  /// check the solver's own symmetry: docs/drift.md).
+  bool mirrorHeadings = true;
 };
+
+/// Whether the floating body is its own mirror image in y = 0: every wetted panel has a mirror panel
+/// (centroid and area within 1e-9 of the hull's size), the centre of gravity is on y = 0, and the mass and
+/// restoring matrices do not couple the symmetric modes (surge, heave, pitch) with the antisymmetric ones
+/// (sway, roll, yaw).
+bool mirrorSymmetricBody(const seakeeping::SeakeepingBody& body);
 
 /// The per-term columns the rows carry (surge components of the near-field terms, as coefficients).
 std::vector<std::string> driftTableTermColumns();
@@ -99,12 +110,19 @@ struct DriftTableFillEvents {
   std::function<void(const DriftTableRowRequest&, std::size_t position, std::size_t total)> rowStarting;
   /// After a row was added to the table (e.g. to write the table, so that an interruption keeps it).
   std::function<void(const DriftTable&, const DriftTableRow&)> rowAdded;
+  /// Instead of rowStarting, for a row taken from its mirror image (DriftTableRunSettings::mirrorHeadings):
+  /// the row, its mirror's request, its position and the grid's size. rowAdded follows.
+  std::function<void(const DriftTableRowRequest& row, const DriftTableRowRequest& mirror,
+                     std::size_t position, std::size_t total)>
+      rowMirrored;
   /// The progress sink of each row's run (may return null).
   std::function<ProgressSink*()> rowProgress;
 };
 
 /// Computes every grid row the table does not hold yet and appends it (rows already present are kept:
-/// resuming). Throws as computeDriftTableRow; the rows added before the throw stay in the table.
+/// resuming). With DriftTableRunSettings::mirrorHeadings on a mirror-symmetric body the rows at headings
+/// 0-180 deg (and those without a mirror in the grid) come first, then the others are mirrored. Throws as
+/// computeDriftTableRow; the rows added before the throw stay in the table.
 void fillDriftTable(DriftTable& table, const seakeeping::SeakeepingBody& body,
                     const DriftTableRunSettings& settings, const DriftTableGrid& grid,
                     const DriftTableFillEvents& events = {});

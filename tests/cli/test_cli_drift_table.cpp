@@ -107,3 +107,52 @@ TEST(CliDriftTable, DriftAngleAndYawRateRowsMirrorInHeadSeas) {
   EXPECT_GT(std::abs(find(8.0, 0.0).at("C_YW")), 0.05 * sideSize);
   EXPECT_GT(std::abs(find(0.0, unitRate).at("C_NW") - find(0.0, 0.0).at("C_NW")), 0.02 * sideSize);
 }
+
+// A 0-360 deg table of a mirror-symmetric hull computes the headings up to 180 deg and takes the others from
+// their mirror images (chi -> 360 - chi: C_XW the same, C_YW and C_NW negated; the table says so in its
+// metadata), and --no-mirror computes them. Coarse Wigley III at Fn 0.2, heave and pitch free, headings 120
+// and 240 deg: the mirrored row is the exact mirror, and the computed one agrees with it to 1e-5 of the
+// column's size (the solver's own symmetry, docs/drift.md), so the shortcut changes no reported digit.
+TEST(CliDriftTable, HeadingsOver180AreTheMirrorImagesOfASymmetricHull) {
+  const auto directory = std::filesystem::path(HELMWAVE_BINARY_DIR) / "test_scratch" / "cli_drift_table";
+  std::filesystem::create_directories(directory);
+  const auto mirrored = directory / "wigley_mirrored.csv";
+  const auto computed = directory / "wigley_computed.csv";
+  std::filesystem::remove(mirrored);
+  std::filesystem::remove(computed);
+  const std::string common =
+      "drift-table --hull wigley:L=3,B=0.3,T=0.1875,alpha=0 --panels 200 --kg 0.17 "
+      "--radii-of-gyration 0.105,0.75,0.75 --rho 1000 --dofs heave,pitch --froude 0.2 --headings 120,240 "
+      "--wave-length-ratios 1.0 --amplitude 0.01 --fs-panels-per-wavelength 6 --fs-domain 1.5 "
+      "--fs-beach 0.75 --periods 8";
+  const CliRun first = runCli(common + " --out " + mirrored.string(), true);
+  ASSERT_EQ(first.exitCode, 0) << first.output;
+  EXPECT_NE(first.output.find("heading 240 deg, the mirror image of heading 120 deg"), std::string::npos)
+      << first.output;
+  std::ifstream file(mirrored);
+  std::string line;
+  bool noted = false;
+  while (std::getline(file, line))
+    noted = noted || line.rfind("# mirrored_rows:", 0) == 0;
+  EXPECT_TRUE(noted) << "the table's metadata says which rows are mirror images";
+  const CliRun second = runCli(common + " --no-mirror --out " + computed.string(), true);
+  ASSERT_EQ(second.exitCode, 0) << second.output;
+  EXPECT_EQ(second.output.find("mirror image"), std::string::npos) << second.output;
+  const auto a = readTableRows(mirrored);
+  const auto b = readTableRows(computed);
+  ASSERT_EQ(a.size(), 2u);
+  ASSERT_EQ(b.size(), 2u);
+  const auto& oblique = a[0].at("heading_deg") == 120.0 ? a[0] : a[1];
+  const auto& image = a[0].at("heading_deg") == 240.0 ? a[0] : a[1];
+  const auto& solved = b[0].at("heading_deg") == 240.0 ? b[0] : b[1];
+  ASSERT_EQ(image.at("heading_deg"), 240.0);
+  EXPECT_EQ(image.at("C_XW"), oblique.at("C_XW"));
+  EXPECT_EQ(image.at("C_YW"), -oblique.at("C_YW"));
+  EXPECT_EQ(image.at("C_NW"), -oblique.at("C_NW"));
+  EXPECT_EQ(image.at("omega_e_rad_s"), oblique.at("omega_e_rad_s"));
+  const double size =
+      std::max({std::abs(oblique.at("C_XW")), std::abs(oblique.at("C_YW")), std::abs(oblique.at("C_NW"))});
+  ASSERT_GT(std::abs(oblique.at("C_YW")), 1e-2 * size);
+  for (const char* column : {"C_XW", "C_YW", "C_NW"})
+    EXPECT_NEAR(solved.at(column), image.at(column), 1e-5 * size) << column;
+}

@@ -219,3 +219,22 @@ TEST(DirectCoupling, IntervalSumsOfTheIncidentTermsAreTheSumsOverTheSamples) {
   EXPECT_GT(std::abs(direct), 1.0);
   EXPECT_THROW(coupling::harmonicRunCoefficients(times, weights, {{20, 5, 0.7}}), InputError);
 }
+
+// coupling::mirrorSymmetricBody, which lets a drift table take its rows over 180 deg from their mirror
+// images: the Wigley III with its centre of gravity on the centre plane is symmetric; moved 1 mm off it, or
+// with a product of inertia coupling roll and pitch, or with one panel moved, it is not.
+TEST(DriftTableMirror, ASymmetricBodyIsRecognisedAndAnyAsymmetryRefused) {
+  const seakeeping::SeakeepingBody body = coarseWigley();
+  EXPECT_TRUE(coupling::mirrorSymmetricBody(body));
+  seakeeping::SeakeepingBody offCentre = body;
+  offCentre.reference.y() = 1e-3;
+  EXPECT_FALSE(coupling::mirrorSymmetricBody(offCentre));
+  seakeeping::SeakeepingBody product = body;
+  product.mass(3, 4) = product.mass(4, 3) = 1e-3 * product.mass(4, 4);
+  EXPECT_FALSE(coupling::mirrorSymmetricBody(product));
+  seakeeping::SeakeepingBody skewed = body;
+  mesh::VertexMatrix vertices = skewed.wetted.mesh.vertices();
+  vertices(0, 1) += 1e-3;
+  skewed.wetted.mesh = mesh::PanelMesh(vertices, skewed.wetted.mesh.panels());
+  EXPECT_FALSE(coupling::mirrorSymmetricBody(skewed));
+}
