@@ -165,17 +165,8 @@ void DirectWaveLoads::freeze(const maneuvering::BodyFrameState& state, double se
   const seakeeping::WaveStepper& s = *stepper_;
   auto interval = std::make_shared<IncidentInterval>();
   interval->omegaE = s.incidentWave().encounterFrequency();
-  const drift::IncidentDriftTerms atZero = drift::incidentDriftTerms(
-      s.incidentWave(), hullPoints_, s.hullRelativeVelocity(), waterlinePoints_, 0.0);
-  const drift::IncidentDriftTerms atQuarter =
-      drift::incidentDriftTerms(s.incidentWave(), hullPoints_, s.hullRelativeVelocity(), waterlinePoints_,
-                                0.5 * kPi / interval->omegaE);
-  const Complex i(0.0, 1.0);
-  interval->velocity = atZero.velocity.cast<Complex>() - i * atQuarter.velocity.cast<Complex>();
-  interval->convectedVelocity =
-      atZero.convectedVelocity.cast<Complex>() - i * atQuarter.convectedVelocity.cast<Complex>();
-  interval->waterlineElevation =
-      atZero.waterlineElevation.cast<Complex>() - i * atQuarter.waterlineElevation.cast<Complex>();
+  interval->amplitudes = drift::incidentDriftAmplitudes(s.incidentWave(), interval->omegaE, hullPoints_,
+                                                        s.hullRelativeVelocity(), waterlinePoints_);
   currentIncident_ = std::move(interval);
 }
 
@@ -258,7 +249,7 @@ void DirectWaveLoads::refit(double maneuverTime) {
   }
   const std::vector<std::array<Complex, 2>> runCoefficients = harmonicRunCoefficients(times, weights, runs);
   for (std::size_t run = 0; run < runs.size(); ++run) {
-    const IncidentInterval& interval = *intervals[run];
+    const drift::IncidentDriftAmplitudes& interval = intervals[run]->amplitudes;
     const Complex alpha = runCoefficients[run][0], beta = runCoefficients[run][1];
     incidentVelocity += alpha * interval.velocity + beta * interval.velocity.conjugate();
     incidentConvected += alpha * interval.convectedVelocity + beta * interval.convectedVelocity.conjugate();

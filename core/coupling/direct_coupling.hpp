@@ -125,14 +125,12 @@ class DirectWaveLoads {
   /// The incident wave's drift terms over one frozen interval. There the body-frame wave is one harmonic of
   /// omega_e, so each term is q(t) = Re{Q e^{i omega_e t}}: grad phi_I and (W.grad) grad phi_I at the hull
   /// collocation points (#hull x 3 each), zeta_I at the grid's waterline midpoints (#around), as complex
-  /// amplitudes Q = q(0) - i q(T_e/4) (drift::incidentDriftTerms at two instants). A sample's values are
+  /// amplitudes Q = q(0) - i q(T_e/4) (drift::incidentDriftAmplitudes). A sample's values are
   /// then known without evaluating the wave at every step, and a fit over the samples is a sum over
   /// intervals.
   struct IncidentInterval {
     double omegaE = 0.0;  ///< [rad/s]
-    Eigen::MatrixX3cd velocity;
-    Eigen::MatrixX3cd convectedVelocity;
-    Eigen::VectorXcd waterlineElevation;
+    drift::IncidentDriftAmplitudes amplitudes;
   };
   struct Sample {
     double time = 0.0;  ///< seakeeping time [s]

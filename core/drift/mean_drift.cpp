@@ -366,6 +366,24 @@ IncidentDriftTerms incidentDriftTerms(const waves::RegularWave& wave, const Eige
   return terms;
 }
 
+IncidentDriftAmplitudes incidentDriftAmplitudes(const waves::RegularWave& wave, double omegaE,
+                                                const Eigen::MatrixX3d& hullPoints,
+                                                const Eigen::MatrixX3d& relativeVelocity,
+                                                const Eigen::MatrixX3d& waterlinePoints) {
+  const IncidentDriftTerms atZero =
+      incidentDriftTerms(wave, hullPoints, relativeVelocity, waterlinePoints, 0.0);
+  const IncidentDriftTerms atQuarter =
+      incidentDriftTerms(wave, hullPoints, relativeVelocity, waterlinePoints, 0.5 * kPi / omegaE);
+  const Complex i(0.0, 1.0);
+  IncidentDriftAmplitudes amplitudes;
+  amplitudes.velocity = atZero.velocity.cast<Complex>() - i * atQuarter.velocity.cast<Complex>();
+  amplitudes.convectedVelocity =
+      atZero.convectedVelocity.cast<Complex>() - i * atQuarter.convectedVelocity.cast<Complex>();
+  amplitudes.waterlineElevation =
+      atZero.waterlineElevation.cast<Complex>() - i * atQuarter.waterlineElevation.cast<Complex>();
+  return amplitudes;
+}
+
 double yawMomentAboutOrigin(const Vector6d& loads, const Eigen::Vector3d& reference) {
   return loads(5) + reference.x() * loads(1) - reference.y() * loads(0);
 }
@@ -511,16 +529,11 @@ MeanDriftLoads computeMeanDrift(const seakeeping::SeakeepingBody& body, const se
     const Eigen::MatrixX3d steady = fields.hullRelativeVelocity.rows() == nH && forwardSpeed
                                         ? Eigen::MatrixX3d(fields.hullRelativeVelocity)
                                         : Eigen::MatrixX3d::Zero(nH, 3);
-    const IncidentDriftTerms atZero =
-        incidentDriftTerms(wave, points.topRows(nH), steady, waterline.midpoints, 0.0);
-    const IncidentDriftTerms atQuarter =
-        incidentDriftTerms(wave, points.topRows(nH), steady, waterline.midpoints, 0.5 * kPi / omega);
-    const Complex i(0.0, 1.0);
-    incidentGradientAmplitude = atZero.velocity.cast<Complex>() - i * atQuarter.velocity.cast<Complex>();
-    incidentConvectedAmplitude =
-        atZero.convectedVelocity.cast<Complex>() - i * atQuarter.convectedVelocity.cast<Complex>();
-    incidentElevation =
-        atZero.waterlineElevation.cast<Complex>() - i * atQuarter.waterlineElevation.cast<Complex>();
+    IncidentDriftAmplitudes analytic =
+        incidentDriftAmplitudes(wave, omega, points.topRows(nH), steady, waterline.midpoints);
+    incidentGradientAmplitude = std::move(analytic.velocity);
+    incidentConvectedAmplitude = std::move(analytic.convectedVelocity);
+    incidentElevation = std::move(analytic.waterlineElevation);
   }
   const Eigen::MatrixXd normals = seakeeping::generalizedNormals(hull, reference);
 

@@ -156,6 +156,20 @@ IncidentDriftTerms incidentDriftTerms(const waves::RegularWave& wave, const Eige
                                       const Eigen::MatrixX3d& relativeVelocity,
                                       const Eigen::MatrixX3d& waterlinePoints, double time);
 
+/// The complex amplitudes Q (q(t) = Re{Q e^{i omega_e t}}) of the same terms for a wave that is one harmonic
+/// of omega_e [rad/s] in the frame of the points: Q = q(0) - i q(T_e / 4), two evaluations of
+/// incidentDriftTerms. computeMeanDrift uses them when the caller gives no fitted amplitudes; the direct
+/// coupling makes them once per frozen interval.
+struct IncidentDriftAmplitudes {
+  Eigen::MatrixX3cd velocity;
+  Eigen::MatrixX3cd convectedVelocity;
+  Eigen::VectorXcd waterlineElevation;
+};
+IncidentDriftAmplitudes incidentDriftAmplitudes(const waves::RegularWave& wave, double omegaE,
+                                                const Eigen::MatrixX3d& hullPoints,
+                                                const Eigen::MatrixX3d& relativeVelocity,
+                                                const Eigen::MatrixX3d& waterlinePoints);
+
 /// Yaw moment about the midship point on the waterline (the MMG model's origin) [N m] of generalized loads
 /// about `reference` [m] (body frame): N_0 = N_ref + x_ref F_y - y_ref F_x.
 double yawMomentAboutOrigin(const Vector6d& loads, const Eigen::Vector3d& reference);
