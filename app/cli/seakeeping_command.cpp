@@ -190,8 +190,8 @@ void addMeanDrift(nlohmann::json& summary, const seakeeping::SeakeepingBody& bod
   moving.speed = speed;
   drift::MeanDriftLoads loads;
   if (speed != 0.0 && result.discretisation.linearisation != "double-body") {
-    summary["mean_drift"] =
-        "not available with the Neumann-Kelvin linearisation at forward speed (docs/drift.md)";
+    summary["mean_drift"] = "not available with the " + result.discretisation.linearisation +
+                            " linearisation at forward speed (docs/drift.md)";
     return;
   }
   loads = drift::computeMeanDrift(body, result, moving, driftOptions);

@@ -83,17 +83,18 @@ void addTimeDomainNumericsOptions(CLI::App* command, seakeeping::TimeDomainOptio
       ->add_option_function<std::string>(
           "--free-surface",
           [&numerics](const std::string& name) {
-            numerics.linearisation = name == "double-body"
-                                         ? seakeeping::FreeSurfaceLinearisation::DoubleBody
+            numerics.linearisation = name == "double-body" ? seakeeping::FreeSurfaceLinearisation::DoubleBody
+                                     : name == "encounter-frequency"
+                                         ? seakeeping::FreeSurfaceLinearisation::EncounterFrequency
                                          : seakeeping::FreeSurfaceLinearisation::NeumannKelvin;
           },
           "linearisation of the free-surface and body conditions at forward speed: double-body (double-body "
           "basic flow: its velocity in the convective terms, d2Phi/dz2 in the kinematic condition, its "
-          "m-terms "
-          "on the hull; the validated default, docs/seakeeping-wigley.md) or neumann-kelvin (uniform "
-          "stream); "
-          "recorded in the output")
-      ->check(CLI::IsMember({"neumann-kelvin", "double-body"}))
+          "m-terms on the hull; the validated default, docs/seakeeping-wigley.md), neumann-kelvin (uniform "
+          "stream) or encounter-frequency (the zero-speed free surface at omega_e with the uniform stream's "
+          "m-terms on the hull: the model of strip theory and of zero-speed Green-function codes, for "
+          "comparison with them, docs/seakeeping-s175.md); recorded in the output")
+      ->check(CLI::IsMember({"neumann-kelvin", "double-body", "encounter-frequency"}))
       ->default_str(seakeeping::linearisationName(numerics.linearisation));
   command
       ->add_option_function<std::string>(

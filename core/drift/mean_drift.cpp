@@ -411,7 +411,7 @@ MeanDriftLoads computeMeanDrift(const seakeeping::SeakeepingBody& body, const se
   if (forwardSpeed && !fields.doubleBody)
     throw InputError(
         "drift: mean drift loads at forward speed need the double-body linearisation (its steady flow is "
-        "tangent to the hull, docs/drift.md); this run used Neumann-Kelvin");
+        "tangent to the hull, docs/drift.md); this run used the uniform stream");
   if (forwardSpeed && options.waterlineElevation == WaterlineElevation::SourcePotential)
     throw InputError("drift: the source-potential waterline elevation holds at zero speed only");
   const waves::RegularWave wave(waveParameters);

@@ -37,7 +37,15 @@ void refuseSlowState(const TimeDomainOptions& options, const char* command) {
 }  // namespace
 
 std::string linearisationName(FreeSurfaceLinearisation linearisation) {
-  return linearisation == FreeSurfaceLinearisation::NeumannKelvin ? "neumann-kelvin" : "double-body";
+  switch (linearisation) {
+    case FreeSurfaceLinearisation::NeumannKelvin:
+      return "neumann-kelvin";
+    case FreeSurfaceLinearisation::EncounterFrequency:
+      return "encounter-frequency";
+    case FreeSurfaceLinearisation::DoubleBody:
+      break;
+  }
+  return "double-body";
 }
 
 std::string convectiveForceFormName(ConvectiveForceForm form) {
@@ -56,6 +64,8 @@ ConvectiveForceForm resolvedConvectiveForceForm(ConvectiveForceForm form,
                                                 FreeSurfaceLinearisation linearisation, bool maneuvering) {
   if (form != ConvectiveForceForm::Automatic)
     return form;
+  if (linearisation == FreeSurfaceLinearisation::EncounterFrequency)
+    return ConvectiveForceForm::TuckMTerms;
   return linearisation == FreeSurfaceLinearisation::DoubleBody && !maneuvering
              ? ConvectiveForceForm::TuckMTerms
              : ConvectiveForceForm::PressureIntegral;

@@ -46,17 +46,24 @@ enum class FreeSurfaceLinearisation {
   /// Double-body basic flow (core/basic_flow, straight course) with its leading-order terms: W = grad Phi_B -
   /// U,
   /// Phi_zz in the kinematic condition, the basic-flow m-terms on the hull. The default.
-  DoubleBody
+  DoubleBody,
+  /// The zero-speed free-surface conditions at the encounter frequency (zeta_t = phi_z, phi_t = -g zeta: no
+  /// convective terms on the free surface), the uniform stream on the hull (its m-terms and the -U d/dx of
+  /// the pressure). The model of strip theory and of 3-D codes with the zero-speed Green function at omega_e
+  /// (Salvesen, Tuck & Faltinsen 1970): for comparison with them, not a forward-speed free surface. With
+  /// Tuck's force form it gives their speed relations exactly (A35 = A35(0) - U B33(0) / omega_e^2, ...).
+  EncounterFrequency
 };
 
-/// Name used in outputs ("neumann-kelvin", "double-body").
+/// Name used in outputs ("neumann-kelvin", "double-body", "encounter-frequency").
 std::string linearisationName(FreeSurfaceLinearisation linearisation);
 
 /// How the convective part rho int (W.grad phi) n_i dS of the hydrodynamic force is evaluated at forward
 /// speed.
 enum class ConvectiveForceForm {
-  /// TuckMTerms with the double body on a straight course, PressureIntegral with Neumann-Kelvin (the
-  /// validated pairs, docs/seakeeping.md) and in every maneuvering run (isManeuveringRun: a drift angle, a
+  /// TuckMTerms with the double body on a straight course and with the encounter-frequency free surface,
+  /// PressureIntegral with Neumann-Kelvin (the validated pairs, docs/seakeeping.md) and in every other
+  /// maneuvering run (isManeuveringRun: a drift angle, a
   /// yaw rate or a slow state that changes while the run goes), where the m-term form makes roll unstable
   /// on fine hull meshes (docs/coupling.md, "The convective force of a maneuvering ship").
   Automatic,

@@ -243,3 +243,54 @@ TEST(WigleyForwardSpeed, TimmanNewmanSymmetryDoubleBody) {
   EXPECT_GT(std::abs(a35 - heaveAhead.addedMass(kPitch)), 2.0 * addedTolerance);
   EXPECT_GT(std::abs(b35 - heaveAhead.damping(kPitch)), 2.0 * dampingTolerance);
 }
+
+// The encounter-frequency free surface (FreeSurfaceLinearisation::EncounterFrequency): the zero-speed
+// free-surface conditions at omega_e, the uniform stream's m-terms on the hull and Tuck's force form. Then
+// the speed enters only through the body condition and the force, and the radiation coefficients at speed
+// follow exactly from the zero-speed ones at the same frequency (Salvesen, Tuck & Faltinsen 1970, eqs. 20-27
+// without transom terms; Ogilvie & Tuck 1969): phi_5 = phi_5(0) + U phi_3(0) / (i omega) gives
+//   A33 = A33(0), B33 = B33(0),  A35 = A35(0) - U B33(0) / omega^2,  B35 = B35(0) + U A33(0),
+//   A53 = A53(0) + U B33(0) / omega^2,  B53 = B53(0) - U A33(0),
+//   A55 = A55(0) + U^2 A33(0) / omega^2,  B55 = B55(0) + U^2 B33(0) / omega^2.
+// Same grid (the rest values: this free surface has no Kelvin waves) and the same 50 steps per period in the
+// runs at U = 0 and at Fn 0.2, so the relations hold up to the start-up transient (the ramp multiplies the
+// displacement in the m-term and the velocity in the i omega term; measured within 0.1 %). Tolerance: 2 % of
+// the size of each relation's speed term; flipping the sign of the speed term (a sign lost in the m-terms or
+// the force) misses it by 200 %, and a convected free surface (the Neumann-Kelvin run) by more than the
+// tolerance.
+TEST(WigleyForwardSpeed, EncounterFrequencyFreeSurfaceGivesTheStripTheorySpeedRelations) {
+  const auto encounter = FreeSurfaceLinearisation::EncounterFrequency;
+  const RadiationResult& heave0 = radiation(kHeave, 0.0, false, encounter);
+  const RadiationResult& pitch0 = radiation(kPitch, 0.0, false, encounter);
+  const RadiationResult& heave = radiation(kHeave, kFroudeSpeed, false, encounter);
+  const RadiationResult& pitch = radiation(kPitch, kFroudeSpeed, false, encounter);
+  EXPECT_EQ(pitch.discretisation.linearisation, "encounter-frequency");
+  EXPECT_EQ(pitch.discretisation.convectiveForce, "tuck-m-terms");
+  const double u = kFroudeSpeed, w2 = kOmega * kOmega;
+  const double a33 = heave0.addedMass(kHeave), b33 = heave0.damping(kHeave);
+  struct Relation {
+    const char* name;
+    double atSpeed, atRest, speedTerm;
+  };
+  const Relation relations[] = {
+      {"A33", heave.addedMass(kHeave), a33, 0.0},
+      {"B33", heave.damping(kHeave), b33, 0.0},
+      {"A35", pitch.addedMass(kHeave), pitch0.addedMass(kHeave), -u * b33 / w2},
+      {"B35", pitch.damping(kHeave), pitch0.damping(kHeave), u * a33},
+      {"A53", heave.addedMass(kPitch), heave0.addedMass(kPitch), u * b33 / w2},
+      {"B53", heave.damping(kPitch), heave0.damping(kPitch), -u * a33},
+      {"A55", pitch.addedMass(kPitch), pitch0.addedMass(kPitch), u * u * a33 / w2},
+      {"B55", pitch.damping(kPitch), pitch0.damping(kPitch), u * u * b33 / w2},
+  };
+  for (const Relation& relation : relations) {
+    // The diagonal heave terms have no speed term: 2 % of the heave coefficient itself.
+    const double size = relation.speedTerm != 0.0 ? std::abs(relation.speedTerm) : std::abs(relation.atRest);
+    std::printf("encounter frequency: %s(U) %.5g, %s(0) %.5g, speed term %.5g\n", relation.name,
+                relation.atSpeed, relation.name, relation.atRest, relation.speedTerm);
+    EXPECT_NEAR(relation.atSpeed, relation.atRest + relation.speedTerm, 0.02 * size) << relation.name;
+  }
+  // The Neumann-Kelvin run (convected free surface, the same m-terms) does not give them.
+  const RadiationResult& pitchNeumannKelvin = radiation(kPitch, kFroudeSpeed, false);
+  EXPECT_GT(std::abs(pitchNeumannKelvin.damping(kHeave) - (pitch0.damping(kHeave) + u * a33)),
+            0.1 * std::abs(u * a33));
+}
