@@ -468,6 +468,7 @@ void FreeSurfaceGrid::placeRingVerticesByArcLength(const Eigen::Vector2d& centre
     std::size_t span = 0;            // index of the anchor starting the span
     double waterlineFraction = 0.0;  // of the span's waterline arc length
     double evenFraction = 0.0;       // of the span's vertex count
+    double shift = 0.0;              // waterline arc length [m] between the two positions
   };
   std::vector<Placement> placements(around);
   for (std::size_t n = 0; n < anchors.size(); ++n) {
@@ -479,8 +480,11 @@ void FreeSurfaceGrid::placeRingVerticesByArcLength(const Eigen::Vector2d& centre
     const double vertexSpan = forward(first.vertexPosition, last.vertexPosition, vertexCount);
     for (std::size_t i = 0; i < around; ++i) {
       const double position = forward(first.vertexPosition, static_cast<double>(i), vertexCount);
-      if (position < vertexSpan)
-        placements[i] = {n, arcFromAnchor(first, i) / waterlineSpan, position / vertexSpan};
+      if (position < vertexSpan) {
+        placements[i] = {n, arcFromAnchor(first, i) / waterlineSpan, position / vertexSpan, 0.0};
+        placements[i].shift =
+            waterlineSpan * std::abs(placements[i].evenFraction - placements[i].waterlineFraction);
+      }
     }
   }
 
@@ -498,12 +502,17 @@ void FreeSurfaceGrid::placeRingVerticesByArcLength(const Eigen::Vector2d& centre
     }
     const std::vector<double> ringArc = cumulativeArcLength(ring);
     const double ringPerimeter = ringArc.back();
-    // Ring 1 keeps half of the waterline's spacing pattern; from twice the first spacing on the vertices are
-    // evenly spaced between the anchors (a short waterline segment at a blunt stem tip would otherwise leave
-    // a strip of its width out to the outer edge).
-    const double evenWeight = std::min(1.0, stations[k] / (2.0 * stations[1]));
+    // Each vertex moves from the waterline's spacing pattern to even spacing between the anchors (a short
+    // waterline segment at a blunt stem tip would otherwise leave a strip of its width out to the outer
+    // edge) within twice the first spacing, or kEvenBlend times its own shift if that is longer: the blend
+    // then makes it drift along the rings by at most 1 / kEvenBlend of the distance it goes out. Faster, a
+    // waterline with uneven segments (fine sides beside a coarse transom) folded the panels at its corners
+    // (test FreeSurfaceGrid.UnevenWaterlineSegmentsGiveUnfoldedPanels).
+    constexpr double kEvenBlend = 2.0;
     for (std::size_t i = 0; i < around; ++i) {
       const Placement& placement = placements[i];
+      const double evenWeight =
+          std::min(1.0, stations[k] / std::max(2.0 * stations[1], kEvenBlend * placement.shift));
       const double ringStart = ringArc[anchors[placement.span].sample];
       const double ringSpan =
           forward(ringStart, ringArc[anchors[(placement.span + 1) % anchors.size()].sample], ringPerimeter);

@@ -60,8 +60,9 @@ TEST(CliDriftTable, CylinderTableSymmetryAndResume) {
 // Drift angle and yaw rate columns: a coarse Wigley at Fn 0.2 in head seas, heave and pitch free, with
 // beta = -8, 0, 8 deg and r = -0.036, 0, 0.036 rad/s (about 0.1 U / L). The hull is symmetric about its
 // centre plane and head seas are too, so mirroring the slow state (beta, r) -> (-beta, -r) mirrors the loads:
-// C_XW is even, C_YW and C_NW are odd (to 1e-6 of the largest |C_YW|, |C_NW|), and the straight course has no
-// side force. A sign error of the sway velocity in the wave (its encounter frequency) or of the yaw rate's
+// C_XW is even, C_YW and C_NW are odd (to 1e-9 of the largest |C_YW|, |C_NW|, in double precision: the
+// single-precision default's LU rounds mirrored rows differently, 1.1e-6 here), and the straight course has
+// no side force. A sign error of the sway velocity in the wave (its encounter frequency) or of the yaw rate's
 // rotating stream breaks the mirror only if it breaks the symmetry of the problem; what the test does catch
 // is a table that ignores beta or r (the rows would not differ) and one that mixes up the columns.
 TEST(CliDriftTable, DriftAngleAndYawRateRowsMirrorInHeadSeas) {
@@ -71,12 +72,13 @@ TEST(CliDriftTable, DriftAngleAndYawRateRowsMirrorInHeadSeas) {
   std::filesystem::remove(table);
   const double speed = 0.2 * std::sqrt(9.80665 * 3.0);
   std::ostringstream command;
-  command << "drift-table --hull wigley:L=3,B=0.3,T=0.1875,alpha=0 --panels 200 --kg 0.17 "
-             "--radii-of-gyration 0.105,0.75,0.75 --rho 1000 --dofs heave,pitch --speeds "
-          << speed << " --headings 180 --wave-length-ratios 1.25 --amplitude 0.01 --drift-angles=-8,0,8 "
-          << "--yaw-rates=-0.036,0,0.036"
-          << " --fs-panels-per-wavelength 6 --fs-domain 1.5 --fs-beach 0.75 --periods 10 --out "
-          << table.string();
+  command
+      << "drift-table --hull wigley:L=3,B=0.3,T=0.1875,alpha=0 --panels 200 --kg 0.17 "
+         "--radii-of-gyration 0.105,0.75,0.75 --rho 1000 --dofs heave,pitch --speeds "
+      << speed << " --headings 180 --wave-length-ratios 1.25 --amplitude 0.01 --drift-angles=-8,0,8 "
+      << "--yaw-rates=-0.036,0,0.036"
+      << " --fs-panels-per-wavelength 6 --fs-domain 1.5 --fs-beach 0.75 --periods 10 --solve-precision double"
+      << " --out " << table.string();
   const CliRun run = runCli(command.str());
   ASSERT_EQ(run.exitCode, 0) << run.output;
   const auto rows = readTableRows(table);
@@ -97,12 +99,12 @@ TEST(CliDriftTable, DriftAngleAndYawRateRowsMirrorInHeadSeas) {
     for (const double r : {-unitRate, 0.0, unitRate}) {
       const auto& a = find(beta, r);
       const auto& b = find(-beta, -r);
-      EXPECT_NEAR(a.at("C_XW"), b.at("C_XW"), 1e-6 * std::abs(a.at("C_XW"))) << beta << " " << r;
-      EXPECT_NEAR(a.at("C_YW"), -b.at("C_YW"), 1e-6 * sideSize) << beta << " " << r;
-      EXPECT_NEAR(a.at("C_NW"), -b.at("C_NW"), 1e-6 * sideSize) << beta << " " << r;
+      EXPECT_NEAR(a.at("C_XW"), b.at("C_XW"), 1e-9 * std::abs(a.at("C_XW"))) << beta << " " << r;
+      EXPECT_NEAR(a.at("C_YW"), -b.at("C_YW"), 1e-9 * sideSize) << beta << " " << r;
+      EXPECT_NEAR(a.at("C_NW"), -b.at("C_NW"), 1e-9 * sideSize) << beta << " " << r;
     }
   }
-  EXPECT_NEAR(find(0.0, 0.0).at("C_YW"), 0.0, 1e-6 * sideSize);
+  EXPECT_NEAR(find(0.0, 0.0).at("C_YW"), 0.0, 1e-9 * sideSize);
   // The slow state changes the loads: drift angle and yaw rate each make a side force.
   EXPECT_GT(std::abs(find(8.0, 0.0).at("C_YW")), 0.05 * sideSize);
   EXPECT_GT(std::abs(find(0.0, unitRate).at("C_NW") - find(0.0, 0.0).at("C_NW")), 0.02 * sideSize);

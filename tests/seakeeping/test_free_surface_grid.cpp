@@ -299,3 +299,75 @@ TEST(FreeSurfaceGrid, WaterlinePanelHeightIsTheTopHullRow) {
   const mesh::PanelMesh submerged(corners, {mesh::Panel::quad(0, 1, 2, 3)});
   EXPECT_THROW(waterlinePanelHeight(submerged), MeshError);
 }
+
+namespace {
+/// A tanker-like waterline (246 m by 46 m, counter-clockwise from the bow): a round bow, parallel sides and
+/// a run converging on a flat transom, the sides in 1 m segments and the 16 m transom in six 2.7 m ones.
+mesh::VertexMatrix unevenTankerWaterline() {
+  std::vector<Eigen::Vector2d> points;
+  const auto straight = [&points](const Eigen::Vector2d& from, const Eigen::Vector2d& to, int parts) {
+    for (int s = 0; s < parts; ++s)
+      points.push_back(from + (to - from) * (static_cast<double>(s) / parts));
+  };
+  for (int s = 0; s < 12; ++s) {  // bow quarter circle, port side
+    const double angle = 0.5 * kPi * s / 12;
+    points.emplace_back(102.0 + 23.0 * std::cos(angle), 23.0 * std::sin(angle));
+  }
+  straight({102.0, 23.0}, {-100.0, 23.0}, 202);
+  straight({-100.0, 23.0}, {-125.0, 8.0}, 29);
+  straight({-125.0, 8.0}, {-125.0, -8.0}, 6);
+  straight({-125.0, -8.0}, {-100.0, -23.0}, 29);
+  straight({-100.0, -23.0}, {102.0, -23.0}, 202);
+  for (int s = 0; s < 12; ++s) {
+    const double angle = -0.5 * kPi + 0.5 * kPi * s / 12;
+    points.emplace_back(102.0 + 23.0 * std::cos(angle), 23.0 * std::sin(angle));
+  }
+  mesh::VertexMatrix waterline(static_cast<Eigen::Index>(points.size()), 3);
+  for (std::size_t i = 0; i < points.size(); ++i)
+    waterline.row(static_cast<Eigen::Index>(i)) << points[i].x(), points[i].y(), 0.0;
+  return waterline;
+}
+}  // namespace
+
+// Uneven waterline segments (fine sides beside a coarse transom, as on the MSS tanker refined with --panels
+// or with --fs-first-spacing hull-row): the ring vertices move from the waterline's spacing to even spacing
+// gradually, so that no panel folds at the transom corners (before: two self-intersecting panels at the
+// corners, "non-convex or self-intersecting quadrilateral panel" from the solver), and along the straight
+// side a vertex drifts along the rings by less than twice the distance it goes out: at most half of it from
+// the blend, the rest from the rings' growth around the corners that the arc-length placement shares out
+// (up to pi/2 for the quarter turn of an anchor span). Measured 1.48 for both first spacings; the fast blend
+// gave 8.8 and folded panels.
+TEST(FreeSurfaceGrid, UnevenWaterlineSegmentsGiveUnfoldedPanels) {
+  for (const double firstSpacing : {0.0, 0.4}) {
+    FreeSurfaceGridOptions options;
+    options.firstSpacing = firstSpacing;
+    options.domainWavelengths = 1.0;
+    options.beachWavelengths = 0.5;
+    const FreeSurfaceGrid grid(unevenTankerWaterline(), 200.0, 200.0, options);
+    int concave = 0;
+    for (Eigen::Index p = 0; p < grid.panelCount(); ++p) {
+      for (int corner = 0; corner < 4; ++corner) {
+        const Eigen::Vector3d first = grid.mesh().corner(p, (corner + 1) % 4) - grid.mesh().corner(p, corner);
+        const Eigen::Vector3d second =
+            grid.mesh().corner(p, (corner + 2) % 4) - grid.mesh().corner(p, (corner + 1) % 4);
+        if (first.x() * second.y() - first.y() * second.x() >= 0.0)
+          ++concave;
+      }
+    }
+    EXPECT_EQ(concave, 0) << "first spacing " << firstSpacing;
+    // Drift along the port side's straight part (x in [-80, 80], y = 23): tangential over normal step.
+    const auto& vertices = grid.mesh().vertices();
+    double worstDrift = 0.0;
+    for (int i = 0; i < grid.around(); ++i) {
+      const Eigen::Vector2d start = vertices.row(grid.index(i, 0)).head<2>().transpose();
+      if (std::abs(start.x()) > 80.0 || std::abs(start.y() - 23.0) > 1e-9)
+        continue;
+      for (int k = 1; k <= 3; ++k) {
+        const Eigen::Vector2d step =
+            (vertices.row(grid.index(i, k)) - vertices.row(grid.index(i, k - 1))).head<2>().transpose();
+        worstDrift = std::max(worstDrift, std::abs(step.x()) / std::abs(step.y()));
+      }
+    }
+    EXPECT_LT(worstDrift, 2.0) << "first spacing " << firstSpacing;
+  }
+}
