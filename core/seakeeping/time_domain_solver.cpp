@@ -770,9 +770,13 @@ WaveResult runWave(const SeakeepingBody& body, const waves::RegularWaveParameter
       motion.push_back(result.motions[s](j));
       force.push_back(result.forcesTime[s](j));
     }
+    // With the drift velocity that the start-up leaves in a mode without restoring (surge, sway, yaw) fitted
+    // as a trend: folded into the harmonic it made the tanker's free surge 11-23 % low
+    // (docs/mesh-import-wamit.md).
     result.rao[static_cast<std::size_t>(j)] =
         modes.free[static_cast<std::size_t>(j)]
-            ? fitHarmonic(result.times, motion, omegaE, window.begin, window.end).complexAmplitude() /
+            ? fitHarmonicWithTrend(result.times, motion, omegaE, window.begin, window.end)
+                      .complexAmplitude() /
                   waveParameters.amplitude
             : std::complex<double>(0.0, 0.0);
     result.force[static_cast<std::size_t>(j)] =

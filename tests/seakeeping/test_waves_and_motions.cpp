@@ -96,3 +96,26 @@ TEST(HemisphereWaves, FreeHeaveRaoMatchesFrequencyDomain) {
   EXPECT_NEAR(std::remainder(std::arg(free.rao[2]) - std::arg(expected), 2 * kPi), 0.0,
               degreesToRadians(5.0));
 }
+
+// Free surge at K a = 1 (no restoring): the time-domain RAO equals f1 / (-omega^2 (m + A11) + i omega B11)
+// with A11, B11 from a forced-surge run and f1 from the fixed run, both on the same mesh and grid, within 4 %
+// in amplitude and 3 degrees in phase. The start-up leaves the free surge drifting at a steady velocity;
+// folded into the harmonic fit it made the RAO 9 % low here (and the MSS tanker's head-sea surge 11-23 % low
+// against WAMIT), so the RAO is fitted with the drift as a trend (fitHarmonicWithTrend).
+TEST(HemisphereWaves, FreeSurgeRaoMatchesFrequencyDomain) {
+  const double ka = 1.0;
+  WaveCase setup = hemisphereInWaves(ka);
+  const WaveResult fixed = runWave(setup.body, setup.wave, MotionModes{}, setup.options);
+  const double omega = setup.wave.omega;
+  const RadiationResult forced = runRadiation(setup.body, 0, omega, 0.01, setup.options);
+  MotionModes surge;
+  surge.free[0] = true;
+  const WaveResult free = runWave(setup.body, setup.wave, surge, setup.options);
+  const std::complex<double> impedance(-omega * omega * (setup.body.mass(0, 0) + forced.addedMass(0)),
+                                       omega * forced.damping(0));
+  const std::complex<double> expected = fixed.force[0] / impedance;
+  EXPECT_NEAR(std::abs(free.rao[0]) / std::abs(expected), 1.0, 0.04)
+      << std::abs(free.rao[0]) << " vs " << std::abs(expected);
+  EXPECT_NEAR(std::remainder(std::arg(free.rao[0]) - std::arg(expected), 2 * kPi), 0.0,
+              degreesToRadians(3.0));
+}
