@@ -770,15 +770,20 @@ WaveResult runWave(const SeakeepingBody& body, const waves::RegularWaveParameter
       motion.push_back(result.motions[s](j));
       force.push_back(result.forcesTime[s](j));
     }
-    // With the drift velocity that the start-up leaves in a mode without restoring (surge, sway, yaw) fitted
-    // as a trend: folded into the harmonic it made the tanker's free surge 11-23 % low
-    // (docs/mesh-import-wamit.md).
+    // A free mode without restoring (surge, sway, yaw: its row of the restoring matrix is zero) keeps the
+    // drift velocity that the start-up gives it; it is fitted as a trend, not folded into the harmonic (which
+    // made the tanker's free surge 11-23 % low, docs/mesh-import-wamit.md). Restored modes keep the plain
+    // fit.
+    const bool free = modes.free[static_cast<std::size_t>(j)];
+    const bool withoutRestoring = body.restoring.row(j).cwiseAbs().maxCoeff() == 0.0;
     result.rao[static_cast<std::size_t>(j)] =
-        modes.free[static_cast<std::size_t>(j)]
+        !free ? std::complex<double>(0.0, 0.0)
+        : withoutRestoring
             ? fitHarmonicWithTrend(result.times, motion, omegaE, window.begin, window.end)
                       .complexAmplitude() /
                   waveParameters.amplitude
-            : std::complex<double>(0.0, 0.0);
+            : fitHarmonic(result.times, motion, omegaE, window.begin, window.end).complexAmplitude() /
+                  waveParameters.amplitude;
     result.force[static_cast<std::size_t>(j)] =
         fitHarmonic(result.times, force, omegaE, window.begin, window.end).complexAmplitude() /
         waveParameters.amplitude;
