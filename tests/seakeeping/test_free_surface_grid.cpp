@@ -96,6 +96,22 @@ double smallestSideFrom(const FreeSurfaceGrid& grid, int firstRing) {
   return smallest;
 }
 
+/// Panel corners where the boundary turns left or not at all: panels run clockwise seen from above (normal
+/// -z), so at every corner of a convex panel the boundary turns to the right (0 for an unfolded grid).
+int concaveCorners(const FreeSurfaceGrid& grid) {
+  int concave = 0;
+  for (Eigen::Index p = 0; p < grid.panelCount(); ++p) {
+    for (int corner = 0; corner < 4; ++corner) {
+      const Eigen::Vector3d first = grid.mesh().corner(p, (corner + 1) % 4) - grid.mesh().corner(p, corner);
+      const Eigen::Vector3d second =
+          grid.mesh().corner(p, (corner + 2) % 4) - grid.mesh().corner(p, (corner + 1) % 4);
+      if (first.x() * second.y() - first.y() * second.x() >= 0.0)
+        ++concave;
+    }
+  }
+  return concave;
+}
+
 /// Largest distance [m] from a vertex's mirror image about y = 0 to the nearest vertex of its ring (0 for a
 /// mirror-symmetric grid).
 double mirrorAsymmetry(const FreeSurfaceGrid& grid) {
@@ -167,19 +183,7 @@ TEST(FreeSurfaceGrid, ArcLengthRingsGiveConvexSymmetricPanelsOnTheBuiltInHulls) 
     options.domainWavelengths = 1.5;
     options.beachWavelengths = 0.75;
     const FreeSurfaceGrid grid(meshWaterline(hull.wetted.mesh), c.lambda, c.lambda, options);
-    int concave = 0;
-    for (Eigen::Index p = 0; p < grid.panelCount(); ++p) {
-      for (int corner = 0; corner < 4; ++corner) {
-        const Eigen::Vector3d a = grid.mesh().corner(p, corner);
-        const Eigen::Vector3d b = grid.mesh().corner(p, (corner + 1) % 4);
-        const Eigen::Vector3d d = grid.mesh().corner(p, (corner + 2) % 4);
-        // Panels run clockwise seen from above (normal -z): every turn is to the right.
-        const Eigen::Vector3d first = b - a, second = d - b;
-        if (first.x() * second.y() - first.y() * second.x() >= 0.0)
-          ++concave;
-      }
-    }
-    EXPECT_EQ(concave, 0) << c.hull << " " << c.panels;
+    EXPECT_EQ(concaveCorners(grid), 0) << c.hull << " " << c.panels;
     EXPECT_LT(mirrorAsymmetry(grid), 1e-6 * c.lambda) << c.hull << " " << c.panels;
   }
 }
@@ -344,17 +348,7 @@ TEST(FreeSurfaceGrid, UnevenWaterlineSegmentsGiveUnfoldedPanels) {
     options.domainWavelengths = 1.0;
     options.beachWavelengths = 0.5;
     const FreeSurfaceGrid grid(unevenTankerWaterline(), 200.0, 200.0, options);
-    int concave = 0;
-    for (Eigen::Index p = 0; p < grid.panelCount(); ++p) {
-      for (int corner = 0; corner < 4; ++corner) {
-        const Eigen::Vector3d first = grid.mesh().corner(p, (corner + 1) % 4) - grid.mesh().corner(p, corner);
-        const Eigen::Vector3d second =
-            grid.mesh().corner(p, (corner + 2) % 4) - grid.mesh().corner(p, (corner + 1) % 4);
-        if (first.x() * second.y() - first.y() * second.x() >= 0.0)
-          ++concave;
-      }
-    }
-    EXPECT_EQ(concave, 0) << "first spacing " << firstSpacing;
+    EXPECT_EQ(concaveCorners(grid), 0) << "first spacing " << firstSpacing;
     // Drift along the port side's straight part (x in [-80, 80], y = 23): tangential over normal step.
     const auto& vertices = grid.mesh().vertices();
     double worstDrift = 0.0;
