@@ -481,9 +481,10 @@ void FreeSurfaceGrid::placeRingVerticesByArcLength(const Eigen::Vector2d& centre
     for (std::size_t i = 0; i < around; ++i) {
       const double position = forward(first.vertexPosition, static_cast<double>(i), vertexCount);
       if (position < vertexSpan) {
-        placements[i] = {n, arcFromAnchor(first, i) / waterlineSpan, position / vertexSpan, 0.0};
-        placements[i].shift =
-            waterlineSpan * std::abs(placements[i].evenFraction - placements[i].waterlineFraction);
+        const double waterlineFraction = arcFromAnchor(first, i) / waterlineSpan;
+        const double evenFraction = position / vertexSpan;
+        placements[i] = {n, waterlineFraction, evenFraction,
+                         waterlineSpan * std::abs(evenFraction - waterlineFraction)};
       }
     }
   }

@@ -84,8 +84,7 @@ ResourceEstimate estimateResources(const FreeSurfaceGrid& grid, Eigen::Index hul
   long long perPeriod = options.stepsPerPeriod;
   if (perPeriod <= 0) {
     double convectiveRate = 0.0;
-    // The encounter-frequency free surface has no convective terms.
-    if (atSpeed && options.linearisation != FreeSurfaceLinearisation::EncounterFrequency) {
+    if (atSpeed && hasConvectedFreeSurface(options)) {
       const Eigen::SparseMatrix<double> convection = grid.convectiveOperator(-options.speed, 0.0);
       for (Eigen::Index p = 0; p < convection.rows(); ++p)
         convectiveRate = std::max(convectiveRate, convection.coeff(p, p));

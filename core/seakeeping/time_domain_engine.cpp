@@ -60,9 +60,8 @@ TimeDomainEngine::TimeDomainEngine(const SeakeepingBody& body, double omegaE, do
   double resolved = std::min(2.0 * kPi * kGravity / (omegaE * omegaE), shortestWaveLength);
   // At forward speed the transverse Kelvin wave length 2 pi U^2 / g (= 2 pi Fn^2 L) is resolved too when it
   // is at least a quarter of the body length (Fn >= 0.2); shorter steady-like waves carry little energy.
-  // The encounter-frequency free surface has no Kelvin waves.
   const double frameSpeed = std::hypot(options.speed, options.sway);  // speed of the body-frame origin
-  if (frameSpeed != 0.0 && options.linearisation != FreeSurfaceLinearisation::EncounterFrequency) {
+  if (frameSpeed != 0.0 && hasConvectedFreeSurface(options)) {
     const double kelvin = 2.0 * kPi * frameSpeed * frameSpeed / kGravity;
     if (kelvin >= 0.25 * body.length)
       resolved = std::min(resolved, kelvin);
@@ -73,10 +72,8 @@ TimeDomainEngine::TimeDomainEngine(const SeakeepingBody& body, double omegaE, do
   if (waterline.rows() < 3)
     waterline = body.wetted.waterlines.front();
   // Broadband runs keep the rest values (the resolution their curves were validated with) at any speed.
-  // The encounter-frequency free surface is the zero-speed problem at omega_e: the rest grid values too.
-  FreeSurfaceGridOptions gridOptions = withAutomaticGridValues(
-      options.grid, band == nullptr && hasSteadyFlow(options) &&
-                        options.linearisation != FreeSurfaceLinearisation::EncounterFrequency);
+  FreeSurfaceGridOptions gridOptions =
+      withAutomaticGridValues(options.grid, band == nullptr && hasConvectedFreeSurface(options));
   if (options.firstSpacingFromHullRow && gridOptions.firstSpacing == 0.0)
     gridOptions.firstSpacing = waterlinePanelHeight(body.wetted.mesh);
   if (band != nullptr)
@@ -272,9 +269,9 @@ TimeDomainEngine::SteadyFlowFields TimeDomainEngine::steadyFlowOf(const Seakeepi
     fields.hullRelativeVelocity = flow->relativeVelocity(motion);
     originMTerms = flow->mTerms(motion);
   }
-  // The encounter-frequency free surface has no convective terms (zeta_t = phi_z, phi_t = -g zeta); the hull
-  // keeps the stream's m-terms and its -U d/dx in the pressure.
-  if (options_.linearisation == FreeSurfaceLinearisation::EncounterFrequency)
+  // An unconvected (encounter-frequency) free surface: zeta_t = phi_z, phi_t = -g zeta; the hull keeps the
+  // stream's m-terms and its -U d/dx in the pressure.
+  if (!hasConvectedFreeSurface(options_))
     fields.surfaceRelativeVelocity.setZero();
   // m-terms about the reference point: m_{4..6} = -(n.grad)(x' cross W) with x' = x - reference,
   // = m_{4..6}(origin) - reference cross m_{1..3} (the translation part shifts like a moment arm).

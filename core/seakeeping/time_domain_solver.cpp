@@ -24,6 +24,10 @@ bool hasSteadyFlow(const TimeDomainOptions& options) {
   return options.speed != 0.0 || options.sway != 0.0 || options.yawRate != 0.0 || options.variableSlowState;
 }
 
+bool hasConvectedFreeSurface(const TimeDomainOptions& options) {
+  return hasSteadyFlow(options) && options.linearisation != FreeSurfaceLinearisation::EncounterFrequency;
+}
+
 namespace {
 
 /// The curve runs are for a straight course: InputError for a drift angle, yaw rate or changing state.

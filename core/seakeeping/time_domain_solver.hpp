@@ -61,11 +61,11 @@ std::string linearisationName(FreeSurfaceLinearisation linearisation);
 /// How the convective part rho int (W.grad phi) n_i dS of the hydrodynamic force is evaluated at forward
 /// speed.
 enum class ConvectiveForceForm {
-  /// TuckMTerms with the double body on a straight course and with the encounter-frequency free surface,
+  /// TuckMTerms with the double body on a straight course and with the encounter-frequency free surface;
   /// PressureIntegral with Neumann-Kelvin (the validated pairs, docs/seakeeping.md) and in every other
-  /// maneuvering run (isManeuveringRun: a drift angle, a
-  /// yaw rate or a slow state that changes while the run goes), where the m-term form makes roll unstable
-  /// on fine hull meshes (docs/coupling.md, "The convective force of a maneuvering ship").
+  /// maneuvering run (isManeuveringRun: a drift angle, a yaw rate or a slow state that changes while the run
+  /// goes), where the m-term form makes roll unstable on fine hull meshes (docs/coupling.md, "The convective
+  /// force of a maneuvering ship").
   Automatic,
   /// Tuck's theorem: int (W.grad phi) n_i dS = -int m_i phi dS (Ogilvie & Tuck 1969), with the m-terms of the
   /// body condition. Exact for the double body (W.n = 0 on the hull, W along the waterline), and the form for
@@ -175,6 +175,11 @@ struct TimeDomainOptions {
 /// Whether the options describe a moving body frame (u, v or r non-zero, or a slow state that may change):
 /// then the steady flow, its m-terms and the convective terms are present.
 bool hasSteadyFlow(const TimeDomainOptions& options);
+
+/// Whether the free surface is convected by the steady flow: a moving body frame (hasSteadyFlow) with a
+/// forward-speed free surface (not FreeSurfaceLinearisation::EncounterFrequency, whose free surface is the
+/// zero-speed one at omega_e: no convective terms, no Kelvin waves, the grid values of a body at rest).
+bool hasConvectedFreeSurface(const TimeDomainOptions& options);
 
 /// With TimeDomainOptions::variableSlowState the automatic time step is chosen for the largest convective
 /// rate over an envelope of slow states: the initial surge u0 with sway v in {0, +-kSlowStateSwayFraction u0}
