@@ -85,7 +85,8 @@ nlohmann::json numericsJson(const seakeeping::TimeDomainOptions& numerics) {
           {"minimum_fit_periods", numerics.minimumFitPeriods},
           {"stability_factor", numerics.stabilityFactor},
           {"forward_speed_step_fraction", numerics.forwardSpeedStepFraction},
-          {"trapezoidal_velocity_damping", numerics.trapezoidalVelocityDamping}};
+          {"trapezoidal_velocity_damping", numerics.trapezoidalVelocityDamping},
+          {"centred_free_surface_step", numerics.centredFreeSurfaceStep}};
 }
 
 std::optional<std::string> metadataValue(const coupling::DriftTable& table, const std::string& key) {

@@ -364,18 +364,33 @@ void TimeDomainEngine::applySlowState(double u, double v, double r) {
 void TimeDomainEngine::advanceFreeSurface(const Eigen::VectorXd& verticalVelocity, double time,
                                           const Eigen::VectorXd& kinematicForcing,
                                           const Eigen::VectorXd& dynamicForcing) {
-  const Eigen::VectorXd convectedElevation = convective_ * elevation_;
-  Eigen::VectorXd elevationRate = verticalVelocity - convectedElevation - 2.0 * nu_.cwiseProduct(elevation_) +
-                                  nu_.cwiseProduct(nu_).cwiseProduct(potential_) / kGravity;
-  if (doubleBody_)
-    elevationRate += surfaceStrain_.cwiseProduct(elevation_);
+  // Time levels: phi^n and d phi/dz^n belong to t_n, the elevation zeta^n to t_n - dt/2 (the step is
+  // staggered). The kinematic update is centred at t_n, the dynamic one at t_n + dt/2. The terms in zeta
+  // (convection, beach, strain) are wanted at t_n and the convected potential at t_n + dt/2: with
+  // centredFreeSurfaceStep they are taken there by a half explicit step (a midpoint predictor), which makes
+  // the step second order in dt at forward speed; without it they lag by dt/2 (first order: the scheme before
+  // 24 Dec, session 16).
+  const bool centred = options_.centredFreeSurfaceStep;
+  const auto elevationTerms = [&](const Eigen::VectorXd& elevation) {
+    Eigen::VectorXd terms = -(convective_ * elevation) - 2.0 * nu_.cwiseProduct(elevation);
+    if (doubleBody_)
+      terms += surfaceStrain_.cwiseProduct(elevation);
+    return terms;
+  };
+  Eigen::VectorXd elevationForcing =
+      verticalVelocity + nu_.cwiseProduct(nu_).cwiseProduct(potential_) / kGravity;
   if (kinematicForcing.size() == nF_)
-    elevationRate += kinematicForcing;
+    elevationForcing += kinematicForcing;
+  Eigen::VectorXd elevationRate = elevationForcing + elevationTerms(elevation_);
+  if (centred)
+    elevationRate = elevationForcing + elevationTerms(elevation_ + (0.5 * dt_) * elevationRate);
   elevation_ += dt_ * elevationRate;
-  const Eigen::VectorXd convectedPotential = convective_ * potential_;
-  Eigen::VectorXd potentialRate = -kGravity * elevation_ - convectedPotential;
+  Eigen::VectorXd potentialForcing = -kGravity * elevation_;
   if (dynamicForcing.size() == nF_)
-    potentialRate += dynamicForcing;
+    potentialForcing += dynamicForcing;
+  Eigen::VectorXd potentialRate = potentialForcing - convective_ * potential_;
+  if (centred)
+    potentialRate = potentialForcing - convective_ * (potential_ + (0.5 * dt_) * potentialRate);
   potential_ += dt_ * potentialRate;
   checkFinite(time + dt_);
 }

@@ -60,9 +60,10 @@ class TimeDomainEngine {
   TimeDomainEngine(const TimeDomainEngine&) = delete;
   TimeDomainEngine& operator=(const TimeDomainEngine&) = delete;
 
-  /// One emplicit-Euler step of the free surface given d phi/dz at the current time. kinematicForcing and
-  /// dynamicForcing [m/s, m^2/s^2] (#free surface, may be empty) are the double-body terms of the incident
-  /// wave, which satisfies the Neumann-Kelvin conditions only. Throws SolverDivergenceError (checkFinite).
+  /// One emplicit-Euler step of the free surface from time to time + dt given d phi/dz at time.
+  /// kinematicForcing (at time) and dynamicForcing (at time + dt/2, the instant on which the dynamic update
+  /// is centred) [m/s, m^2/s^2] (#free surface, may be empty) are the double-body terms of the incident wave,
+  /// which satisfies the Neumann-Kelvin conditions only. Throws SolverDivergenceError (checkFinite).
   void advanceFreeSurface(const Eigen::VectorXd& verticalVelocity, double time,
                           const Eigen::VectorXd& kinematicForcing = Eigen::VectorXd(),
                           const Eigen::VectorXd& dynamicForcing = Eigen::VectorXd());

@@ -633,7 +633,12 @@ WaveCurveResult runWaveCurve(const SeakeepingBody& body, const WaveCurveOptions&
       break;
     if (doubleBody) {
       kinematicForcing = (kinematic * phasor).real();
-      dynamicForcing = (dynamic * phasor).real();
+      // The dynamic update is centred half a step later (TimeDomainEngine::advanceFreeSurface).
+      const double halfStep = options.centredFreeSurfaceStep ? 0.5 * dt : 0.0;
+      Eigen::VectorXcd dynamicPhasor(count);
+      for (Eigen::Index k = 0; k < count; ++k)
+        dynamicPhasor(k) = std::polar(1.0, encounter(k) * (t + halfStep - t0));
+      dynamicForcing = (dynamic * dynamicPhasor).real();
     }
     engine.advanceFreeSurface(solution.freeSurfaceVerticalVelocity, t, kinematicForcing, dynamicForcing);
     if (progress != nullptr && n % 20 == 0) {

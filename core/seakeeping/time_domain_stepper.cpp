@@ -335,8 +335,6 @@ void WaveStepper::evaluate() {
   Vector6d convective = Vector6d::Zero();
   if (moving)
     convective = rho * functionals_.segment<6>(6);
-  // Hydrodynamic force without the impulsive A_inf xi'' part.
-  const Vector6d wetForce = froudeKrylov + impulseRate + convective + convectiveDamping_ * velocity_;
   acceleration_ = Vector6d::Zero();
   const Eigen::Index nFree = static_cast<Eigen::Index>(free_.size());
   if (nFree > 0) {
@@ -349,7 +347,16 @@ void WaveStepper::evaluate() {
     for (Eigen::Index a = 0; a < nFree; ++a)
       acceleration_(free_[static_cast<std::size_t>(a)]) = solved(a);
   }
-  force_ = wetForce - infiniteAddedMass_ * acceleration_;
+  // The symplectic-Euler velocity belongs to t_n - dt/2 (velocity_ = (xi^n - xi^(n-1)) / dt); the mean of it
+  // and the next one is the velocity at t_n, to second order. Everything that needs the velocity at the
+  // instant of this step (the free surface's kinematic forcing by psi_j, the force, the harmonics that
+  // FirstOrderFields hands to the drift) takes this one: with the staggered one the body's radiation lagged
+  // the fluid by omega dt / 2, an error of first order in dt (the floating hemisphere's drift at K a = 1
+  // moved by 12 % from 40 to 640 steps per period; docs/drift.md).
+  velocityAtStep_ = velocity_ + 0.5 * dt * acceleration_;
+  // Hydrodynamic force, the A_inf xi'' part included.
+  force_ = froudeKrylov + impulseRate + convective + convectiveDamping_ * velocityAtStep_ -
+           infiniteAddedMass_ * acceleration_;
   incidentElevation_ = r * wave_.elevation(0.0, 0.0, t);
   Eigen::Index worstMode = 0;
   const double worstRatio = position_.cwiseAbs().cwiseQuotient(motionLimits_).maxCoeff(&worstMode);
@@ -391,15 +398,20 @@ void WaveStepper::step() {
   const double dt = engine.dt_;
   const double t = time();
   const double r = ramp_;
-  const Eigen::VectorXd verticalVelocity = solution_.freeSurfaceVerticalVelocity + psiVertical_ * velocity_;
+  const Eigen::VectorXd verticalVelocity =
+      solution_.freeSurfaceVerticalVelocity + psiVertical_ * velocityAtStep_;
   if (engine.doubleBody_) {
     refreshIncidentHarmonics();
     const Complex rotation = r * std::polar(1.0, wave_.encounterFrequency() * t);
     kinematicForcing_ = (incidentHarmonics_.kinematic * rotation).real();
-    dynamicForcing_ = (incidentHarmonics_.dynamic * rotation).real();
+    // The dynamic update is centred half a step later (TimeDomainEngine::advanceFreeSurface).
+    const double dynamicTime = engine.options_.centredFreeSurfaceStep ? t + 0.5 * dt : t;
+    const Complex dynamicRotation = detail::Ramp{rampLength_}.value(dynamicTime) *
+                                    std::polar(1.0, wave_.encounterFrequency() * dynamicTime);
+    dynamicForcing_ = (incidentHarmonics_.dynamic * dynamicRotation).real();
   }
   engine.advanceFreeSurface(verticalVelocity, t, kinematicForcing_, dynamicForcing_);
-  previousVelocity_ = velocity_;
+  previousVelocity_ = velocityAtStep_;
   velocity_ += dt * acceleration_;
   position_ += dt * velocity_;
   ++step_;
@@ -436,7 +448,7 @@ Eigen::VectorXd WaveStepper::hullPressure() const {
   const double rho = engine_->options_.rho;
   // phi~ + xi'_j psi_j on the hull at this step and the previous one (zero before step 0).
   const RankineSolution& current = solution();
-  const Eigen::VectorXd total = current.hullPotential + psiHull_ * velocity_;
+  const Eigen::VectorXd total = current.hullPotential + psiHull_ * velocityAtStep_;
   Eigen::VectorXd previousTotal = Eigen::VectorXd::Zero(total.size());
   if (previousRightHandSide_.size() > 0) {
     RankineSolution previous;
@@ -447,13 +459,13 @@ Eigen::VectorXd WaveStepper::hullPressure() const {
   }
   Eigen::VectorXd pressure = incidentPressure_ - rho * (total - previousTotal) / engine_->dt_;
   if (engine_->moving_)
-    pressure -= rho * (current.hullPotentialX + psiHullConvective_ * velocity_);
+    pressure -= rho * (current.hullPotentialX + psiHullConvective_ * velocityAtStep_);
   return pressure;
 }
 
 Eigen::VectorXd WaveStepper::sourceStrengths() const {
   ensureStrengths();
-  return solution_.sourceStrengths + psiStrengths_ * velocity_;
+  return solution_.sourceStrengths + psiStrengths_ * velocityAtStep_;
 }
 
 const mesh::PanelMesh& WaveStepper::hullMesh() const {

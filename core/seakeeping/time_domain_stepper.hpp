@@ -105,8 +105,9 @@ class WaveStepper {
   /// @{
   /// Body motions xi_1..xi_6 at the current time [m, rad] (zero for fixed modes).
   const Vector6d& motions() const { return position_; }
-  /// Body velocities dxi/dt [m/s, rad/s].
-  const Vector6d& velocities() const { return velocity_; }
+  /// Body velocities dxi/dt at the current time [m/s, rad/s]: the mean of the staggered symplectic-Euler
+  /// velocities before and after it (second order in dt).
+  const Vector6d& velocities() const { return velocityAtStep_; }
   /// Body accelerations d^2xi/dt^2 of the current step [m/s^2, rad/s^2] (zero for fixed modes).
   const Vector6d& accelerations() const { return acceleration_; }
   /// Hydrodynamic force and moment on the body at the current step [N, N m] (moments about body.reference):
@@ -216,7 +217,10 @@ class WaveStepper {
   Vector6d position_ = Vector6d::Zero();
   /// Divergence limits of the motions (translations [m], rotations [rad]).
   Vector6d motionLimits_ = Vector6d::Constant(1e6);
+  /// Symplectic-Euler velocity, (xi^n - xi^(n-1)) / dt: it belongs to t_n - dt/2.
   Vector6d velocity_ = Vector6d::Zero();
+  /// Velocity at t_n: velocity_ + dt/2 acceleration_ (velocities()).
+  Vector6d velocityAtStep_ = Vector6d::Zero();
   Vector6d acceleration_ = Vector6d::Zero();
   Vector6d force_ = Vector6d::Zero();
   double incidentElevation_ = 0.0;
@@ -235,7 +239,7 @@ class WaveStepper {
   /// Superposes flowConvectiveRows_ with the slow state into rows 6-11 of functionalRows_.
   void combineConvectiveRows();
   /// Right-hand sides of the current and the previous step (the previous one is empty at step 0), and the
-  /// velocities of the previous step (the backward difference of hullPressure).
+  /// velocity at the previous step (the backward difference of hullPressure).
   Eigen::VectorXd rightHandSide_;
   Eigen::VectorXd previousRightHandSide_;
   Vector6d previousVelocity_ = Vector6d::Zero();

@@ -30,7 +30,7 @@ struct HemisphereDrift {
 };
 
 HemisphereDrift floatingHemisphere(double ka, const std::array<bool, 6>& freeModes, bool graded = false,
-                                   int panels = 600, int stepsPerPeriod = 0) {
+                                   int panels = 600, int stepsPerPeriod = 0, int periods = 20) {
   seakeeping::SeakeepingBody body = helmwave::testing::unitHemisphere(panels, graded);
   const double mass = kRho * seakeeping::computeHydrostatics(body.wetted.mesh).volume;
   body.reference = Eigen::Vector3d(0.0, 0.0, -0.2);
@@ -38,7 +38,7 @@ HemisphereDrift floatingHemisphere(double ka, const std::array<bool, 6>& freeMod
   body.restoring = seakeeping::hydrostaticRestoring(body.wetted.mesh, kRho, body.reference, body.reference);
   seakeeping::TimeDomainOptions options;
   options.rho = kRho;
-  options.periods = 20;
+  options.periods = periods;
   options.stepsPerPeriod = stepsPerPeriod;  // 0: automatic, as the CLI
   options.firstSpacingFromHullRow = graded;
   waves::RegularWaveParameters wave;
@@ -59,33 +59,56 @@ HemisphereDrift floatingHemisphere(double ka, const std::array<bool, 6>& freeMod
   drift.heaveRao = std::abs(result.rao[2]);
   std::printf(
       "K a %.2f: heave RAO %.3f, near %.4f far %.4f (wl %.4f v2 %.4f motion %.4f rotation %.4f), %d steps "
-      "per "
-      "period\n",
+      "per period, %s (%d periods fitted)\n",
       ka, drift.heaveRao, drift.nearField, drift.farField, loads.nearField.waterline(0) / scale,
       loads.nearField.velocitySquared(0) / scale, loads.nearField.motion(0) / scale,
-      loads.nearField.rotation(0) / scale, result.discretisation.steps / options.periods);
+      loads.nearField.rotation(0) / scale, result.discretisation.steps / options.periods,
+      result.settled ? "settled" : "not settled", result.periodsUsed);
   return drift;
 }
 
 }  // namespace
 
 // Head seas travelling towards -x: the drift pushes the body towards -x. Surge and heave free at K a = 1
-// (near the heave resonance, RAO 1.86), default 600-panel mesh, 100 steps per period: near and far field
-// within 10 % (measured 8.6 %; 7.7 % at 160 and 7.0 % at 320 steps; fixed body 3.7 %), with the motion term a
-// large part of the near field (leaving it out moves the near field by about 75 %). The automatic 40 steps
-// per period are too coarse for this resonant heave: the far field moves by 6 % from 40 to 320 steps, and
-// near and far differ by 12 % there. With pitch free they do not agree yet (docs/drift.md, open). 19 s.
+// (near the heave resonance, RAO 1.85), the default 600-panel mesh and the automatic 40 steps per period:
+// near and far field within 8 % (measured 5.2 %; 1.8 % at 5400 panels), with the motion term a large part of
+// the near field. Before the body velocity was taken at the step's instant (docs/drift.md, "The body
+// velocity at the step's instant") they differed by 12 % here. 1 s.
 TEST(HemisphereDrift, SurgeHeaveNearFieldMatchesFarFieldAtKaOne) {
-  const HemisphereDrift drift =
-      floatingHemisphere(1.0, {{true, false, true, false, false, false}}, false, 600, 100);
+  const HemisphereDrift drift = floatingHemisphere(1.0, {{true, false, true, false, false, false}});
   EXPECT_LT(drift.nearField, 0.0);
-  EXPECT_NEAR(drift.nearField / drift.farField, 1.0, 0.10);
+  EXPECT_NEAR(drift.nearField / drift.farField, 1.0, 0.08);
   EXPECT_GT(std::abs(drift.terms.motion(0)), 0.3 * std::abs(drift.terms.total()(0)));
 }
 
+// The same case at the automatic 40 and at 160 steps per period: the near field within 4 % (measured 2.5 %;
+// the step's error is second order), the far field within 5 % (3.6 %; its error is the resonant heave's).
+// With the staggered symplectic-Euler velocity in the free surface's kinematic forcing and in the harmonics
+// of the source strengths, the body's radiation lagged the fluid by omega dt / 2, a first-order error: 10 %
+// between 40 and 160 steps. 3 s.
+TEST(HemisphereDrift, SurgeHeaveNearFieldConvergesWithTheTimeStep) {
+  const std::array<bool, 6> surgeHeave{{true, false, true, false, false, false}};
+  const HemisphereDrift automatic = floatingHemisphere(1.0, surgeHeave);
+  const HemisphereDrift fine = floatingHemisphere(1.0, surgeHeave, false, 600, 160);
+  EXPECT_NEAR(automatic.nearField / fine.nearField, 1.0, 0.04);
+  EXPECT_NEAR(automatic.farField / fine.farField, 1.0, 0.05);
+}
+
+// Surge, heave and pitch free at K a = 1 on 2400 panels, 100 steps per period: near and far field within 3 %
+// (measured 1.4 %, 0.5 % at 5400 panels; before the velocity fix 6.2 %). The waterline (-5.4) and rotation
+// (+3.3) terms nearly cancel here, so this checks the rotational displacement and the rotation of the
+// first-order force as well. 9 s.
+TEST(HemisphereDrift, PitchFreeNearFieldMatchesFarFieldAtKaOne) {
+  const HemisphereDrift drift =
+      floatingHemisphere(1.0, {{true, false, true, false, true, false}}, false, 2400, 100);
+  EXPECT_LT(drift.nearField, 0.0);
+  EXPECT_NEAR(drift.nearField / drift.farField, 1.0, 0.03);
+  EXPECT_GT(std::abs(drift.terms.rotation(0)), std::abs(drift.terms.total()(0)));
+}
+
 // Diagnostic sweep (not in CI): HW_KA (one K a), HW_MODES (six 0/1 flags, surge..yaw), HW_GRADED,
-// HW_PANELS, HW_STEPS (steps per period, default automatic) select the case; docs/drift.md lists what it
-// gave.
+// HW_PANELS, HW_STEPS (steps per period, default automatic), HW_PERIODS (default 20) select the case;
+// docs/drift.md lists what it gave.
 TEST(HemisphereDrift, DISABLED_Sweep) {
   const char* list = std::getenv("HW_KA");
   std::array<bool, 6> modes{{true, false, true, false, true, false}};
@@ -95,5 +118,6 @@ TEST(HemisphereDrift, DISABLED_Sweep) {
   const int panels = std::getenv("HW_PANELS") ? std::atoi(std::getenv("HW_PANELS")) : 600;
   for (const double ka : list ? std::vector<double>{std::atof(list)} : std::vector<double>{0.5, 1.0, 2.0})
     floatingHemisphere(ka, modes, std::getenv("HW_GRADED") != nullptr, panels,
-                       std::getenv("HW_STEPS") ? std::atoi(std::getenv("HW_STEPS")) : 0);
+                       std::getenv("HW_STEPS") ? std::atoi(std::getenv("HW_STEPS")) : 0,
+                       std::getenv("HW_PERIODS") ? std::atoi(std::getenv("HW_PERIODS")) : 20);
 }

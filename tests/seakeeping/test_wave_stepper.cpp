@@ -12,6 +12,8 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdio>
+#include <cstdlib>
 
 #include "core/common/conventions.hpp"
 #include "core/common/errors.hpp"
@@ -54,8 +56,8 @@ void expectRelative(double actual, double expected, double relative, const char*
 // differently), and the accessors have the sizes of the meshes.
 //
 // Both are also checked against the record of runWave before the refactor into the stepper (main at
-// 296567b, this case built there and printed with 17 digits; given here to 10; re-made once since, for the
-// symmetric panel quadrature of 24 Dec, see below): RAOs and exciting-force
+// 296567b, this case built there and printed with 17 digits; given here to 10; re-made twice since, for the
+// symmetric panel quadrature and the body velocity at the step's instant, see below): RAOs and exciting-force
 // amplitudes, and the heave/pitch motions and forces at steps 385 (3.5 periods) and 657. The refactor left
 // them bit-identical on the project machine; the 1e-8 relative tolerance leaves room for other BLAS kernels
 // (LU and back-substitution round-off), and scaling the BDF2 impulse rate by 1 + 1e-6 already fails it.
@@ -143,26 +145,31 @@ TEST(WaveStepper, SteppedByHandEqualsRunWaveAndThePreRefactorRecord) {
 
   // The record of runWave before the refactor (main at 296567b), re-made on 24 Dec when bem::panelQuadrature
   // began to split quadrilaterals along their shorter diagonal (the double-body flow's averaged influences;
-  // the values moved by 1e-6 to 2e-4 relative, the heave force's imaginary part most), with the code
-  // otherwise unchanged: the time loop is still guarded to 1e-8.
+  // the values moved by 1e-6 to 2e-4 relative, the heave force's imaginary part most), and again on 24 Dec
+  // (session 16) for the step's time levels: the free surface's kinematic forcing by psi_j takes the body
+  // velocity at the step's instant instead of the staggered symplectic-Euler velocity half a step earlier,
+  // and the free surface's convection and the dynamic forcing are centred (TimeDomainOptions::
+  // centredFreeSurfaceStep). Two first-order errors in dt removed (docs/seakeeping.md, "Time levels of the
+  // step"); heave RAO +1.9 %, pitch RAO +0.6 %, the heave force's imaginary part +27 %. With the code
+  // otherwise unchanged, the time loop is still guarded to 1e-8.
   constexpr double kOld = 1e-8;
   expectRelative(reference.discretisation.timeStep, 0.009564025103821120, 1e-12, "dt");
   const std::complex<double> heaveRao = reference.rao[2], pitchRao = reference.rao[4];
-  expectRelative(heaveRao.real(), 1.052445092, kOld, "heave RAO re");
-  expectRelative(heaveRao.imag(), -0.05706561861, kOld, "heave RAO im");
-  expectRelative(pitchRao.real(), -1.035835611, kOld, "pitch RAO re");
-  expectRelative(pitchRao.imag(), -2.403223865, kOld, "pitch RAO im");
-  expectRelative(reference.force[2].real(), 3571.977672, kOld, "heave force re");
-  expectRelative(reference.force[2].imag(), -211.9944381, kOld, "heave force im");
-  expectRelative(reference.force[4].real(), -1324.430714, kOld, "pitch moment re");
-  expectRelative(reference.force[4].imag(), -3026.661136, kOld, "pitch moment im");
+  expectRelative(heaveRao.real(), 1.072982800, kOld, "heave RAO re");
+  expectRelative(heaveRao.imag(), -0.06861735988, kOld, "heave RAO im");
+  expectRelative(pitchRao.real(), -1.034482529, kOld, "pitch RAO re");
+  expectRelative(pitchRao.imag(), -2.430619070, kOld, "pitch RAO im");
+  expectRelative(reference.force[2].real(), 3627.073762, kOld, "heave force re");
+  expectRelative(reference.force[2].imag(), -269.9657353, kOld, "heave force im");
+  expectRelative(reference.force[4].real(), -1331.592505, kOld, "pitch moment re");
+  expectRelative(reference.force[4].imag(), -3057.236704, kOld, "pitch moment im");
   struct Sample {
     std::size_t step;
     double heave, pitch, heaveForce, pitchMoment, surgeForce;
   };
   for (const Sample& old :
-       {Sample{385, -0.01137919480, 0.01218258709, -37.76313582, 14.84967464, 1.640706570},
-        Sample{657, 0.009803141488, -0.01274306570, 33.44457073, -16.64173523, -2.238048809}}) {
+       {Sample{385, -0.01161866866, 0.01231034812, -38.30928061, 15.03056263, 1.640325194},
+        Sample{657, 0.009924673778, -0.01270642218, 33.79788793, -16.68170388, -2.225975398}}) {
     SCOPED_TRACE("step " + std::to_string(old.step));
     expectRelative(motions[old.step](2), old.heave, kOld, "heave");
     expectRelative(motions[old.step](4), old.pitch, kOld, "pitch");
@@ -291,5 +298,34 @@ TEST(WaveStepper, TransferFormGivesTheBackSubstitutionResult) {
     EXPECT_LE(elevationError, 1e-9 * elevationScale);
     EXPECT_GT(pressureScale, 0.0);
     EXPECT_GT(elevationScale, 0.0);
+  }
+}
+
+// The step's time levels at forward speed (docs/seakeeping.md, "Time levels of the step"): forced heave of
+// the coarse Wigley III at Fn 0.2, omega 7 rad/s, at the automatic 40 and at 160 steps per period. With the
+// centred free-surface step (the default) B33 moves by less than 0.5 % and B53 by less than 1 % (measured
+// 0.23 % and 0.22 %: second order, the differences fall by 4 per halving); with the convection and the
+// dynamic forcing at the start of the step (centredFreeSurfaceStep false, the scheme before) B53 moves by 6 %
+// (first order, the differences fall by 2), towards the same limit. About 5 s.
+TEST(WaveStepper, CentredFreeSurfaceStepConvergesAtSecondOrder) {
+  for (const bool centred : {true, false}) {
+    StepperCase setup = coarseWigleyAtSpeed();
+    setup.options.periods = 10;
+    setup.options.speed = 0.2 * std::sqrt(kGravity * 3.0);
+    setup.options.centredFreeSurfaceStep = centred;
+    const RadiationResult automatic = runRadiation(setup.body, 2, 7.0, 0.005, setup.options);
+    setup.options.stepsPerPeriod = 4 * automatic.discretisation.steps / setup.options.periods;
+    const RadiationResult fine = runRadiation(setup.body, 2, 7.0, 0.005, setup.options);
+    const double heave = automatic.damping(2) / fine.damping(2) - 1.0;
+    const double pitch = automatic.damping(4) / fine.damping(4) - 1.0;
+    std::printf("centred %d: B33 %+.3f %%, B53 %+.3f %% from %d to %d steps per period\n", centred,
+                100.0 * heave, 100.0 * pitch, automatic.discretisation.steps / setup.options.periods,
+                setup.options.stepsPerPeriod);
+    if (centred) {
+      EXPECT_LT(std::abs(heave), 0.005);
+      EXPECT_LT(std::abs(pitch), 0.01);
+    } else {
+      EXPECT_GT(std::abs(pitch), 0.03);
+    }
   }
 }
