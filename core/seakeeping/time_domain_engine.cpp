@@ -365,25 +365,27 @@ void TimeDomainEngine::advanceFreeSurface(const Eigen::VectorXd& verticalVelocit
                                           const Eigen::VectorXd& kinematicForcing,
                                           const Eigen::VectorXd& dynamicForcing) {
   // Time levels: phi^n and d phi/dz^n belong to t_n, the elevation zeta^n to t_n - dt/2 (the step is
-  // staggered). The kinematic update is centred at t_n, the dynamic one at t_n + dt/2. The terms in zeta
-  // (convection, beach, strain) are wanted at t_n and the convected potential at t_n + dt/2: with
+  // staggered). The kinematic update is centred at t_n, the dynamic one at t_n + dt/2. The relative flow's
+  // terms in zeta (convection, strain) are wanted at t_n and the convected potential at t_n + dt/2: with
   // centredFreeSurfaceStep they are taken there by a half explicit step (a midpoint predictor), which makes
   // the step second order in dt at forward speed; without it they lag by dt/2 (first order: the scheme before
-  // 24 Dec, session 16).
+  // 24 Dec, session 16). The beach terms stay at the start of the step: they are an absorber, not physics,
+  // and centring them moved the hemisphere's B33 at K a = 1 by 0.9 % (away from Hulme) through the beach's
+  // reflection.
   const bool centred = options_.centredFreeSurfaceStep;
-  const auto elevationTerms = [&](const Eigen::VectorXd& elevation) {
-    Eigen::VectorXd terms = -(convective_ * elevation) - 2.0 * nu_.cwiseProduct(elevation);
+  const auto flowTerms = [&](const Eigen::VectorXd& elevation) {
+    Eigen::VectorXd terms = -(convective_ * elevation);
     if (doubleBody_)
       terms += surfaceStrain_.cwiseProduct(elevation);
     return terms;
   };
-  Eigen::VectorXd elevationForcing =
-      verticalVelocity + nu_.cwiseProduct(nu_).cwiseProduct(potential_) / kGravity;
+  Eigen::VectorXd elevationForcing = verticalVelocity - 2.0 * nu_.cwiseProduct(elevation_) +
+                                     nu_.cwiseProduct(nu_).cwiseProduct(potential_) / kGravity;
   if (kinematicForcing.size() == nF_)
     elevationForcing += kinematicForcing;
-  Eigen::VectorXd elevationRate = elevationForcing + elevationTerms(elevation_);
+  Eigen::VectorXd elevationRate = elevationForcing + flowTerms(elevation_);
   if (centred)
-    elevationRate = elevationForcing + elevationTerms(elevation_ + (0.5 * dt_) * elevationRate);
+    elevationRate = elevationForcing + flowTerms(elevation_ + (0.5 * dt_) * elevationRate);
   elevation_ += dt_ * elevationRate;
   Eigen::VectorXd potentialForcing = -kGravity * elevation_;
   if (dynamicForcing.size() == nF_)

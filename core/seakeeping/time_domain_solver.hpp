@@ -166,10 +166,11 @@ struct TimeDomainOptions {
   /// mean, 0.4 % and 2.0 % with the new velocity; both tend to the same limit
   /// (docs/seakeeping-convergence.md).
   bool trapezoidalVelocityDamping = true;
-  /// The free-surface terms of the relative flow (convection W.grad, the double body's strain) and of the
-  /// beach at the instants on which the staggered step centres them (true, the default: a midpoint predictor,
-  /// second order in dt) or at the start of the step (false: first order, the scheme before 24 Dec, session
-  /// 16). At zero speed only the beach terms differ.
+  /// The free-surface terms of the relative flow (convection W.grad, the double body's strain) and the
+  /// double body's dynamic forcing at the instants on which the staggered step centres them (true, the
+  /// default: a midpoint predictor, second order in dt) or at the start of the step (false: first order, the
+  /// scheme before 24 Dec, session 16). The beach terms stay at the start of the step either way. No effect
+  /// at zero speed.
   bool centredFreeSurfaceStep = true;
   /// Called once with the memory and time estimate, after the free-surface grid is built and before the
   /// influence matrix is assembled (e.g. to print it); may be empty. A run whose memory would exceed the

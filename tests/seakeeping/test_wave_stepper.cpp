@@ -155,21 +155,21 @@ TEST(WaveStepper, SteppedByHandEqualsRunWaveAndThePreRefactorRecord) {
   constexpr double kOld = 1e-8;
   expectRelative(reference.discretisation.timeStep, 0.009564025103821120, 1e-12, "dt");
   const std::complex<double> heaveRao = reference.rao[2], pitchRao = reference.rao[4];
-  expectRelative(heaveRao.real(), 1.072982800, kOld, "heave RAO re");
-  expectRelative(heaveRao.imag(), -0.06861735988, kOld, "heave RAO im");
-  expectRelative(pitchRao.real(), -1.034482529, kOld, "pitch RAO re");
-  expectRelative(pitchRao.imag(), -2.430619070, kOld, "pitch RAO im");
-  expectRelative(reference.force[2].real(), 3627.073762, kOld, "heave force re");
-  expectRelative(reference.force[2].imag(), -269.9657353, kOld, "heave force im");
-  expectRelative(reference.force[4].real(), -1331.592505, kOld, "pitch moment re");
-  expectRelative(reference.force[4].imag(), -3057.236704, kOld, "pitch moment im");
+  expectRelative(heaveRao.real(), 1.072976420, kOld, "heave RAO re");
+  expectRelative(heaveRao.imag(), -0.06862774108, kOld, "heave RAO im");
+  expectRelative(pitchRao.real(), -1.034506334, kOld, "pitch RAO re");
+  expectRelative(pitchRao.imag(), -2.430608050, kOld, "pitch RAO im");
+  expectRelative(reference.force[2].real(), 3627.056477, kOld, "heave force re");
+  expectRelative(reference.force[2].imag(), -270.0025129, kOld, "heave force im");
+  expectRelative(reference.force[4].real(), -1331.625068, kOld, "pitch moment re");
+  expectRelative(reference.force[4].imag(), -3057.230578, kOld, "pitch moment im");
   struct Sample {
     std::size_t step;
     double heave, pitch, heaveForce, pitchMoment, surgeForce;
   };
   for (const Sample& old :
-       {Sample{385, -0.01161866866, 0.01231034812, -38.30928061, 15.03056263, 1.640325194},
-        Sample{657, 0.009924673778, -0.01270642218, 33.79788793, -16.68170388, -2.225975398}}) {
+       {Sample{385, -0.01161861812, 0.01231041582, -38.30918943, 15.03070585, 1.640326047},
+        Sample{657, 0.009924624163, -0.01270687110, 33.79768393, -16.68225945, -2.226087400}}) {
     SCOPED_TRACE("step " + std::to_string(old.step));
     expectRelative(motions[old.step](2), old.heave, kOld, "heave");
     expectRelative(motions[old.step](4), old.pitch, kOld, "pitch");
@@ -304,7 +304,7 @@ TEST(WaveStepper, TransferFormGivesTheBackSubstitutionResult) {
 // The step's time levels at forward speed (docs/seakeeping.md, "Time levels of the step"): forced heave of
 // the coarse Wigley III at Fn 0.2, omega 7 rad/s, at the automatic 40 and at 160 steps per period. With the
 // centred free-surface step (the default) B33 moves by less than 0.5 % and B53 by less than 1 % (measured
-// 0.23 % and 0.22 %: second order, the differences fall by 4 per halving); with the convection and the
+// 0.23 % and 0.23 %: second order, the differences fall by 4 per halving); with the convection and the
 // dynamic forcing at the start of the step (centredFreeSurfaceStep false, the scheme before) B53 moves by 6 %
 // (first order, the differences fall by 2), towards the same limit. About 5 s.
 TEST(WaveStepper, CentredFreeSurfaceStepConvergesAtSecondOrder) {
