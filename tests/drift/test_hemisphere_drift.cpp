@@ -30,7 +30,8 @@ struct HemisphereDrift {
 };
 
 HemisphereDrift floatingHemisphere(double ka, const std::array<bool, 6>& freeModes, bool graded = false,
-                                   int panels = 600, int stepsPerPeriod = 0, int periods = 20) {
+                                   int panels = 600, int stepsPerPeriod = 0, int periods = 20,
+                                   double rampPeriods = 0.0) {
   seakeeping::SeakeepingBody body = helmwave::testing::unitHemisphere(panels, graded);
   const double mass = kRho * seakeeping::computeHydrostatics(body.wetted.mesh).volume;
   body.reference = Eigen::Vector3d(0.0, 0.0, -0.2);
@@ -39,6 +40,8 @@ HemisphereDrift floatingHemisphere(double ka, const std::array<bool, 6>& freeMod
   seakeeping::TimeDomainOptions options;
   options.rho = kRho;
   options.periods = periods;
+  if (rampPeriods > 0.0)
+    options.rampPeriods = rampPeriods;
   options.stepsPerPeriod = stepsPerPeriod;  // 0: automatic, as the CLI
   options.firstSpacingFromHullRow = graded;
   waves::RegularWaveParameters wave;
@@ -107,8 +110,8 @@ TEST(HemisphereDrift, PitchFreeNearFieldMatchesFarFieldAtKaOne) {
 }
 
 // Diagnostic sweep (not in CI): HW_KA (one K a), HW_MODES (six 0/1 flags, surge..yaw), HW_GRADED,
-// HW_PANELS, HW_STEPS (steps per period, default automatic), HW_PERIODS (default 20) select the case;
-// docs/drift.md lists what it gave.
+// HW_PANELS, HW_STEPS (steps per period, default automatic), HW_PERIODS (default 20), HW_RAMP (ramp periods,
+// default that of TimeDomainOptions) select the case; docs/drift.md lists what it gave.
 TEST(HemisphereDrift, DISABLED_Sweep) {
   const char* list = std::getenv("HW_KA");
   std::array<bool, 6> modes{{true, false, true, false, true, false}};
@@ -119,5 +122,6 @@ TEST(HemisphereDrift, DISABLED_Sweep) {
   for (const double ka : list ? std::vector<double>{std::atof(list)} : std::vector<double>{0.5, 1.0, 2.0})
     floatingHemisphere(ka, modes, std::getenv("HW_GRADED") != nullptr, panels,
                        std::getenv("HW_STEPS") ? std::atoi(std::getenv("HW_STEPS")) : 0,
-                       std::getenv("HW_PERIODS") ? std::atoi(std::getenv("HW_PERIODS")) : 20);
+                       std::getenv("HW_PERIODS") ? std::atoi(std::getenv("HW_PERIODS")) : 20,
+                       std::getenv("HW_RAMP") ? std::atof(std::getenv("HW_RAMP")) : 0.0);
 }

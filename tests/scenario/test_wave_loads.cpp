@@ -33,16 +33,16 @@ TEST(ScenarioWaveLoads, TheS175HeadSeaExampleGivesTheTableCoupledWave) {
   EXPECT_NEAR(model->wave.direction, kPi, 1e-12);
   EXPECT_EQ(model->mode, "table");
   EXPECT_TRUE(std::filesystem::exists(model->driftTable)) << model->driftTable;
-  // The shipped table says which of its rows did not settle (resources/ships/s175/README.md): 188 of 315;
-  // and, from its sharp_edge_share column, which are not converged with the hull mesh: 299 of 315 (its rows
+  // The shipped table says which of its rows did not settle (resources/ships/s175/README.md): 189 of 315;
+  // and, from its sharp_edge_share column, which are not converged with the hull mesh: 296 of 315 (its rows
   // with drift angle or yaw rate, and the oblique straight rows whose drift is small; docs/drift.md).
-  EXPECT_EQ(model->unsettledRows, 188U);
+  EXPECT_EQ(model->unsettledRows, 189U);
   ASSERT_EQ(warnings.size(), 2U);
-  EXPECT_NE(warnings[0].find("188 of 315 rows did not settle"), std::string::npos) << warnings[0];
-  EXPECT_NE(warnings[1].find("299 of 315 rows are not converged with the hull mesh"), std::string::npos)
+  EXPECT_NE(warnings[0].find("189 of 315 rows did not settle"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[1].find("296 of 315 rows are not converged with the hull mesh"), std::string::npos)
       << warnings[1];
   // Head seas at the approach speed 6.214 m/s, straight course: the table's C_XW(180 deg) interpolated
-  // linearly between its rows at 5 m/s (-4.6032651) and 6.25 m/s (-6.6273101), i.e. an added resistance of
+  // linearly between its rows at 5 m/s (-4.8337815) and 6.25 m/s (-6.7464871), i.e. an added resistance of
   // rho g zeta_a^2 B^2/L C_XW, and no side force (C_YW within 1e-5 of zero there, 1.5e-6 of C_XW: the hull,
   // its flow and head seas are mirror-symmetric, up to the single-precision solve's rounding, -4e-6 in the
   // 6.25 m/s row).
@@ -51,7 +51,7 @@ TEST(ScenarioWaveLoads, TheS175HeadSeaExampleGivesTheTableCoupledWave) {
   const auto loads = (*model->loads)(state);
   const double scale = 1025.0 * kGravity * 1.75 * 1.75 * 25.4 * 25.4 / 175.0;
   const double fraction = (state.u - 5.0) / 1.25;
-  EXPECT_NEAR(loads.X / scale, -4.6032651 + fraction * (-6.6273101 + 4.6032651), 1e-6);
+  EXPECT_NEAR(loads.X / scale, -4.8337815 + fraction * (-6.7464871 + 4.8337815), 1e-6);
   EXPECT_NEAR(loads.Y / scale, 0.0, 1e-5);
   // attachTo plugs exactly these loads into the maneuver.
   maneuvering::ManeuverSettings settings;
