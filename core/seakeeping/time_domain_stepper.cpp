@@ -352,7 +352,7 @@ void WaveStepper::evaluate() {
   // instant of this step (the free surface's kinematic forcing by psi_j, the force, the harmonics that
   // FirstOrderFields hands to the drift) takes this one: with the staggered one the body's radiation lagged
   // the fluid by omega dt / 2, an error of first order in dt (the floating hemisphere's drift at K a = 1
-  // moved by 12 % from 40 to 640 steps per period; docs/drift.md).
+  // moved by 13 % from 40 to 640 steps per period; docs/drift.md).
   velocityAtStep_ = velocity_ + 0.5 * dt * acceleration_;
   // Hydrodynamic force, the A_inf xi'' part included.
   force_ = froudeKrylov + impulseRate + convective + convectiveDamping_ * velocityAtStep_ -
