@@ -109,6 +109,19 @@ TEST(HemisphereDrift, PitchFreeNearFieldMatchesFarFieldAtKaOne) {
   EXPECT_GT(std::abs(drift.terms.rotation(0)), std::abs(drift.terms.total()(0)));
 }
 
+// Surge, heave and pitch free on the 600-panel mesh graded toward the waterline (grading=1 with the first
+// free-surface spacing from the hull's top row), automatic steps: near and far field within 5 % at K a
+// 1, 1.25, 1.5 and 2 (measured 0.9, 3.6, 1.7 and 0.7 %; 5.0 % at K a 0.75, docs/drift.md). The uniform
+// 600-panel mesh gives 5-10 % there; before the velocity fix the graded one gave 10.9 % at K a 1. About 8 s.
+TEST(HemisphereDrift, PitchFreeGradedMeshMatchesFarFieldOverKaRange) {
+  for (const double ka : {1.0, 1.25, 1.5, 2.0}) {
+    const HemisphereDrift drift =
+        floatingHemisphere(ka, {{true, false, true, false, true, false}}, true, 600, 0);
+    EXPECT_LT(drift.nearField, 0.0) << ka;
+    EXPECT_NEAR(drift.nearField / drift.farField, 1.0, 0.05) << ka;
+  }
+}
+
 // Diagnostic sweep (not in CI): HW_KA (one K a), HW_MODES (six 0/1 flags, surge..yaw), HW_GRADED,
 // HW_PANELS, HW_STEPS (steps per period, default automatic), HW_PERIODS (default 20), HW_RAMP (ramp periods,
 // default that of TimeDomainOptions) select the case; docs/drift.md lists what it gave.
