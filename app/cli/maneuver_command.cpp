@@ -437,14 +437,6 @@ nlohmann::json wavesJson(const WaveRun& run, double lpp) {
           {"beyond_linear_range", coupling::linearRangeWarning(w).has_value()}};
 }
 
-/// The largest drift::MeanDriftLoads::sharpEdgeShare over the direct coupling's refits [-].
-double maximumSharpEdgeShare(const coupling::DirectWaveLoads& direct) {
-  double largest = 0.0;
-  for (const coupling::DirectCouplingRecord& entry : direct.records())
-    largest = std::max(largest, entry.sharpEdgeShare);
-  return largest;
-}
-
 nlohmann::json couplingJson(const WaveRun& run) {
   if (run.mode == "direct" && !run.direct)
     return {{"mode", run.mode}, {"note", "zero wave amplitude: the calm-water maneuver"}};
@@ -459,7 +451,7 @@ nlohmann::json couplingJson(const WaveRun& run) {
             {"seconds_per_step", direct.secondsPerStep()},
             {"warm_up_periods", run.warmUpPeriods},
             {"load_updates", direct.records().size()},
-            {"max_sharp_edge_share", maximumSharpEdgeShare(direct)}};
+            {"max_sharp_edge_share", coupling::largestSharpEdgeShare(direct.records())}};
   }
   if (!run.loads)
     return {{"mode", run.mode}, {"note", "zero wave amplitude: the calm-water maneuver"}};
@@ -676,10 +668,7 @@ void runManeuver(const ManeuverOptions& options) {
   const std::vector<coupling::LoopDrift> loops = coupling::driftPerLoop(result.series);
   if (run && run->direct) {
     const auto& records = run->direct->records();
-    const auto flagged =
-        static_cast<std::size_t>(std::count_if(records.begin(), records.end(), [](const auto& entry) {
-          return entry.sharpEdgeShare >= drift::kSharpEdgeShareWarning;
-        }));
+    const std::size_t flagged = coupling::recordsWithSharpEdgeShare(records);
     if (flagged > 0)
       warn(warnings, "warning: " + drift::sharpEdgeCountWarning(flagged, records.size(),
                                                                 "load updates of the direct coupling"));

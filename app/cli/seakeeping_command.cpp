@@ -178,10 +178,6 @@ void writeOutputs(const std::filesystem::path& directory, const seakeeping::Wave
   writeParaViewFiles(directory, result, hull);
 }
 
-/// drift_sharp_edge_share from which `seakeeping` warns that the drift at speed is not converged with the
-/// mesh.
-constexpr double kSharpEdgeShareWarning = 0.1;
-
 /// The mean drift loads of the run into the JSON summary (docs/drift.md; keys of the drift issue). At forward
 /// speed only with the double-body linearisation; otherwise `mean_drift` says why instead of printing
 /// numbers.

@@ -364,4 +364,17 @@ maneuvering::AcceptedStepFunction acceptedStepFunction(DirectWaveLoads& loads) {
   return [&loads](const maneuvering::BodyFrameState& state) { loads.advance(state); };
 }
 
+std::size_t recordsWithSharpEdgeShare(const std::vector<DirectCouplingRecord>& records) {
+  return static_cast<std::size_t>(std::count_if(records.begin(), records.end(), [](const auto& entry) {
+    return entry.sharpEdgeShare >= drift::kSharpEdgeShareWarning;
+  }));
+}
+
+double largestSharpEdgeShare(const std::vector<DirectCouplingRecord>& records) {
+  double largest = 0.0;
+  for (const DirectCouplingRecord& entry : records)
+    largest = std::max(largest, entry.sharpEdgeShare);
+  return largest;
+}
+
 }  // namespace helmwave::coupling

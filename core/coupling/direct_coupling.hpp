@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <complex>
+#include <cstddef>
 #include <deque>
 #include <memory>
 #include <vector>
@@ -73,6 +74,14 @@ struct DirectCouplingRecord {
   /// drift::kSharpEdgeShareWarning on, the loads are not converged with the hull mesh (docs/drift.md).
   double sharpEdgeShare = 0.0;
 };
+
+/// Refits whose sharpEdgeShare is drift::kSharpEdgeShareWarning or more: their loads are not converged with
+/// the hull mesh (docs/drift.md, "Sharp edges at forward speed"); the direct coupling's counterpart of
+/// rowsWithSharpEdgeShare for drift tables.
+std::size_t recordsWithSharpEdgeShare(const std::vector<DirectCouplingRecord>& records);
+
+/// The largest sharpEdgeShare of the refits (0 for none) [-].
+double largestSharpEdgeShare(const std::vector<DirectCouplingRecord>& records);
 
 /// Consecutive samples first .. first + count - 1 of one harmonic q_n = Re{Q e^{i omega t_n}} (one frozen
 /// interval of the direct coupling) [-, -, rad/s].

@@ -238,3 +238,16 @@ TEST(DriftTableMirror, ASymmetricBodyIsRecognisedAndAnyAsymmetryRefused) {
   skewed.wetted.mesh = mesh::PanelMesh(vertices, skewed.wetted.mesh.panels());
   EXPECT_FALSE(coupling::mirrorSymmetricBody(skewed));
 }
+
+// The direct coupling's refits flagged at the sharp-edge threshold (0.1 counts, 0.099 does not) and the
+// largest share, as the maneuver command reports them.
+TEST(DirectCouplingRecords, SharpEdgeShareIsCountedAtTheThreshold) {
+  std::vector<coupling::DirectCouplingRecord> records(4);
+  EXPECT_EQ(coupling::recordsWithSharpEdgeShare(records), 0U);
+  EXPECT_EQ(coupling::largestSharpEdgeShare(records), 0.0);
+  records[0].sharpEdgeShare = 0.099;
+  records[1].sharpEdgeShare = 0.1;
+  records[3].sharpEdgeShare = 0.46;
+  EXPECT_EQ(coupling::recordsWithSharpEdgeShare(records), 2U);
+  EXPECT_EQ(coupling::largestSharpEdgeShare(records), 0.46);
+}
