@@ -42,22 +42,20 @@ void addTimeDomainNumericsOptions(CLI::App* command, seakeeping::TimeDomainOptio
       ->add_option_function<std::string>(
           "--fs-first-spacing",
           [&numerics](const std::string& value) {
-            if (value == "hull-row") {
-              numerics.firstSpacingFromHullRow = true;
-              numerics.grid.firstSpacing = 0.0;
-              return;
-            }
-            numerics.firstSpacingFromHullRow = false;
-            numerics.grid.firstSpacing = std::stod(value);
+            const bool keyword = value == "hull-row" || value == "auto" || value == "segment";
+            numerics.grid.firstSpacing = keyword ? 0.0 : std::stod(value);
+            const bool automatic = value == "auto" || (!keyword && numerics.grid.firstSpacing == 0.0);
+            numerics.firstSpacingFromHullRow = value == "hull-row";
+            numerics.firstSpacingFromHullRowAtZeroSpeed = automatic;
           },
-          "first radial spacing of the free-surface grid [m]: 0 = the waterline segment length, or hull-row "
-          "= "
-          "the height of the top hull panel row (with a hull graded toward the waterline, e.g. "
-          "hemisphere:r=1,grading=1, this reaches Hulme's damping at short waves, "
-          "docs/seakeeping-hemisphere.md)")
+          "first radial spacing of the free-surface grid [m], or: auto (or 0) = at zero speed the height of "
+          "the hull's top panel row when shorter than the waterline segment, at forward speed the "
+          "segment length; segment = the waterline segment length; hull-row = the height of the top hull "
+          "panel row at any speed. The panels on both sides of the waterline should be small and alike "
+          "(docs/seakeeping-hemisphere.md)")
       ->check(CLI::Validator(
           [](std::string& value) -> std::string {
-            if (value == "hull-row")
+            if (value == "hull-row" || value == "auto" || value == "segment")
               return {};
             try {
               std::size_t used = 0;
@@ -66,10 +64,10 @@ void addTimeDomainNumericsOptions(CLI::App* command, seakeeping::TimeDomainOptio
                 return {};
             } catch (const std::exception&) {
             }
-            return "must be hull-row or a spacing >= 0 in metres, got " + value;
+            return "must be auto, segment, hull-row or a spacing >= 0 in metres, got " + value;
           },
-          "METRES|hull-row"))
-      ->default_str("0");
+          "METRES|auto|segment|hull-row"))
+      ->default_str("auto");
   command->add_option("--steps-per-period", numerics.stepsPerPeriod, "time steps per period (0 = automatic)")
       ->capture_default_str();
   command->add_option("--periods", numerics.periods, periodsHelp)->capture_default_str();
@@ -195,7 +193,8 @@ void addDiscretisationToJson(const seakeeping::DiscretisationReport& report, nlo
   json["free_surface_grid"] = {{"panels_per_wavelength", report.panelsPerWavelength},
                                {"domain_wavelengths", report.domainWavelengths},
                                {"beach_wavelengths", report.beachWavelengths},
-                               {"domain_size_m", report.domainSize}};
+                               {"domain_size_m", report.domainSize},
+                               {"first_spacing_m", report.firstSpacing}};
   json["steps"] = report.steps;
   json["setup_seconds"] = report.setupSeconds;
   json["seconds_per_step"] = report.stepSeconds;

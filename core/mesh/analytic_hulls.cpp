@@ -122,7 +122,7 @@ ClosedShape makeHemisphere(const ParameterSpec& spec, const HullMeshOptions& opt
   spec.allowOnly({"r", "grading"});
   const double r = spec.positiveNumber("r", 1.0);
   // Waterline grading of the wet rows: 0 = uniform in the polar angle, 1 = half-sine (see below).
-  const double grading = spec.number("grading", 0.0);
+  const double grading = spec.number("grading", kHemisphereDefaultGrading);
   if (!(grading >= 0.0 && grading <= 1.0)) {
     throw InputError("invalid spec '" + spec.text() +
                      "': grading must be in [0, 1] (0 uniform rows, 1 rows " +
@@ -132,10 +132,10 @@ ClosedShape makeHemisphere(const ParameterSpec& spec, const HullMeshOptions& opt
   shape.length = 2.0 * r;
   shape.beam = 2.0 * r;
   shape.draft = resolveDraft(options, r, r, spec.text(), true);
-  const int panels = targetPanelCount(options, 600, spec.text());
+  const int panels = targetPanelCount(options, kHemisphereDefaultPanels, spec.text());
   const double zc = r - shape.draft;  // height of the flat deck (the centre plane) above the waterline
   shape.description = "hemisphere r=" + number(r) + " m, draft " + number(shape.draft) + " m" +
-                      (grading > 0.0 ? ", waterline grading " + number(grading) : "");
+                      (grading != kHemisphereDefaultGrading ? ", waterline grading " + number(grading) : "");
   const double thetaWater = std::acos(std::clamp(zc / r, -1.0, 1.0));
   const int wetRows = atLeast(2, std::sqrt(panels * thetaWater / (2.0 * kPi)));
   const int longitudes = multipleOf(4, 2.0 * kPi * wetRows / thetaWater);
@@ -147,10 +147,12 @@ ClosedShape makeHemisphere(const ParameterSpec& spec, const HullMeshOptions& opt
   // panels meeting the free-surface panels at the waterline carry an error of first order in the size of the
   // panels on both sides of that junction; on the uniform mesh it made the heave damping 14 % high at K a = 3
   // and the surge damping 6 % low at K a = 1 against Hulme (1982) (docs/seakeeping-hemisphere.md). Seakeeping
-  // runs should start the free-surface grid with the same size (seakeeping::waterlinePanelHeight). The
-  // default stays uniform: the flat waterline rows (aspect ratio about 10) degrade the surface-differentiated
-  // m-terms of core/basic_flow (m1-3 RMS error 6.3 % on the 1000-panel hemisphere, against the 2 % its test
-  // accepts on the uniform mesh).
+  // runs should start the free-surface grid with the same size (seakeeping::waterlinePanelHeight, the
+  // zero-speed default). The default grading is 0.75, not 1: the flat waterline rows of grading 1 (aspect
+  // ratio about 10) degrade the surface-differentiated m-terms of core/basic_flow (m1-3 RMS error 6.3 % on
+  // the 1000-panel hemisphere, 1.2 % at grading 0.75 and 1200 panels, 0.9 % uniform; its test accepts 2 %),
+  // and grading 0.75 at the default 1200 panels meets Hulme within 4 % at K a 0.2-3
+  // (docs/seakeeping-hemisphere.md, "Defaults at zero speed").
   const auto wetAngle = [&](int i) {
     const double u = static_cast<double>(i) / wetRows;
     return thetaWater * ((1.0 - grading) * u + grading * std::sin(0.5 * kPi * u));

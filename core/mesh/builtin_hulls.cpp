@@ -95,9 +95,9 @@ std::string builtinHullSpecHelp() {
          "  sphere:r=1                   closed sphere, centred at the origin, fully submerged (no "
          "waterline);\n"
          "                               with --draft it floats with its bottom at -draft\n"
-         "  hemisphere:r=1,grading=0     floating hemisphere, centre on the waterline (draft r, at most r);\n"
-         "                               grading=1 clusters the rows toward the waterline (with\n"
-         "                               --fs-first-spacing hull-row for short-wave seakeeping)\n"
+         "  hemisphere:r=1,grading=0.75  floating hemisphere, centre on the waterline (draft r, at most r);\n"
+         "                               grading in [0, 1] clusters the rows toward the waterline (0\n"
+         "                               uniform, 1 half-sine; docs/seakeeping-hemisphere.md)\n"
          "  spheroid:a=5,b=1             prolate spheroid, axis along x on the waterline (draft b)\n"
          "  cylinder:r=1,draft=2,grading=0.5\n"
          "                               vertical surface-piercing cylinder, height 2*draft; grading=1\n"
@@ -105,8 +105,8 @@ std::string builtinHullSpecHelp() {
          "                               --fs-first-spacing hull-row for short-wave drift, docs/drift.md)\n"
          "  box:L=10,B=4,T=2             rectangular barge, depth 2*T\n"
          "Defaults are the values shown. --panels sets the target wetted panel count (defaults: s175 2000,\n"
-         "wigley 1000, sphere 800, cylinder 800, box/hemisphere/spheroid 600); --trim is positive bow down,\n"
-         "about midship on the waterline.";
+         "wigley 1000, hemisphere 1200, sphere 800, cylinder 800, box/spheroid 600); --trim is positive bow\n"
+         "down, about midship on the waterline.";
 }
 
 BuiltinHull makeBuiltinHull(const ParameterSpec& spec, const HullMeshOptions& options) {

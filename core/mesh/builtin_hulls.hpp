@@ -12,6 +12,13 @@
 
 namespace helmwave::mesh {
 
+/// Default waterline grading of the built-in hemisphere's wet rows [-] (0 uniform in the polar angle, 1
+/// half-sine clustering toward the waterline) and its default wetted panel count: together with the
+/// zero-speed free-surface start from the hull's top row they meet Hulme (1982) within 4 % over K a 0.2-3
+/// (docs/seakeeping-hemisphere.md, "Defaults at zero speed").
+inline constexpr double kHemisphereDefaultGrading = 0.75;
+inline constexpr int kHemisphereDefaultPanels = 1200;
+
 /// Meshing options for a built-in hull.
 struct HullMeshOptions {
   /// Target number of wetted panels (the result is close to it, not exact); nullopt = the hull's default.

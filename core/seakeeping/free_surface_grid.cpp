@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <vector>
@@ -174,9 +175,9 @@ mesh::VertexMatrix meshWaterline(const mesh::PanelMesh& wetted) {
   return loopPoints;
 }
 
-double waterlinePanelHeight(const mesh::PanelMesh& wetted) {
+std::optional<double> findWaterlinePanelHeight(const mesh::PanelMesh& wetted) {
   if (wetted.empty())
-    throw MeshError("waterline panel height: the wetted mesh has no panels");
+    return std::nullopt;
   const auto [low, high] = wetted.bounds();
   const double tolerance = 1e-9 * (high - low).norm();
   double heightSum = 0.0;
@@ -198,8 +199,16 @@ double waterlinePanelHeight(const mesh::PanelMesh& wetted) {
     }
   }
   if (count == 0)
-    throw MeshError("waterline panel height: no wetted panel has an edge on z = 0 (is the hull floating?)");
+    return std::nullopt;
   return heightSum / count;
+}
+
+double waterlinePanelHeight(const mesh::PanelMesh& wetted) {
+  if (wetted.empty())
+    throw MeshError("waterline panel height: the wetted mesh has no panels");
+  if (const std::optional<double> height = findWaterlinePanelHeight(wetted))
+    return *height;
+  throw MeshError("waterline panel height: no wetted panel has an edge on z = 0 (is the hull floating?)");
 }
 
 FreeSurfaceGridOptions withAutomaticGridValues(FreeSurfaceGridOptions options, bool movingFrame) {
@@ -292,7 +301,9 @@ FreeSurfaceGrid::FreeSurfaceGrid(const mesh::VertexMatrix& waterline, double rad
 
   // Radial stations: s_0 = 0, spacing grows from the first spacing to the maximum, ends at the domain size.
   const double meanSegment = perimeter / static_cast<double>(around_);
-  const double firstSpacing = options.firstSpacing > 0.0 ? options.firstSpacing : meanSegment;
+  double firstSpacing = options.firstSpacing > 0.0 ? options.firstSpacing : meanSegment;
+  if (options.firstSpacingAtMostSegment)
+    firstSpacing = std::min(firstSpacing, meanSegment);
   maximumRadialSpacing_ = resolvedWaveLength / options.panelsPerWavelength;
   domainSize_ =
       std::max(options.domainWavelengths * radiatedWaveLength, options.minimumDomainLengths * extent);
@@ -326,6 +337,7 @@ FreeSurfaceGrid::FreeSurfaceGrid(const mesh::VertexMatrix& waterline, double rad
     s *= stretch;
   domainSize_ = stations.back();
   radial_ = static_cast<int>(stations.size()) - 1;
+  firstRadialSpacing_ = stations.size() > 1 ? stations[1] : domainSize_;
 
   // Vertices (i, k) -> k * around + i, panels (i, k) with normal -z. Offset rings: the radius along ray i
   // at which the distance to the waterline is s_k, and at least a quarter of the station step beyond the

@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <optional>
 #include <vector>
 
 #include "core/mesh/panel_mesh.hpp"
@@ -48,6 +49,10 @@ struct FreeSurfaceGridOptions {
   /// hemisphere's heave damping at K a = 3 goes from +14 % to +3 % against Hulme;
   /// docs/seakeeping-hemisphere.md).
   double firstSpacing = 0.0;
+  /// When firstSpacing is given: use at most the mean waterline segment length (the automatic zero-speed
+  /// start from the hull's top row, TimeDomainOptions::firstSpacingFromHullRowAtZeroSpeed, never makes the
+  /// first ring wider than the segment-length start would).
+  bool firstSpacingAtMostSegment = false;
   /// Broadband grids (radiation curves): distance from the waterline [m] out to which the radial spacing is
   /// capped at resolvedWaveLength / panelsPerWavelength; beyond it the spacing keeps growing by growthRatio
   /// up to radiatedWaveLength / panelsPerWavelength, so that the long waves of the band are resolved out to
@@ -101,6 +106,9 @@ mesh::VertexMatrix meshWaterline(const mesh::PanelMesh& wetted);
 /// reaches z = 0 (a submerged body).
 double waterlinePanelHeight(const mesh::PanelMesh& wetted);
 
+/// The same, or nothing when no panel has an edge on z = 0 (a submerged body) or the mesh is empty.
+std::optional<double> findWaterlinePanelHeight(const mesh::PanelMesh& wetted);
+
 /// The free-surface grid and its difference operators.
 class FreeSurfaceGrid {
  public:
@@ -131,6 +139,8 @@ class FreeSurfaceGrid {
   double minimumSpacing() const { return minimumSpacing_; }
   /// Largest radial spacing [m].
   double maximumRadialSpacing() const { return maximumRadialSpacing_; }
+  /// Radial width of the first ring, the one that meets the hull at the waterline [m].
+  double firstRadialSpacing() const { return firstRadialSpacing_; }
 
   /// The matrix D (#panels square) with (D f)_p ~ W . grad f at panel p for a uniform horizontal velocity
   /// W = (wx, wy) [m/s], by first-order upwind differences: each row uses the panel and the two grid
@@ -160,6 +170,7 @@ class FreeSurfaceGrid {
   double beachStart_ = 0.0;
   double minimumSpacing_ = 0.0;
   double maximumRadialSpacing_ = 0.0;
+  double firstRadialSpacing_ = 0.0;
 };
 
 }  // namespace helmwave::seakeeping

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "core/basic_flow/basic_flow.hpp"
@@ -74,8 +75,15 @@ TimeDomainEngine::TimeDomainEngine(const SeakeepingBody& body, double omegaE, do
   // Broadband runs keep the rest values (the resolution their curves were validated with) at any speed.
   FreeSurfaceGridOptions gridOptions =
       withAutomaticGridValues(options.grid, band == nullptr && hasConvectedFreeSurface(options));
-  if (options.firstSpacingFromHullRow && gridOptions.firstSpacing == 0.0)
+  if (options.firstSpacingFromHullRow && gridOptions.firstSpacing == 0.0) {
     gridOptions.firstSpacing = waterlinePanelHeight(body.wetted.mesh);
+  } else if (options.firstSpacingFromHullRowAtZeroSpeed && gridOptions.firstSpacing == 0.0 &&
+             !hasSteadyFlow(options)) {
+    if (const std::optional<double> height = findWaterlinePanelHeight(body.wetted.mesh)) {
+      gridOptions.firstSpacing = *height;
+      gridOptions.firstSpacingAtMostSegment = true;
+    }
+  }
   if (band != nullptr)
     gridOptions.fineZoneDistance = band->fineZoneDistance;
   grid_ = std::make_unique<FreeSurfaceGrid>(waterline, radiatedWaveLength, resolved, gridOptions);
@@ -188,6 +196,7 @@ TimeDomainEngine::TimeDomainEngine(const SeakeepingBody& body, double omegaE, do
   report_.beachWavelengths = gridOptions_.beachWavelengths;
   report_.domainSize = grid_->domainSize();
   report_.beachStart = grid_->beachStart();
+  report_.firstSpacing = grid_->firstRadialSpacing();
   report_.matrixBytes = problem_->memoryBytes();
   report_.linearisation = linearisationName(options.linearisation);
   report_.solvePrecision = options.solvePrecision == bem::SolvePrecision::Single ? "single" : "double";

@@ -138,6 +138,14 @@ struct TimeDomainOptions {
   /// order in their size (hemisphere:grading=1: heave damping at K a = 3 +3 % against Hulme instead of +14 %;
   /// docs/seakeeping-hemisphere.md).
   bool firstSpacingFromHullRow = false;
+  /// At zero speed (no steady flow), when grid.firstSpacing is 0 and firstSpacingFromHullRow is false: start
+  /// the free-surface grid at the hull's top-row height when that is shorter than the waterline segment (the
+  /// automatic default). The junction error is first order in the size of the panels on both sides of the
+  /// waterline: on the MSS tanker (top row 0.80 m, segments 2.3 m) sway damping at T 11.48 s goes from -8.7 %
+  /// to -4.8 % against WAMIT, on the default hemisphere (grading 0.75) heave damping at K a = 3 from +12 % to
+  /// +4 % against Hulme (docs/seakeeping-hemisphere.md, "Defaults at zero speed"). Forward-speed grids keep
+  /// the segment-length start they were validated with (Wigley III, S-175). false: the segment length always.
+  bool firstSpacingFromHullRowAtZeroSpeed = true;
   /// Time steps per (encounter) period [-].
   int stepsPerPeriod = 50;
   /// Simulated periods [-].
@@ -223,6 +231,9 @@ struct DiscretisationReport {
   double beachWavelengths = 0.0;
   double domainSize = 0.0;
   double beachStart = 0.0;
+  /// Radial width of the free-surface ring at the waterline [m] (FreeSurfaceGridOptions::firstSpacing, or
+  /// the automatic choice).
+  double firstSpacing = 0.0;
   double setupSeconds = 0.0;
   double stepSeconds = 0.0;
   int steps = 0;

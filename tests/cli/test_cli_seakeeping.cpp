@@ -79,8 +79,8 @@ TEST(CliSeakeeping, BadInputsAreOneLineErrors) {
 // Short waves through the CLI: heave of the unit hemisphere at K a = 3 (omega = sqrt(3 g)) with the mesh
 // graded toward the waterline and the free surface starting at the top hull row
 // (docs/seakeeping-hemisphere.md): Hulme a33 = 0.4111, b33 = 0.0452; measured 0.4253 (+3.5%), 0.0466 (+3.1%)
-// on 576 panels, 20 periods. Tolerance 5% (the issue's); the default first spacing on the same hull gives b33
-// about +10% and fails. A bad value of the option is a one-line error naming it.
+// on 576 panels, 20 periods. Tolerance 5% (the issue's); `--fs-first-spacing segment` on the same hull gives
+// b33 about +10% and fails. A bad value of the option is a one-line error naming it.
 TEST(CliSeakeeping, RadiationShortWavesWithGradedHullMeetHulme) {
   const double omega = std::sqrt(3.0 * 9.80665);
   const CliRun r =
@@ -95,6 +95,29 @@ TEST(CliSeakeeping, RadiationShortWavesWithGradedHullMeetHulme) {
       runCli("radiation --hull hemisphere:r=1 --dof heave --omega 2 --fs-first-spacing wide", true);
   EXPECT_NE(bad.exitCode, 0);
   EXPECT_NE(bad.output.find("--fs-first-spacing"), std::string::npos) << bad.output;
+}
+
+// The same point with no numerical flags at all: the built-in hemisphere's defaults (grading 0.75, 1200
+// panels) and the zero-speed free-surface start from the hull's top row (0.028 m, a third of the 0.092 m
+// waterline segment) meet Hulme within 5 % (measured a33 +2.4 %, b33 +4.0 %; the defaults before 24 Dec gave
+// b33 +13.5 %). `--fs-first-spacing segment` restores the segment start (b33 +9.0 %). About 15 s.
+TEST(CliSeakeeping, RadiationShortWavesAtTheDefaultsMeetHulme) {
+  const double omega = std::sqrt(3.0 * 9.80665);
+  const std::string command =
+      "radiation --hull hemisphere:r=1 --dof heave --omega " + std::to_string(omega) + " --rho 1000 --json";
+  const CliRun r = runCli(command);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const auto json = nlohmann::json::parse(r.output);
+  const double displaced = 1000.0 * 2.0 / 3.0 * M_PI;
+  EXPECT_NEAR(json["added_mass"].get<double>() / displaced / 0.4111, 1.0, 0.05);
+  EXPECT_NEAR(json["damping"].get<double>() / (displaced * omega) / 0.0452, 1.0, 0.05);
+  const double firstSpacing = json["free_surface_grid"]["first_spacing_m"].get<double>();
+  EXPECT_NEAR(firstSpacing, 0.028, 0.002);
+  const CliRun segment = runCli(command + " --fs-first-spacing segment");
+  ASSERT_EQ(segment.exitCode, 0) << segment.output;
+  const auto segmentJson = nlohmann::json::parse(segment.output);
+  EXPECT_NEAR(segmentJson["free_surface_grid"]["first_spacing_m"].get<double>(), 2.0 * M_PI / 68.0, 0.005);
+  EXPECT_GT(segmentJson["damping"].get<double>() / json["damping"].get<double>(), 1.03);
 }
 
 TEST(CliRadiation, AnUnsettledResultSaysSoOnStderr) {

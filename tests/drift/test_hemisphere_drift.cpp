@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "core/common/conventions.hpp"
@@ -31,8 +32,11 @@ struct HemisphereDrift {
 
 HemisphereDrift floatingHemisphere(double ka, const std::array<bool, 6>& freeModes, bool graded = false,
                                    int panels = 600, int stepsPerPeriod = 0, int periods = 20,
-                                   double rampPeriods = 0.0) {
-  seakeeping::SeakeepingBody body = helmwave::testing::unitHemisphere(panels, graded);
+                                   double rampPeriods = 0.0, const char* spec = nullptr,
+                                   bool hullRow = false) {
+  seakeeping::SeakeepingBody body = spec != nullptr
+                                        ? helmwave::testing::unitHemisphere(panels, std::string(spec))
+                                        : helmwave::testing::unitHemisphere(panels, graded);
   const double mass = kRho * seakeeping::computeHydrostatics(body.wetted.mesh).volume;
   body.reference = Eigen::Vector3d(0.0, 0.0, -0.2);
   body.mass = seakeeping::rigidBodyMass(mass, Eigen::Vector3d(0.5, 0.5, 0.5));
@@ -43,7 +47,7 @@ HemisphereDrift floatingHemisphere(double ka, const std::array<bool, 6>& freeMod
   if (rampPeriods > 0.0)
     options.rampPeriods = rampPeriods;
   options.stepsPerPeriod = stepsPerPeriod;  // 0: automatic, as the CLI
-  options.firstSpacingFromHullRow = graded;
+  options.firstSpacingFromHullRow = graded || hullRow;
   waves::RegularWaveParameters wave;
   wave.amplitude = 0.02;
   wave.omega = std::sqrt(ka * kGravity);
@@ -73,7 +77,7 @@ HemisphereDrift floatingHemisphere(double ka, const std::array<bool, 6>& freeMod
 }  // namespace
 
 // Head seas travelling towards -x: the drift pushes the body towards -x. Surge and heave free at K a = 1
-// (near the heave resonance, RAO 1.85), the default 600-panel mesh and the automatic 40 steps per period:
+// (near the heave resonance, RAO 1.85), the uniform 600-panel mesh and the automatic 40 steps per period:
 // near and far field within 8 % (measured 5.2 %; 1.8 % at 5400 panels), with the motion term a large part of
 // the near field. Before the body velocity was taken at the step's instant (docs/drift.md, "The body
 // velocity at the step's instant") they differed by 12 % here. 1 s.
@@ -122,9 +126,26 @@ TEST(HemisphereDrift, PitchFreeGradedMeshMatchesFarFieldOverKaRange) {
   }
 }
 
+// Surge, heave and pitch free on the built-in hemisphere at its defaults (hemisphere:r=1: grading 0.75,
+// 1200 panels; the zero-speed free-surface start from the hull's top row), automatic steps: the issue's
+// acceptance, near and far field within 5 % over K a 0.75-2 (measured 4.6, 0.1, 4.4, 3.1 and 1.4 % at K a
+// 0.75, 1, 1.25, 1.5 and 2; at K a 0.5 both are 0.001 of the peak and the ratio means nothing). The
+// uniform 600-panel mesh of the earlier default gave 5-21 %. About 50 s.
+TEST(HemisphereDrift, PitchFreeDefaultMeshMatchesFarFieldOverKaRange) {
+  for (const double ka : {0.75, 1.0, 1.25, 1.5, 2.0}) {
+    const HemisphereDrift drift =
+        floatingHemisphere(ka, {{true, false, true, false, true, false}}, false,
+                           mesh::kHemisphereDefaultPanels, 0, 20, 0.0, "hemisphere:r=1");
+    EXPECT_LT(drift.nearField, 0.0) << ka;
+    EXPECT_NEAR(drift.nearField / drift.farField, 1.0, 0.05) << ka;
+  }
+}
+
 // Diagnostic sweep (not in CI): HW_KA (one K a), HW_MODES (six 0/1 flags, surge..yaw), HW_GRADED,
 // HW_PANELS, HW_STEPS (steps per period, default automatic), HW_PERIODS (default 20), HW_RAMP (ramp periods,
-// default that of TimeDomainOptions) select the case; docs/drift.md lists what it gave.
+// default that of TimeDomainOptions), HW_SPEC (a hemisphere spec such as hemisphere:r=1,grading=0.75, instead
+// of HW_GRADED) and HW_HULL_ROW (the first free-surface spacing from the hull's top row) select the case;
+// docs/drift.md lists what it gave.
 TEST(HemisphereDrift, DISABLED_Sweep) {
   const char* list = std::getenv("HW_KA");
   std::array<bool, 6> modes{{true, false, true, false, true, false}};
@@ -136,5 +157,6 @@ TEST(HemisphereDrift, DISABLED_Sweep) {
     floatingHemisphere(ka, modes, std::getenv("HW_GRADED") != nullptr, panels,
                        std::getenv("HW_STEPS") ? std::atoi(std::getenv("HW_STEPS")) : 0,
                        std::getenv("HW_PERIODS") ? std::atoi(std::getenv("HW_PERIODS")) : 20,
-                       std::getenv("HW_RAMP") ? std::atof(std::getenv("HW_RAMP")) : 0.0);
+                       std::getenv("HW_RAMP") ? std::atof(std::getenv("HW_RAMP")) : 0.0,
+                       std::getenv("HW_SPEC"), std::getenv("HW_HULL_ROW") != nullptr);
 }

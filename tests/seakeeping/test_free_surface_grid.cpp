@@ -292,7 +292,7 @@ TEST(FreeSurfaceGrid, MeshWaterlineIsTheHullBoundaryLoop) {
 TEST(FreeSurfaceGrid, WaterlinePanelHeightIsTheTopHullRow) {
   mesh::HullMeshOptions options;
   options.targetPanels = 324;
-  const auto uniform = mesh::makeBuiltinHull(ParameterSpec::parse("hemisphere:r=1"), options);
+  const auto uniform = mesh::makeBuiltinHull(ParameterSpec::parse("hemisphere:r=1,grading=0"), options);
   EXPECT_NEAR(waterlinePanelHeight(uniform.wetted.mesh), std::cos(8.0 * kPi / 18.0), 1e-12);
   const auto graded = mesh::makeBuiltinHull(ParameterSpec::parse("hemisphere:r=1,grading=1"), options);
   const double theta8 = 0.5 * kPi * std::sin(8.0 * kPi / 18.0);

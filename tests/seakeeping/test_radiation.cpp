@@ -54,8 +54,8 @@ enum class Junction {
   /// hull's
   /// waterline panels (the method of docs/seakeeping-hemisphere.md).
   Graded,
-  /// Graded hull rows, first free-surface ring as wide as a waterline segment (the grid default, about 7-8
-  /// times the graded size here).
+  /// Graded hull rows, first free-surface ring as wide as a waterline segment (the forward-speed default,
+  /// about 7-8 times the graded size here).
   Segment,
   /// Uniform hull rows and the segment-wide first ring: the earlier method (and the uniform hull the
   /// forward-speed tests below were written for).
@@ -75,6 +75,8 @@ Coefficients radiate(int mode, double ka, TimeDomainOptions options, int panels 
   const SeakeepingBody body = hemisphere(panels, junction != Junction::Uniform);
   if (junction == Junction::Graded && options.grid.firstSpacing == 0.0)
     options.grid.firstSpacing = waterlinePanelHeight(body.wetted.mesh);
+  if (junction != Junction::Graded)
+    options.firstSpacingFromHullRowAtZeroSpeed = false;  // the segment-wide first ring
   const double omega = std::sqrt(ka * kGravity / kRadius);
   const RadiationResult result = runRadiation(body, mode, omega, 0.01, options);
   const double displacedMass = kRho * 2.0 / 3.0 * kPi * std::pow(kRadius, 3);

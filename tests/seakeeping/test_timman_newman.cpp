@@ -79,6 +79,9 @@ TimeDomainOptions coarseOptions(
   // panels (ray rings: 0.44 / 0.35 / 0.21 and 2.24 / 0.90 / 0.94), against tolerances of about 0.75 and 4.3;
   // the 1200-panel runs take 70 s each, too long for this suite (docs/seakeeping.md, free-surface grid).
   options.grid.offsetRings = false;
+  // The segment-length first ring at every speed, so that U = 0 and U -> 0 share one grid (the automatic
+  // zero-speed start from the hull's top row would differ).
+  options.firstSpacingFromHullRowAtZeroSpeed = false;
   return options;
 }
 
