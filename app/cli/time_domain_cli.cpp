@@ -28,6 +28,13 @@ void addTimeDomainNumericsOptions(CLI::App* command, seakeeping::TimeDomainOptio
                    "--omega-range, 8 at forward speed; docs/seakeeping-convergence.md)")
       ->capture_default_str();
   command
+      ->add_option("--fs-panels-around", numerics.grid.panelsAround,
+                   "target number of free-surface panels around the waterline (0 = automatic: one per "
+                   "waterline segment of the hull mesh, at least 32); each segment is split into the same "
+                   "whole number of parts")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  command
       ->add_option("--fs-domain", numerics.grid.domainWavelengths,
                    "free-surface extent [wave lengths] (0 = automatic: 3 at zero speed, 2 at forward speed "
                    "and with --omega-range; at least 1 ship length)")

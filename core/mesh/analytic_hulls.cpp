@@ -239,12 +239,14 @@ ClosedShape makeCylinder(const ParameterSpec& spec, const HullMeshOptions& optio
   spec.allowOnly({"r", "draft", "grading"});
   const double r = spec.positiveNumber("r", 1.0);
   const double designDraft = spec.positiveNumber("draft", 2.0);
-  // Cosine clustering weight of the wet rows toward the keel corner and the waterline: 0 uniform, 0.5 (the
-  // default mesh), 1 full cosine (top row pi^2 / (4 n^2) of the draught for n rows: 0.022 m on the default
-  // 800-panel r = 1, draft 4 cylinder). With the free-surface grid starting at the same size
-  // (--fs-first-spacing hull-row) the panels on both sides of the hull/free-surface junction shrink, whose
-  // error is first order in their size: the drift at k a 2 goes from -6.1 % to +1.0 % (docs/drift.md).
-  const double grading = spec.number("grading", 0.5);
+  // Cosine clustering weight of the wet rows toward the keel corner and the waterline: 0 uniform, 0.5, 1 full
+  // cosine (the default; top row pi^2 / (4 n^2) of the draught for n rows: 0.022 m on an 800-panel r = 1,
+  // draft 4 cylinder). With the free-surface grid starting at the same size (the zero-speed default) the
+  // panels on both sides of the hull/free-surface junction shrink, whose error is first order in their size:
+  // the drift at k a 2 goes from -6.1 % to +1.0 % (docs/drift.md). With grading 1 and the default 2400 panels
+  // the fixed cylinder's drift is within 2.4 % (near field) and 3.7 % (far field) of MacCamy-Fuchs over
+  // k a 0.5-3 (docs/drift.md, "The cylinder at the defaults").
+  const double grading = spec.number("grading", kCylinderDefaultGrading);
   if (!(grading >= 0.0 && grading <= 1.0)) {
     throw InputError(
         "invalid spec '" + spec.text() +
@@ -256,10 +258,10 @@ ClosedShape makeCylinder(const ParameterSpec& spec, const HullMeshOptions& optio
   shape.length = 2.0 * r;
   shape.beam = 2.0 * r;
   shape.draft = resolveDraft(options, designDraft, height, spec.text());
-  const int panels = targetPanelCount(options, 800, spec.text());
+  const int panels = targetPanelCount(options, kCylinderDefaultPanels, spec.text());
   shape.description = "vertical cylinder r=" + number(r) + " m, draft " + number(shape.draft) +
                       " m, height " + number(height) + " m" +
-                      (grading != 0.5 ? ", waterline grading " + number(grading) : "");
+                      (grading != kCylinderDefaultGrading ? ", waterline grading " + number(grading) : "");
   const double wetArea = 2.0 * kPi * r * shape.draft + kPi * r * r;
   const double spacing = std::sqrt(wetArea / panels);
   const int longitudes = multipleOf(4, 2.0 * kPi * r / spacing);

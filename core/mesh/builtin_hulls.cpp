@@ -99,13 +99,14 @@ std::string builtinHullSpecHelp() {
          "                               grading in [0, 1] clusters the rows toward the waterline (0\n"
          "                               uniform, 1 half-sine; docs/seakeeping-hemisphere.md)\n"
          "  spheroid:a=5,b=1             prolate spheroid, axis along x on the waterline (draft b)\n"
-         "  cylinder:r=1,draft=2,grading=0.5\n"
-         "                               vertical surface-piercing cylinder, height 2*draft; grading=1\n"
-         "                               clusters the rows toward the keel and the waterline (with\n"
-         "                               --fs-first-spacing hull-row for short-wave drift, docs/drift.md)\n"
+         "  cylinder:r=1,draft=2,grading=1\n"
+         "                               vertical surface-piercing cylinder, height 2*draft; grading in\n"
+         "                               [0, 1] clusters the rows toward the keel and the waterline (0\n"
+         "                               uniform, 1 full cosine; docs/drift.md)\n"
          "  box:L=10,B=4,T=2             rectangular barge, depth 2*T\n"
          "Defaults are the values shown. --panels sets the target wetted panel count (defaults: s175 2000,\n"
-         "wigley 1000, hemisphere 1200, sphere 800, cylinder 800, box/spheroid 600); --trim is positive bow\n"
+         "wigley 1000, hemisphere 1200, cylinder 2400, sphere 800, box/spheroid 600); --trim is positive "
+         "bow\n"
          "down, about midship on the waterline.";
 }
 

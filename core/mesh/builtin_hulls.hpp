@@ -18,6 +18,12 @@ namespace helmwave::mesh {
 /// (docs/seakeeping-hemisphere.md, "Defaults at zero speed").
 inline constexpr double kHemisphereDefaultGrading = 0.75;
 inline constexpr int kHemisphereDefaultPanels = 1200;
+/// Default cosine clustering of the built-in vertical cylinder's wet rows toward the keel corner and the
+/// waterline [-] and its default wetted panel count: with the zero-speed free-surface start from the hull's
+/// top row the fixed cylinder's mean drift is within 2.4 % (near field) and 3.7 % (far field) of
+/// MacCamy-Fuchs over k a 0.5-3 (docs/drift.md, "The cylinder at the defaults").
+inline constexpr double kCylinderDefaultGrading = 1.0;
+inline constexpr int kCylinderDefaultPanels = 2400;
 
 /// Meshing options for a built-in hull.
 struct HullMeshOptions {

@@ -33,13 +33,17 @@ struct CylinderRun {
   bool settled = false;
 };
 
-/// The numerics of one fixed-cylinder run; the defaults are those of `helmwave-cli seakeeping --hull
-/// cylinder:r=1,draft=4` (800 panels, automatic time step) with 20 periods.
+/// The numerics of one fixed-cylinder run; the defaults are the mesh and grid most tests here were written
+/// for, the CLI's defaults before 24 Dec (seventeenth session): `cylinder:r=1,draft=4,grading=0.5`, 800
+/// panels, the free-surface grid from the waterline segment, automatic time step, 20 periods. atTheDefaults()
+/// gives today's CLI defaults.
 struct CylinderCase {
-  std::string spec = "cylinder:r=1,draft=4";
+  std::string spec = "cylinder:r=1,draft=4,grading=0.5";
   int hullPanels = 800;
   /// Start the free-surface grid at the height of the hull's top row (--fs-first-spacing hull-row).
   bool firstSpacingFromHullRow = false;
+  /// The zero-speed automatic start from the hull's top row (--fs-first-spacing auto, the CLI default).
+  bool firstSpacingFromHullRowAtZeroSpeed = false;
   /// Control-cylinder radius [m] (0: the default of core/drift).
   double controlRadius = 0.0;
   seakeeping::FreeSurfaceGridOptions grid;
@@ -61,6 +65,17 @@ CylinderCase gradedWaterline(int hullPanels = 800) {
   return graded;
 }
 
+/// `helmwave-cli seakeeping --hull cylinder:r=1,draft=4` with no numerical flags (grading 1, 2400 panels, the
+/// zero-speed free-surface start from the hull's top row, 14 periods).
+CylinderCase atTheDefaults() {
+  CylinderCase defaults;
+  defaults.spec = "cylinder:r=1,draft=4";
+  defaults.hullPanels = mesh::kCylinderDefaultPanels;
+  defaults.firstSpacingFromHullRowAtZeroSpeed = true;
+  defaults.periods = seakeeping::TimeDomainOptions{}.periods;
+  return defaults;
+}
+
 CylinderRun runFixedCylinder(double ka, const CylinderCase& numerics = {}) {
   mesh::HullMeshOptions meshOptions;
   meshOptions.targetPanels = numerics.hullPanels;
@@ -74,6 +89,7 @@ CylinderRun runFixedCylinder(double ka, const CylinderCase& numerics = {}) {
   options.periods = numerics.periods;
   options.stepsPerPeriod = numerics.stepsPerPeriod;
   options.firstSpacingFromHullRow = numerics.firstSpacingFromHullRow;
+  options.firstSpacingFromHullRowAtZeroSpeed = numerics.firstSpacingFromHullRowAtZeroSpeed;
   options.grid = numerics.grid;
   waves::RegularWaveParameters wave;
   wave.amplitude = 0.05;
@@ -131,10 +147,10 @@ TEST(MacCamyFuchsOracle, FarFieldFormulaAgreesWithNearField) {
   }
 }
 
-// k a = 1 (wave length 2 pi a), default numerics and the default 800-panel mesh: near field within 5 % of the
-// exact value (measured -3.6 %; a sign error in either term or a missing waterline term is off by > 30 %),
-// far field within 8 % (measured -4.6 %: it falls with the control radius, docs/drift.md), the transverse
-// force and yaw moment zero by symmetry, the period-to-period spread small.
+// k a = 1 (wave length 2 pi a), the 800-panel grading-0.5 mesh (the default before 24 Dec): near field within
+// 5 % of the exact value (measured -3.6 %; a sign error in either term or a missing waterline term is off by
+// > 30 %), far field within 8 % (measured -4.6 %: it falls with the control radius, docs/drift.md), the
+// transverse force and yaw moment zero by symmetry, the period-to-period spread small.
 TEST(CylinderDrift, FixedCylinderMatchesMacCamyFuchsAtKaOne) {
   const CylinderRun run = runFixedCylinder(1.0);
   EXPECT_NEAR(run.nearField / run.exact, 1.0, 0.05);
@@ -149,8 +165,8 @@ TEST(CylinderDrift, FixedCylinderMatchesMacCamyFuchsAtKaOne) {
 // waterline and the free-surface grid starting at the top row's height (docs/drift.md, "Measured accuracy"),
 // the near field is within 5 % at both (measured -0.7 % and -1.5 %) and the far field within 5 % at k a = 2
 // (-3.4 %) and 10 % at k a = 3 (-7.6 %: the scattered wave is 10 % weak with 32 panels around, 10.7 per wave
-// length). The default mesh gives -7.9 % / -13.9 % and -5.6 % / -15.3 %. At k a = 2 the transient detector
-// still flags the 20-period record (it settles after 31 s, with the same drift to 0.1 %), so the
+// length). The grading-0.5 mesh gives -7.9 % / -13.9 % and -5.6 % / -15.3 %. At k a = 2 the transient
+// detector still flags the 20-period record (it settles after 31 s, with the same drift to 0.1 %), so the
 // period-to-period spread is checked instead. About 3 s per run.
 TEST(CylinderDrift, GradedWaterlineMatchesMacCamyFuchsAtShortWaves) {
   for (const double ka : {2.0, 3.0}) {
@@ -162,8 +178,22 @@ TEST(CylinderDrift, GradedWaterlineMatchesMacCamyFuchsAtShortWaves) {
   }
 }
 
-// Diagnostics (not in CI; scripts/validate-drift): the issue's range k a 0.5-3 on the default mesh and on
-// the waterline-graded one, at 800 and 1600 panels.
+// The issue's acceptance at the CLI defaults (grading 1, 2400 panels, the zero-speed free-surface start from
+// the hull's top row): near and far field within 5 % of MacCamy-Fuchs at k a 0.5, 1 and 3 (measured +1.5 /
+// +1.4 %, +2.4 / +2.3 % and -1.1 / -3.7 %; the whole range 0.5-3 in docs/drift.md, "The cylinder at the
+// defaults"). The defaults before 24 Dec (grading 0.5, 800 panels, the segment start) gave a far field of
+// -15 % at k a 3. About 30 s.
+TEST(CylinderDrift, DefaultsMatchMacCamyFuchsOverKaRange) {
+  for (const double ka : {0.5, 1.0, 3.0}) {
+    const CylinderRun run = runFixedCylinder(ka, atTheDefaults());
+    EXPECT_NEAR(run.nearField / run.exact, 1.0, 0.05) << "k a " << ka;
+    EXPECT_NEAR(run.farField / run.exact, 1.0, 0.05) << "k a " << ka;
+    EXPECT_LT(std::abs(run.nearFieldSway), 1e-3 * run.exact);
+  }
+}
+
+// Diagnostics (not in CI; scripts/validate-drift): the issue's range k a 0.5-3 on the grading-0.5 mesh and on
+// the waterline-graded one, at 800 and 1600 panels, and at the CLI defaults.
 TEST(CylinderDrift, DISABLED_KaRange) {
   for (const int panels : {800, 1600}) {
     CylinderCase plain;
@@ -172,6 +202,8 @@ TEST(CylinderDrift, DISABLED_KaRange) {
       for (const double ka : {0.5, 1.0, 1.5, 2.0, 2.5, 3.0})
         runFixedCylinder(ka, numerics);
   }
+  for (const double ka : {0.5, 1.0, 1.5, 2.0, 2.5, 3.0})
+    runFixedCylinder(ka, atTheDefaults());
 }
 
 TEST(CylinderDrift, DISABLED_WaterlineElevationChoice) {
@@ -189,10 +221,11 @@ TEST(CylinderDrift, DISABLED_WaterlineElevationChoice) {
 namespace {
 
 /// One case from the environment: HW_KA (comma list of k a, default 1), HW_SPEC (hull spec), HW_PANELS (hull
-/// panels, default 800), HW_HULL_ROW (set: free-surface grid from the hull's top row), HW_RADIUS (control
-/// radius [m]), HW_STEPS (steps per period), HW_PERIODS, HW_FS_PPW, HW_FS_AROUND, HW_FS_FIRST [m],
-/// HW_FS_GROWTH, HW_FS_DOMAIN, HW_FS_BEACH (FreeSurfaceGridOptions), HW_ELEVATION (first | source),
-/// HW_SOURCE_VELOCITY (set: HullVelocity::SourceDerivative).
+/// panels, default 800), HW_HULL_ROW (set: free-surface grid from the hull's top row), HW_AUTO_FIRST (set:
+/// the zero-speed automatic start from the top row, the CLI default), HW_RADIUS (control radius [m]),
+/// HW_STEPS (steps per period), HW_PERIODS, HW_FS_PPW, HW_FS_AROUND, HW_FS_FIRST [m], HW_FS_GROWTH,
+/// HW_FS_DOMAIN, HW_FS_BEACH (FreeSurfaceGridOptions), HW_ELEVATION (first | source), HW_SOURCE_VELOCITY
+/// (set: HullVelocity::SourceDerivative).
 CylinderCase caseFromEnvironment() {
   const auto number = [](const char* name, double fallback) {
     const char* text = std::getenv(name);
@@ -203,6 +236,7 @@ CylinderCase caseFromEnvironment() {
     numerics.spec = spec;
   numerics.hullPanels = static_cast<int>(number("HW_PANELS", 800));
   numerics.firstSpacingFromHullRow = std::getenv("HW_HULL_ROW") != nullptr;
+  numerics.firstSpacingFromHullRowAtZeroSpeed = std::getenv("HW_AUTO_FIRST") != nullptr;
   numerics.controlRadius = number("HW_RADIUS", 0.0);
   numerics.stepsPerPeriod = static_cast<int>(number("HW_STEPS", 0));
   numerics.periods = static_cast<int>(number("HW_PERIODS", 20));

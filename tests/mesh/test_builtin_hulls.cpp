@@ -133,9 +133,9 @@ TEST(BuiltinHulls, BadSpecsGiveClearErrors) {
   EXPECT_NE(message("cylinder:r=1,draft=4,grading=1.5").find("grading"), std::string::npos);
 }
 
-// cylinder grading: the default (0.5) is the mesh without the key; grading=1 keeps the panel count and makes
-// the top wet row (the hull side of the hull/free-surface junction) much thinner: pi^2 / (4 n^2) of the
-// draught for n rows, 0.022 m on the 800-panel r = 1, draft 4 cylinder (docs/drift.md).
+// cylinder grading: the default (1) is the mesh without the key; grading=1 keeps the panel count of grading
+// 0.5 and makes the top wet row (the hull side of the hull/free-surface junction) much thinner: pi^2 / (4
+// n^2) of the draught for n rows, 0.022 m on the 800-panel r = 1, draft 4 cylinder (docs/drift.md).
 TEST(BuiltinHulls, CylinderGradingThinsTheWaterlineRow) {
   const auto topRowHeight = [](const PanelMesh& wetted) {
     double lowestTop = 0.0;
@@ -151,15 +151,16 @@ TEST(BuiltinHulls, CylinderGradingThinsTheWaterlineRow) {
     return -lowestTop;
   };
   const BuiltinHull plain = build("cylinder:r=1,draft=4", 800);
-  const BuiltinHull same = build("cylinder:r=1,draft=4,grading=0.5", 800);
+  const BuiltinHull half = build("cylinder:r=1,draft=4,grading=0.5", 800);
   const BuiltinHull graded = build("cylinder:r=1,draft=4,grading=1", 800);
-  EXPECT_EQ(plain.wetted.mesh.panelCount(), same.wetted.mesh.panelCount());
-  EXPECT_DOUBLE_EQ(topRowHeight(plain.wetted.mesh), topRowHeight(same.wetted.mesh));
-  EXPECT_EQ(graded.wetted.mesh.panelCount(), plain.wetted.mesh.panelCount());
+  // The default is grading 1 (mesh::kCylinderDefaultGrading).
+  EXPECT_EQ(plain.wetted.mesh.panelCount(), graded.wetted.mesh.panelCount());
+  EXPECT_DOUBLE_EQ(topRowHeight(plain.wetted.mesh), topRowHeight(graded.wetted.mesh));
+  EXPECT_EQ(graded.wetted.mesh.panelCount(), half.wetted.mesh.panelCount());
   EXPECT_NEAR(topRowHeight(graded.wetted.mesh), 0.0224, 0.001);
-  EXPECT_GT(topRowHeight(plain.wetted.mesh), 4.0 * topRowHeight(graded.wetted.mesh));
-  EXPECT_NEAR(graded.wetted.mesh.areas().sum(), plain.wetted.mesh.areas().sum(),
-              1e-9 * plain.wetted.mesh.areas().sum());
+  EXPECT_GT(topRowHeight(half.wetted.mesh), 4.0 * topRowHeight(graded.wetted.mesh));
+  EXPECT_NEAR(graded.wetted.mesh.areas().sum(), half.wetted.mesh.areas().sum(),
+              1e-9 * half.wetted.mesh.areas().sum());
 }
 
 TEST(BuiltinHulls, S175ClosedAndClippable) {
