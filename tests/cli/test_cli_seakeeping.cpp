@@ -120,6 +120,28 @@ TEST(CliSeakeeping, RadiationShortWavesAtTheDefaultsMeetHulme) {
   EXPECT_GT(segmentJson["damping"].get<double>() / json["damping"].get<double>(), 1.03);
 }
 
+// --fs-panels-around splits each waterline segment into more parts: the 200-panel uniform hemisphere has 28
+// waterline segments (the automatic target of 32 rounds to one part each); 64 splits each in two, so the
+// free-surface grid has twice the panels per ring, and its first spacing (here the segment, shorter than the
+// hull's top row) halves: 2464 instead of 1092 panels, 0.111 instead of 0.223 m. A negative count is refused
+// with a message naming the option.
+TEST(CliSeakeeping, FreeSurfacePanelsAroundIsAnOption) {
+  const std::string command = "radiation --hull hemisphere:r=1,grading=0 --panels 200 --dof heave --omega 3 "
+                              "--periods 5 --json";
+  const CliRun automatic = runCli(command);
+  const CliRun finer = runCli(command + " --fs-panels-around 64");
+  ASSERT_EQ(automatic.exitCode, 0) << automatic.output;
+  ASSERT_EQ(finer.exitCode, 0) << finer.output;
+  const auto coarseJson = nlohmann::json::parse(automatic.output);
+  const auto fineJson = nlohmann::json::parse(finer.output);
+  EXPECT_GT(fineJson["free_surface_panels"].get<double>(), 1.8 * coarseJson["free_surface_panels"].get<double>());
+  EXPECT_LT(fineJson["free_surface_grid"]["first_spacing_m"].get<double>(),
+            0.7 * coarseJson["free_surface_grid"]["first_spacing_m"].get<double>());
+  const CliRun bad = runCli(command + " --fs-panels-around -3", true);
+  EXPECT_NE(bad.exitCode, 0);
+  EXPECT_NE(bad.output.find("--fs-panels-around"), std::string::npos) << bad.output;
+}
+
 TEST(CliRadiation, AnUnsettledResultSaysSoOnStderr) {
   // 5 periods with the 2-period start-up ramp leave too few steady periods to settle.
   const CliRun r =
