@@ -142,7 +142,7 @@ struct TimeDomainOptions {
   /// the free-surface grid at the hull's top-row height when that is shorter than the waterline segment (the
   /// automatic default). The junction error is first order in the size of the panels on both sides of the
   /// waterline: on the MSS tanker (top row 0.80 m, segments 2.3 m) sway damping at T 11.48 s goes from -8.7 %
-  /// to -4.8 % against WAMIT, on the default hemisphere (grading 0.75) heave damping at K a = 3 from +12 % to
+  /// to -4.8 % against WAMIT, on the default hemisphere (grading 0.75) heave damping at K a = 3 from +9 % to
   /// +4 % against Hulme (docs/seakeeping-hemisphere.md, "Defaults at zero speed"). Forward-speed grids keep
   /// the segment-length start they were validated with (Wigley III, S-175). false: the segment length always.
   bool firstSpacingFromHullRowAtZeroSpeed = true;

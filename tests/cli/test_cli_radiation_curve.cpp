@@ -84,6 +84,63 @@ TEST(CliRadiationCurve, CurveKeysFilesAndWamitOutput) {
   EXPECT_TRUE(one["curve"][0]["added_mass"].is_number());
 }
 
+// Issue 16's acceptance at the defaults: one pulse run of heave and surge side by side on the built-in
+// hemisphere with no numerical flags (grading 0.75, 1200 panels, the curve's free-surface defaults) meets all
+// 27 of Hulme's (1982) points within 5 % (measured: heave 4.4 % worst, b33 at K a 3; surge 2.2 %), the curve
+// interpolated linearly at Hulme's K a. With `--fs-first-spacing segment` b33 is +8.8 % at K a 3 and fails.
+// About 10 s.
+TEST(CliRadiationCurve, HemisphereAtTheDefaultsMeetsAllHulmePoints) {
+  const double g = 9.80665;
+  const double low = 0.97 * std::sqrt(0.2 * g);
+  const double high = 1.02 * std::sqrt(3.0 * g);
+  std::ostringstream range;
+  range << low << ':' << high << ":200";
+  const CliRun run = runCli("radiation --hull hemisphere:r=1 --rho 1000 --dof heave,surge --omega-range " +
+                            range.str() + " --json");
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const nlohmann::json out = nlohmann::json::parse(run.output);
+  const double displaced = 1000.0 * 2.0 / 3.0 * 3.141592653589793;
+  const auto& curve = out["curve"];
+  ASSERT_EQ(curve.size(), 200u);
+  // Non-dimensional a or b of mode (0 surge, 2 heave) at omega, linear between the curve's points.
+  const auto at = [&](int mode, double omega, bool damping) {
+    for (std::size_t i = 0; i + 1 < curve.size(); ++i) {
+      const double w0 = curve[i]["omega"].get<double>(), w1 = curve[i + 1]["omega"].get<double>();
+      if (omega < w0 || omega > w1)
+        continue;
+      const auto value = [&](std::size_t k, double w) {
+        const auto& matrix = curve[k][damping ? "damping" : "added_mass"];
+        return matrix[mode][mode].get<double>() / (displaced * (damping ? w : 1.0));
+      };
+      const double t = (omega - w0) / (w1 - w0);
+      return (1.0 - t) * value(i, w0) + t * value(i + 1, w1);
+    }
+    return std::nan("");
+  };
+  std::ifstream table(std::string(HELMWAVE_RESOURCE_DIR) + "/reference/hulme1982_hemisphere.csv");
+  std::string line;
+  int points = 0;
+  while (std::getline(table, line)) {
+    if (line.empty() || line[0] == '#' || line.rfind("mode", 0) == 0)
+      continue;
+    std::stringstream fields(line);
+    std::string name, ka, a, b;
+    std::getline(fields, name, ',');
+    std::getline(fields, ka, ',');
+    std::getline(fields, a, ',');
+    std::getline(fields, b, ',');
+    const double k = std::stod(ka);
+    if (b.empty() || k < 0.2 - 1e-9 || k > (name == "heave" ? 3.0 : 1.4) + 1e-9)
+      continue;
+    const int mode = name == "heave" ? 2 : 0;
+    const double omega = std::sqrt(k * g);
+    EXPECT_NEAR(at(mode, omega, false) / std::stod(a), 1.0, 0.05) << name << " a at K a " << k;
+    EXPECT_NEAR(at(mode, omega, true) / std::stod(b), 1.0, 0.05) << name << " b at K a " << k;
+    ++points;
+  }
+  EXPECT_EQ(points, 27);
+}
+
 TEST(CliRadiationCurve, RefusesBadRangesAndCombinations) {
   for (const char* arguments :
        {"--omega-range 4:2:5", "--omega-range 2:4", "--omega-range 2:4:1", "--omega-range a:4:5",

@@ -126,15 +126,17 @@ TEST(CliSeakeeping, RadiationShortWavesAtTheDefaultsMeetHulme) {
 // hull's top row) halves: 2464 instead of 1092 panels, 0.111 instead of 0.223 m. A negative count is refused
 // with a message naming the option.
 TEST(CliSeakeeping, FreeSurfacePanelsAroundIsAnOption) {
-  const std::string command = "radiation --hull hemisphere:r=1,grading=0 --panels 200 --dof heave --omega 3 "
-                              "--periods 5 --json";
+  const std::string command =
+      "radiation --hull hemisphere:r=1,grading=0 --panels 200 --dof heave --omega 3 "
+      "--periods 5 --json";
   const CliRun automatic = runCli(command);
   const CliRun finer = runCli(command + " --fs-panels-around 64");
   ASSERT_EQ(automatic.exitCode, 0) << automatic.output;
   ASSERT_EQ(finer.exitCode, 0) << finer.output;
   const auto coarseJson = nlohmann::json::parse(automatic.output);
   const auto fineJson = nlohmann::json::parse(finer.output);
-  EXPECT_GT(fineJson["free_surface_panels"].get<double>(), 1.8 * coarseJson["free_surface_panels"].get<double>());
+  EXPECT_GT(fineJson["free_surface_panels"].get<double>(),
+            1.8 * coarseJson["free_surface_panels"].get<double>());
   EXPECT_LT(fineJson["free_surface_grid"]["first_spacing_m"].get<double>(),
             0.7 * coarseJson["free_surface_grid"]["first_spacing_m"].get<double>());
   const CliRun bad = runCli(command + " --fs-panels-around -3", true);
