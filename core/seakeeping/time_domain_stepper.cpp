@@ -313,8 +313,10 @@ void WaveStepper::evaluate() {
     if (hullColumnsPrecomputed)
       transferHullProduct_ += transferMTerms_ * position_;
   }
-  if (n > 0)
+  if (n > 0) {
+    secondPreviousRightHandSide_.swap(previousRightHandSide_);
     previousRightHandSide_.swap(rightHandSide_);
+  }
   rightHandSide_.resize(nH + engine.nF_);
   rightHandSide_.head(nH) = hullCondition_;
   rightHandSide_.tail(engine.nF_) = engine.potential_;
@@ -411,6 +413,7 @@ void WaveStepper::step() {
     dynamicForcing_ = (incidentHarmonics_.dynamic * dynamicRotation).real();
   }
   engine.advanceFreeSurface(verticalVelocity, t, kinematicForcing_, dynamicForcing_);
+  secondPreviousVelocity_ = previousVelocity_;
   previousVelocity_ = velocityAtStep_;
   velocity_ += dt * acceleration_;
   position_ += dt * velocity_;
@@ -446,18 +449,29 @@ Eigen::VectorXd WaveStepper::totalFreeSurfaceElevation() const {
 
 Eigen::VectorXd WaveStepper::hullPressure() const {
   const double rho = engine_->options_.rho;
-  // phi~ + xi'_j psi_j on the hull at this step and the previous one (zero before step 0).
+  // phi~ + xi'_j psi_j on the hull at this step and the previous two (zero before step 0).
   const RankineSolution& current = solution();
   const Eigen::VectorXd total = current.hullPotential + psiHull_ * velocityAtStep_;
-  Eigen::VectorXd previousTotal = Eigen::VectorXd::Zero(total.size());
-  if (previousRightHandSide_.size() > 0) {
-    RankineSolution previous;
-    previous.sourceStrengths = previousRightHandSide_;
-    engine_->problem_->solveStrengthsInPlace(previous.sourceStrengths);
-    engine_->problem_->evaluateHullOutputs(previous);
-    previousTotal = previous.hullPotential + psiHull_ * previousVelocity_;
+  const auto totalAt = [this, &total](const Eigen::VectorXd& rightHandSide, const Vector6d& velocity) {
+    if (rightHandSide.size() == 0)
+      return Eigen::VectorXd::Zero(total.size()).eval();
+    RankineSolution earlier;
+    earlier.sourceStrengths = rightHandSide;
+    engine_->problem_->solveStrengthsInPlace(earlier.sourceStrengths);
+    engine_->problem_->evaluateHullOutputs(earlier);
+    return (earlier.hullPotential + psiHull_ * velocity).eval();
+  };
+  const Eigen::VectorXd previousTotal = totalAt(previousRightHandSide_, previousVelocity_);
+  Eigen::VectorXd rate;
+  if (secondPreviousRightHandSide_.size() > 0) {
+    // The same second-order backward difference as the impulse rate of force().
+    const Eigen::VectorXd secondPreviousTotal =
+        totalAt(secondPreviousRightHandSide_, secondPreviousVelocity_);
+    rate = (3.0 * total - 4.0 * previousTotal + secondPreviousTotal) / (2.0 * engine_->dt_);
+  } else {
+    rate = (total - previousTotal) / engine_->dt_;
   }
-  Eigen::VectorXd pressure = incidentPressure_ - rho * (total - previousTotal) / engine_->dt_;
+  Eigen::VectorXd pressure = incidentPressure_ - rho * rate;
   if (engine_->moving_)
     pressure -= rho * (current.hullPotentialX + psiHullConvective_ * velocityAtStep_);
   return pressure;

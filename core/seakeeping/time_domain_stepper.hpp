@@ -140,8 +140,9 @@ class WaveStepper {
   /// Total elevation at the free-surface panel centroids: the disturbance plus the ramped incident wave [m].
   Eigen::VectorXd totalFreeSurfaceElevation() const;
   /// Dynamic pressure at the hull panel centroids [Pa] (#hull): incident plus disturbance,
-  /// -rho (d/dt + W.grad) phi with d/dt the backward difference over the last step, without the hydrostatic
-  /// part (WaveResult::hullPressure).
+  /// -rho (d/dt + W.grad) phi with d/dt the second-order backward difference over the last two steps (the
+  /// one-step difference at step 1, which is centred half a step early), without the hydrostatic part
+  /// (WaveResult::hullPressure). Its integral over the hull of a fixed body is the force() of that step.
   Eigen::VectorXd hullPressure() const;
   /// The solve of the current step for phi~ = phi - sum_j xi'_j psi_j: hull potential, W.grad phi~ on the
   /// hull (forward speed only), d phi~/dz on the free surface and its source strengths (rankine_problem.hpp).
@@ -238,11 +239,13 @@ class WaveStepper {
   Eigen::VectorXd functionals_;
   /// Superposes flowConvectiveRows_ with the slow state into rows 6-11 of functionalRows_.
   void combineConvectiveRows();
-  /// Right-hand sides of the current and the previous step (the previous one is empty at step 0), and the
-  /// velocity at the previous step (the backward difference of hullPressure).
+  /// Right-hand sides of the current and the two previous steps (empty before they exist), and the
+  /// velocities at the previous two steps (the backward difference of hullPressure).
   Eigen::VectorXd rightHandSide_;
   Eigen::VectorXd previousRightHandSide_;
+  Eigen::VectorXd secondPreviousRightHandSide_;
   Vector6d previousVelocity_ = Vector6d::Zero();
+  Vector6d secondPreviousVelocity_ = Vector6d::Zero();
   /// Whether solution_ holds the hull outputs of the current step (they are evaluated on demand).
   mutable bool hullOutputsCurrent_ = false;
   /// Solves for the current step's source strengths into solution_ when the transfer form left them out.

@@ -14,6 +14,7 @@
 #include <complex>
 #include <cstdio>
 #include <cstdlib>
+#include <vector>
 
 #include "core/common/conventions.hpp"
 #include "core/common/errors.hpp"
@@ -179,6 +180,36 @@ TEST(WaveStepper, SteppedByHandEqualsRunWaveAndThePreRefactorRecord) {
   }
 }
 
+// hullPressure() and force() take the time derivative of the potential with the same second-order backward
+// difference: on the fixed coarse Wigley at zero speed (no m-terms, no motion) the pressure integrated over
+// the hull, -sum p n dS with the generalized normals about body.reference, is the force of every step from
+// step 2 on, to 1e-9 of the largest force. The one-step difference the pressure used before (centred half a
+// step early) differs from the force by about omega dt / 2 of it (1.6-3.2 % here) and fails.
+TEST(WaveStepper, HullPressureIntegratesToTheForceOfAFixedBody) {
+  StepperCase setup = coarseWigleyAtSpeed();
+  setup.options.speed = 0.0;
+  setup.modes = MotionModes{};
+  WaveStepper stepper(setup.body, setup.wave, setup.modes, setup.options);
+  const Eigen::MatrixXd weightedNormals =
+      generalizedNormals(stepper.hullMesh(), setup.body.reference).array().colwise() *
+      stepper.hullMesh().areas().array();
+  const int steps = stepper.stepsPerPeriod() * 3;
+  std::vector<Vector6d> forces, integrals;
+  for (int n = 0; n < steps; ++n) {
+    stepper.step();
+    forces.push_back(stepper.force());
+    integrals.push_back(-(weightedNormals.transpose() * stepper.hullPressure()));
+  }
+  for (int i : {0, 2, 4}) {
+    const double scale = largestOf(forces, i);
+    ASSERT_GT(scale, 0.0);
+    double worst = 0.0;
+    for (std::size_t n = 2; n < forces.size(); ++n)
+      worst = std::max(worst, std::abs(integrals[n](i) - forces[n](i)));
+    EXPECT_LT(worst, 1e-9 * scale) << "mode " << i;
+  }
+}
+
 // The default single-precision solve (bem::SolvePrecision::Single: float influence matrix, LU factors and
 // output rows) against double precision on the coarse Wigley III at Fn 0.3 in head seas: the heave and pitch
 // RAOs and the force amplitudes agree within 1e-5 relative (measured 1e-7), while the matrices take half the
@@ -197,7 +228,8 @@ TEST(WaveStepper, SinglePrecisionSolveGivesTheDoublePrecisionResult) {
     EXPECT_LT(std::abs(single.rao[m] - reference.rao[m]), 1e-5 * std::abs(reference.rao[m])) << mode;
     EXPECT_LT(std::abs(single.force[m] - reference.force[m]), 1e-5 * std::abs(reference.force[m])) << mode;
   }
-  EXPECT_LT(single.discretisation.estimate.memoryBytes, reference.discretisation.estimate.memoryBytes);
+  // The run's own bytes (memoryBytes adds the process's resident memory, which depends on what ran before).
+  EXPECT_LT(single.discretisation.estimate.runBytes, reference.discretisation.estimate.runBytes);
 }
 
 // A free mode whose equation grows (here heave with a negative restoring coefficient) stops the run with the
