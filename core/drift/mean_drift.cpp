@@ -7,6 +7,7 @@
 #include <cmath>
 #include <complex>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -135,16 +136,16 @@ WaterlineSegments waterlineSegments(const mesh::VertexMatrix& loop) {
 
 /// A first-ring value carried to the waterline segment's midpoint: the first ring's own value, or the line
 /// through the first two rings' values at their centroids' horizontal distances from the midpoint
-/// (WaterlineElevation). The first ring's value where the grid has no second ring.
+/// (WaterlineElevation). The first ring's value where the grid has no second ring (second empty).
 Complex ringValueAtWaterline(const mesh::PanelMesh& surface, int around, int segment, const Complex& first,
-                             const Complex& second, bool extrapolate) {
-  const Eigen::Index outer = around + segment;
-  if (!extrapolate || outer >= surface.panelCount())
+                             const std::optional<Complex>& second, bool extrapolate) {
+  if (!extrapolate || !second)
     return first;
+  const Eigen::Index outer = around + segment;
   const Eigen::Vector3d middle = 0.5 * (surface.corner(segment, 0) + surface.corner(segment, 1));
   const double firstDistance = (surface.centroids().row(segment).transpose() - middle).head<2>().norm();
   const double secondDistance = (surface.centroids().row(outer).transpose() - middle).head<2>().norm();
-  return first - firstDistance * (second - first) / (secondDistance - firstDistance);
+  return first - firstDistance * (*second - first) / (secondDistance - firstDistance);
 }
 
 /// The waterline as the inner edges of the free-surface grid's first ring (counter-clockwise), with the
@@ -165,7 +166,8 @@ WaterlineSegments gridWaterline(const mesh::PanelMesh& surface, int around, cons
     segments.normals.row(i) = Eigen::RowVector3d(along.y() / length, -along.x() / length, 0.0);
     const Eigen::Index outer = around + i;
     waterlineElevation(i) = ringValueAtWaterline(
-        surface, around, i, elevation(i), outer < surface.panelCount() ? elevation(outer) : 0.0, extrapolate);
+        surface, around, i, elevation(i),
+        outer < surface.panelCount() ? std::optional<Complex>(elevation(outer)) : std::nullopt, extrapolate);
   }
   return segments;
 }
@@ -544,7 +546,8 @@ MeanDriftLoads computeMeanDrift(const seakeeping::SeakeepingBody& body, const se
         const Eigen::Index outer = around + s;
         waterlinePotential(s, column) = ringValueAtWaterline(
             surface, around, static_cast<int>(s), potential(nH + nW + s, column),
-            outer < ringRows ? potential(nH + nW + outer, column) : Complex(0.0), extrapolate);
+            outer < ringRows ? std::optional<Complex>(potential(nH + nW + outer, column)) : std::nullopt,
+            extrapolate);
       } else {
         waterlinePotential(s, column) = Complex(0.0, kGravity / omega) * waterlineElevation(s, column);
       }

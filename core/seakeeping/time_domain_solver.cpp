@@ -762,8 +762,6 @@ WaveResult runWave(const SeakeepingBody& body, const waves::RegularWaveParameter
     sizes.push_back(size);
   }
   std::vector<std::vector<double>> significant;
-  const std::size_t translationsEnd = detection.size();
-  (void)translationsEnd;
   for (std::size_t s = 0; s < detection.size(); ++s)
     largest = std::max(largest, sizes[s]);
   for (std::size_t s = 0; s < detection.size(); ++s) {
