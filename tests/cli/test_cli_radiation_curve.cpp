@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "tests/cli/cli_runner.hpp"
+#include "tests/seakeeping/hulme_table.hpp"
 
 namespace {
 
@@ -117,26 +118,17 @@ TEST(CliRadiationCurve, HemisphereAtTheDefaultsMeetsAllHulmePoints) {
     }
     return std::nan("");
   };
-  std::ifstream table(std::string(HELMWAVE_RESOURCE_DIR) + "/reference/hulme1982_hemisphere.csv");
-  std::string line;
   int points = 0;
-  while (std::getline(table, line)) {
-    if (line.empty() || line[0] == '#' || line.rfind("mode", 0) == 0)
-      continue;
-    std::stringstream fields(line);
-    std::string name, ka, a, b;
-    std::getline(fields, name, ',');
-    std::getline(fields, ka, ',');
-    std::getline(fields, a, ',');
-    std::getline(fields, b, ',');
-    const double k = std::stod(ka);
-    if (b.empty() || k < 0.2 - 1e-9 || k > (name == "heave" ? 3.0 : 1.4) + 1e-9)
-      continue;
-    const int mode = name == "heave" ? 2 : 0;
-    const double omega = std::sqrt(k * g);
-    EXPECT_NEAR(at(mode, omega, false) / std::stod(a), 1.0, 0.05) << name << " a at K a " << k;
-    EXPECT_NEAR(at(mode, omega, true) / std::stod(b), 1.0, 0.05) << name << " b at K a " << k;
-    ++points;
+  for (const std::string name : {"heave", "surge"}) {
+    for (const auto& [k, a, b] : helmwave::testing::hulmeRows(name)) {
+      if (std::isnan(b) || k < 0.2 - 1e-9 || k > (name == "heave" ? 3.0 : 1.4) + 1e-9)
+        continue;
+      const int mode = name == "heave" ? 2 : 0;
+      const double omega = std::sqrt(k * g);
+      EXPECT_NEAR(at(mode, omega, false) / a, 1.0, 0.05) << name << " a at K a " << k;
+      EXPECT_NEAR(at(mode, omega, true) / b, 1.0, 0.05) << name << " b at K a " << k;
+      ++points;
+    }
   }
   EXPECT_EQ(points, 27);
 }

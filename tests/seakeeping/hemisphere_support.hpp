@@ -12,6 +12,7 @@
 #include "core/common/parameter_spec.hpp"
 #include "core/mesh/builtin_hulls.hpp"
 #include "core/seakeeping/time_domain_solver.hpp"
+#include "tests/seakeeping/hulme_table.hpp"
 
 namespace helmwave::testing {
 
@@ -32,27 +33,6 @@ inline seakeeping::SeakeepingBody unitHemisphere(int panels, const std::string& 
 inline seakeeping::SeakeepingBody unitHemisphere(int panels, bool graded) {
   return unitHemisphere(panels,
                         std::string(graded ? "hemisphere:r=1,grading=1" : "hemisphere:r=1,grading=0"));
-}
-
-/// Hulme's table rows of one mode (heave or surge) as (K a, a, b), b NaN where the transcription has none
-/// (resources/reference/hulme1982_hemisphere.csv).
-inline std::vector<std::array<double, 3>> hulmeRows(const std::string& mode) {
-  std::ifstream file(std::string(HELMWAVE_RESOURCE_DIR) + "/reference/hulme1982_hemisphere.csv");
-  std::string line;
-  std::vector<std::array<double, 3>> rows;
-  while (std::getline(file, line)) {
-    if (line.empty() || line[0] == '#' || line.rfind("mode", 0) == 0)
-      continue;
-    std::stringstream fields(line);
-    std::string name, ka, a, b;
-    std::getline(fields, name, ',');
-    std::getline(fields, ka, ',');
-    std::getline(fields, a, ',');
-    std::getline(fields, b, ',');
-    if (name == mode)
-      rows.push_back({std::stod(ka), std::stod(a), b.empty() ? NAN : std::stod(b)});
-  }
-  return rows;
 }
 
 }  // namespace helmwave::testing
