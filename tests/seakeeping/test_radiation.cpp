@@ -225,8 +225,10 @@ TEST(HemisphereRadiation, DoubleBodyZeroSpeedLimitAndSwitch) {
 
 // The fine sweep of scripts/validate-seakeeping (not run by ctest: DISABLED_). Environment: HELMWAVE_SK_CASES
 // (e.g. "heave:0.2,heave:3,surge:1"), HELMWAVE_SK_PANELS (hull panels, default 576), HELMWAVE_SK_PERIODS
-// (default 20), HELMWAVE_SK_JUNCTION ("graded", "segment" or "uniform": see Junction). Prints one
-// "HULME_SWEEP {json}" line per case; the script compares them with Hulme and writes the table.
+// (default 20), HELMWAVE_SK_JUNCTION ("graded", "segment" or "uniform": see Junction),
+// HELMWAVE_SK_BEACH_STRENGTH (alpha of the beach, default 1), HELMWAVE_SK_DOMAIN and HELMWAVE_SK_BEACH (wave
+// lengths, default automatic). Prints one "HULME_SWEEP {json}" line per case; the script compares them with
+// Hulme and writes the table.
 TEST(HemisphereRadiationSweep, DISABLED_HulmeTable) {
   const auto environment = [](const char* name, const std::string& fallback) {
     const char* value = std::getenv(name);
@@ -241,6 +243,9 @@ TEST(HemisphereRadiationSweep, DISABLED_HulmeTable) {
                                                         : Junction::Uniform;
   TimeDomainOptions options = coarseOptions();
   options.periods = std::stoi(environment("HELMWAVE_SK_PERIODS", "20"));
+  options.grid.beachStrength = std::stod(environment("HELMWAVE_SK_BEACH_STRENGTH", "1"));
+  options.grid.domainWavelengths = std::stod(environment("HELMWAVE_SK_DOMAIN", "0"));
+  options.grid.beachWavelengths = std::stod(environment("HELMWAVE_SK_BEACH", "0"));
   std::stringstream cases(environment("HELMWAVE_SK_CASES", "heave:1"));
   std::string item;
   while (std::getline(cases, item, ',')) {
