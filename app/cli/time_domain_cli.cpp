@@ -46,6 +46,15 @@ void addTimeDomainNumericsOptions(CLI::App* command, seakeeping::TimeDomainOptio
           "with --omega-range)")
       ->capture_default_str();
   command
+      ->add_option(
+          "--fs-beach-strength", numerics.grid.beachStrength,
+          "damping-beach strength alpha in nu = alpha omega ((s - s0) / lambda)^2; a weaker beach "
+          "reflects less from its rise (at rest 0.2 takes the single-frequency ripple with the beach "
+          "position from 2-4 % to 0.4-0.8 %), too weak a one lets the outer edge reflect "
+          "(docs/radiation-curves.md, \"The beach strength at rest\")")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command
       ->add_option_function<std::string>(
           "--fs-first-spacing",
           [&numerics](const std::string& value) {

@@ -144,6 +144,24 @@ TEST(CliSeakeeping, FreeSurfacePanelsAroundIsAnOption) {
   EXPECT_NE(bad.output.find("--fs-panels-around"), std::string::npos) << bad.output;
 }
 
+// --fs-beach-strength sets the beach's alpha: on a coarse hemisphere a weaker beach (0.2) changes the damping
+// (the single-frequency beach reflection, docs/radiation-curves.md), and a non-positive alpha is refused with
+// a message naming the option.
+TEST(CliSeakeeping, BeachStrengthIsAnOption) {
+  const std::string command =
+      "radiation --hull hemisphere:r=1,grading=0 --panels 200 --dof heave --omega 3 --periods 8 --json";
+  const CliRun strong = runCli(command);
+  const CliRun weak = runCli(command + " --fs-beach-strength 0.2");
+  ASSERT_EQ(strong.exitCode, 0) << strong.output;
+  ASSERT_EQ(weak.exitCode, 0) << weak.output;
+  const double strongDamping = nlohmann::json::parse(strong.output)["damping"].get<double>();
+  const double weakDamping = nlohmann::json::parse(weak.output)["damping"].get<double>();
+  EXPECT_GT(std::abs(weakDamping / strongDamping - 1.0), 1e-4);
+  const CliRun bad = runCli(command + " --fs-beach-strength 0", true);
+  EXPECT_NE(bad.exitCode, 0);
+  EXPECT_NE(bad.output.find("--fs-beach-strength"), std::string::npos) << bad.output;
+}
+
 TEST(CliRadiation, AnUnsettledResultSaysSoOnStderr) {
   // 5 periods with the 2-period start-up ramp leave too few steady periods to settle.
   const CliRun r =
