@@ -34,9 +34,8 @@ HemisphereDrift floatingHemisphere(double ka, const std::array<bool, 6>& freeMod
                                    int panels = 600, int stepsPerPeriod = 0, int periods = 20,
                                    double rampPeriods = 0.0, const char* spec = nullptr,
                                    bool hullRow = false) {
-  seakeeping::SeakeepingBody body = spec != nullptr
-                                        ? helmwave::testing::unitHemisphere(panels, std::string(spec))
-                                        : helmwave::testing::unitHemisphere(panels, graded);
+  seakeeping::SeakeepingBody body = spec != nullptr ? helmwave::testing::unitHemisphereFromSpec(panels, spec)
+                                                    : helmwave::testing::unitHemisphere(panels, graded);
   const double mass = kRho * seakeeping::computeHydrostatics(body.wetted.mesh).volume;
   body.reference = Eigen::Vector3d(0.0, 0.0, -0.2);
   body.mass = seakeeping::rigidBodyMass(mass, Eigen::Vector3d(0.5, 0.5, 0.5));

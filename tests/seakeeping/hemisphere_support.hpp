@@ -18,7 +18,7 @@ namespace helmwave::testing {
 
 /// The unit hemisphere (radius 1 m) of the given built-in spec ("hemisphere:r=1,grading=0.75") with panels
 /// target panels. Reference point at the origin, length 2 m (the diameter).
-inline seakeeping::SeakeepingBody unitHemisphere(int panels, const std::string& spec) {
+inline seakeeping::SeakeepingBody unitHemisphereFromSpec(int panels, const std::string& spec) {
   mesh::HullMeshOptions options;
   options.targetPanels = panels;
   const auto hull = mesh::makeBuiltinHull(ParameterSpec::parse(spec), options);
@@ -31,8 +31,7 @@ inline seakeeping::SeakeepingBody unitHemisphere(int panels, const std::string& 
 /// The unit hemisphere with wet rows clustered toward the waterline (graded: hemisphere:grading=1) or uniform
 /// in the polar angle (grading=0, the mesh the tests were written for; the built-in default is 0.75).
 inline seakeeping::SeakeepingBody unitHemisphere(int panels, bool graded) {
-  return unitHemisphere(panels,
-                        std::string(graded ? "hemisphere:r=1,grading=1" : "hemisphere:r=1,grading=0"));
+  return unitHemisphereFromSpec(panels, graded ? "hemisphere:r=1,grading=1" : "hemisphere:r=1,grading=0");
 }
 
 }  // namespace helmwave::testing
