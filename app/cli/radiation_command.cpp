@@ -43,8 +43,14 @@ struct RadiationOptions {
   double amplitude = 0.0;
   double rho = kSeaWaterDensity;
   seakeeping::TimeDomainOptions numerics = timeDomainCliDefaults();
+  /// Whether --periods was given: then the single-frequency record is exactly that long; otherwise it is
+  /// extended until it settles, up to kRadiationPeriodLimit periods.
+  bool periodsGiven = false;
   bool json = false;
 };
+
+/// Longest single-frequency record when --periods is not given [periods].
+constexpr int kRadiationPeriodLimit = 40;
 
 seakeeping::SeakeepingBody radiationBody(const io::LoadedHull& hull, const RadiationOptions& options) {
   seakeeping::SeakeepingBody body;
@@ -323,6 +329,8 @@ void runRadiationCommand(const RadiationOptions& options) {
   seakeeping::TimeDomainOptions settings = options.numerics;
   settings.rho = options.rho;
   settings.speed = options.speed;
+  if (!options.periodsGiven)
+    settings.radiationPeriodLimit = kRadiationPeriodLimit;
   printEstimateOnStderr(settings);
   // Default amplitude: small against the body (linear theory is amplitude-independent anyway).
   const double amplitude = options.amplitude > 0.0 ? options.amplitude : 0.01 * body.length;
@@ -330,7 +338,7 @@ void runRadiationCommand(const RadiationOptions& options) {
   const seakeeping::RadiationResult result =
       seakeeping::runRadiation(body, mode, options.omega, amplitude, settings, &progress);
   const auto& d = result.discretisation;
-  warnIfUnsettled(result.settled, settings.periods, "the radiation force");
+  warnIfUnsettled(result.settled, result.periodsSimulated, "the radiation force");
   if (!options.json) {
     std::cout << hull.description << "\n"
               << "  forced " << options.dof << " at omega_e = " << options.omega
@@ -364,6 +372,7 @@ void runRadiationCommand(const RadiationOptions& options) {
   out["omega_e"] = options.omega;
   out["speed_m_s"] = options.speed;
   out["periods_used"] = result.periodsUsed;
+  out["periods_simulated"] = result.periodsSimulated;
   out["settled"] = result.settled;
   addDiscretisationToJson(d, out);
   out["reference_point_m"] = {body.reference.x(), body.reference.y(), body.reference.z()};
@@ -433,13 +442,18 @@ void registerRadiationCommand(CLI::App& application) {
   command->add_option("--speed", options->speed, "forward speed U [m/s]")->capture_default_str();
   command->add_option("--amplitude", options->amplitude, "oscillation amplitude [m or rad] (default 0.01 L)");
   addWaterDensityOption(command, options->rho);
-  addTimeDomainNumericsOptions(command, options->numerics, "simulated periods");
+  addTimeDomainNumericsOptions(command, options->numerics,
+                               "simulated periods (not given: 14, and a record that has not settled, its "
+                               "damping part included, is extended 4 periods at a time up to 40; with "
+                               "--omega-range the record cap in periods of MIN)");
   command->add_flag(
       "--json", options->json,
-      "print one JSON object: added_mass, damping (SI), rho_kg_m3, omega_e, periods_used, ..., "
+      "print one JSON object: added_mass, damping (SI), rho_kg_m3, omega_e, periods_used, "
+      "periods_simulated, settled, ..., "
       "estimated_memory_bytes, estimated_seconds (the estimate printed on stderr before assembly)");
   command->callback([options, command]() {
     options->given = curveFlagsGiven(command);
+    options->periodsGiven = command->count("--periods") > 0;
     runRadiationCommand(*options);
   });
 }

@@ -48,11 +48,12 @@ void addTimeDomainNumericsOptions(CLI::App* command, seakeeping::TimeDomainOptio
   command
       ->add_option(
           "--fs-beach-strength", numerics.grid.beachStrength,
-          "damping-beach strength alpha in nu = alpha omega ((s - s0) / lambda)^2; a weaker beach "
-          "reflects less from its rise (at rest 0.2 takes the single-frequency ripple with the beach "
-          "position from 2-4 % to 0.4-0.8 %), too weak a one lets the outer edge reflect "
+          "damping-beach strength alpha in nu = alpha omega ((s - s0) / lambda)^2 (0 = automatic: 0.2 "
+          "at zero speed, 1 at forward speed and with --omega-range); a weaker beach reflects less from "
+          "its rise (at rest 0.2 takes the single-frequency ripple with the beach position from 2-8 % "
+          "at alpha 1 to 0.4-0.8 %), too weak a one lets the outer edge reflect "
           "(docs/radiation-curves.md, \"The beach strength at rest\")")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   command
       ->add_option_function<std::string>(

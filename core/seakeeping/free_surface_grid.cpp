@@ -218,6 +218,8 @@ FreeSurfaceGridOptions withAutomaticGridValues(FreeSurfaceGridOptions options, b
     options.domainWavelengths = movingFrame ? kMovingDomainWavelengths : kRestDomainWavelengths;
   if (options.beachWavelengths == 0.0)
     options.beachWavelengths = movingFrame ? kMovingBeachWavelengths : kRestBeachWavelengths;
+  if (options.beachStrength == 0.0)
+    options.beachStrength = movingFrame ? kMovingBeachStrength : kRestBeachStrength;
   return options;
 }
 

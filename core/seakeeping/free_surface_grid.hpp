@@ -36,8 +36,9 @@ struct FreeSurfaceGridOptions {
   double minimumDomainLengths = 1.0;
   /// Width of the damping beach at the outer edge, in wave lengths [-] (0: automatic).
   double beachWavelengths = 0.0;
-  /// Beach strength alpha in nu = alpha omega ((s - s0)/lambda)^2 [-].
-  double beachStrength = 1.0;
+  /// Beach strength alpha in nu = alpha omega ((s - s0)/lambda)^2 [-] (0: automatic, kRestBeachStrength at
+  /// rest, kMovingBeachStrength in a moving frame and for broadband runs).
+  double beachStrength = 0.0;
   /// Growth ratio of consecutive radial spacings [-] (> 1).
   double growthRatio = 1.12;
   /// Target number of panels around the waterline (0: one per waterline segment, at least 32) [-]. Each
@@ -82,6 +83,12 @@ struct FreeSurfaceGridOptions {
 inline constexpr double kRestPanelsPerWavelength = 12.0;
 inline constexpr double kRestDomainWavelengths = 3.0;
 inline constexpr double kRestBeachWavelengths = 1.5;
+/// Beach strength at rest. nu rises over the 1.5 wave lengths to 0.45 omega: weak enough that its rise hardly
+/// reflects (the single-frequency result moves by 0.4-0.8 % with the beach's position, 2-8 % at alpha 1),
+/// strong enough that the outer edge does not (round trip through the beach exp(-28 alpha) = 0.4 % in
+/// amplitude; at 0.1 the edge reflects and the spread is 10-18 %). docs/radiation-curves.md, "The beach
+/// strength at rest".
+inline constexpr double kRestBeachStrength = 0.2;
 /// The same in a moving body frame (forward speed, or a maneuvering slow state): the steady flow carries the
 /// radiated waves downstream, and 8 panels per wave length, a domain of 2 and a beach of 1 wave length give
 /// the S-175 at Fn 0.275 and the Wigley III at Fn 0.2 within 0.1 % of 12, 3 and 1.5 at a third to a fifth
@@ -89,10 +96,15 @@ inline constexpr double kRestBeachWavelengths = 1.5;
 inline constexpr double kMovingPanelsPerWavelength = 8.0;
 inline constexpr double kMovingDomainWavelengths = 2.0;
 inline constexpr double kMovingBeachWavelengths = 1.0;
+/// Beach strength in a moving frame, and for broadband (radiation-curve) runs at any speed: their beach is
+/// one wave length wide, where a round trip through it at alpha 1 is exp(-8.4) (0.2 % in amplitude) and
+/// at 0.2 would be 19 %. At forward speed with tau > 1/4 this beach does not ripple (the Wigley III at
+/// Fn 0.3: 0.1 % over four domains).
+inline constexpr double kMovingBeachStrength = 1.0;
 
-/// options with each automatic (zero) value of panelsPerWavelength, domainWavelengths and beachWavelengths
-/// replaced by the value for a body at rest (movingFrame false) or in a moving body frame (true); given
-/// values are kept.
+/// options with each automatic (zero) value of panelsPerWavelength, domainWavelengths, beachWavelengths and
+/// beachStrength replaced by the value for a body at rest (movingFrame false) or in a moving body frame
+/// (true); given values are kept.
 FreeSurfaceGridOptions withAutomaticGridValues(FreeSurfaceGridOptions options, bool movingFrame);
 
 /// The waterline of a wetted mesh as its own boundary: the closed loop of mesh edges on z = 0 used by exactly

@@ -61,6 +61,8 @@ std::vector<std::complex<double>> onePeriodFits(const std::vector<double>& times
 /// Least-squares fit of f_j ~ F + C r^j (j = 0..n-1) with r on a grid in [0, kLargestDecayRatio]; returns the
 /// limit F of the best-fitting r.
 constexpr double kLargestDecayRatio = 0.95;
+/// Smallest scale of one quadrature in the tests of detectSteadyWindow, as a fraction of the amplitude [-].
+constexpr double kSmallestQuadratureFraction = 0.1;
 constexpr int kDecayRatioSteps = 95;
 
 std::complex<double> decayingTransientLimit(const std::complex<double>* fits, int count) {
@@ -103,7 +105,8 @@ std::complex<double> decayingTransientLimit(const std::complex<double>* fits, in
 
 SteadyWindow detectSteadyWindow(const std::vector<double>& times,
                                 const std::vector<std::vector<double>>& signals, double omega,
-                                int stepsPerPeriod, int skipPeriods, double tolerance, int minimumPeriods) {
+                                int stepsPerPeriod, int skipPeriods, double tolerance, int minimumPeriods,
+                                bool quadratureWise) {
   if (stepsPerPeriod < 4 || minimumPeriods < 1 || !(tolerance > 0.0)) {
     throw InputError(
         "harmonic analysis: needs at least 4 steps per period, a positive minimum number of "
@@ -137,18 +140,29 @@ SteadyWindow detectSteadyWindow(const std::vector<double>& times,
       const double scale = std::max(std::abs(windowFit), floorScale[s]);
       if (!(scale > 0.0))
         continue;  // an identically zero signal is steady
+      // quadratureWise: each quadrature (the cosine and the sine part of the fit) is tested against its own
+      // size, down to kSmallestQuadratureFraction of the amplitude, so that a damping that is a tenth of the
+      // force settles to the tolerance of its own value, not of the added-mass part's.
+      const double cosineScale = std::max(std::abs(windowFit.real()), kSmallestQuadratureFraction * scale);
+      const double sineScale = std::max(std::abs(windowFit.imag()), kSmallestQuadratureFraction * scale);
+      const auto within = [&](std::complex<double> difference, double fraction) {
+        if (!quadratureWise)
+          return std::abs(difference) < fraction * tolerance * scale;
+        return std::abs(difference.real()) < fraction * tolerance * cosineScale &&
+               std::abs(difference.imag()) < fraction * tolerance * sineScale;
+      };
       // (1) Every block of kSteadyBlockPeriods periods agrees with the window fit.
       for (int k = 0; k + kSteadyBlockPeriods <= length; ++k) {
         std::complex<double> block = 0.0;
         for (int j = k; j < k + kSteadyBlockPeriods; ++j)
           block += window[j];
         block /= static_cast<double>(kSteadyBlockPeriods);
-        if (!(std::abs(block - windowFit) < 0.5 * tolerance * scale))
+        if (!within(block - windowFit, 0.5))
           return false;
       }
       // (2) The part of a decaying transient F + C r^j still inside the window fit is small.
       const std::complex<double> limit = decayingTransientLimit(window, length);
-      if (!(std::abs(windowFit - limit) < 0.25 * tolerance * scale))
+      if (!within(windowFit - limit, 0.25))
         return false;
     }
     return true;

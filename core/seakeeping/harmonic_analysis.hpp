@@ -61,9 +61,15 @@ struct SteadyWindow {
 /// @param signals records sampled at `times` (each the size of times); relative tests per signal.
 /// @param omega the fitted frequency [rad/s].
 /// @param tolerance relative tolerance [-] (the solver's default is 0.01).
+/// @param quadratureWise when true, both tests hold for each quadrature of the fit separately (the cosine and
+///        the sine part), each against its own size but at least a tenth of the amplitude: a forced-motion
+///        record whose damping part is a tenth of its added-mass part then settles to the tolerance of the
+///        damping (the hemisphere's heave at K a = 3, docs/radiation-curves.md). false: against the
+///        amplitude.
 SteadyWindow detectSteadyWindow(const std::vector<double>& times,
                                 const std::vector<std::vector<double>>& signals, double omega,
-                                int stepsPerPeriod, int skipPeriods, double tolerance, int minimumPeriods);
+                                int stepsPerPeriod, int skipPeriods, double tolerance, int minimumPeriods,
+                                bool quadratureWise = false);
 
 /// First-harmonic amplitudes of a field (many values per time step, e.g. a potential at every panel),
 /// accumulated one period at a time so that the steady window, known only after the run

@@ -73,8 +73,11 @@ TimeDomainEngine::TimeDomainEngine(const SeakeepingBody& body, double omegaE, do
   if (waterline.rows() < 3)
     waterline = body.wetted.waterlines.front();
   // Broadband runs keep the rest values (the resolution their curves were validated with) at any speed.
+  FreeSurfaceGridOptions givenGrid = options.grid;
+  if (band != nullptr && givenGrid.beachStrength == 0.0)
+    givenGrid.beachStrength = kMovingBeachStrength;  // a one-wave-length beach, as in the moving frame
   FreeSurfaceGridOptions gridOptions =
-      withAutomaticGridValues(options.grid, band == nullptr && hasConvectedFreeSurface(options));
+      withAutomaticGridValues(givenGrid, band == nullptr && hasConvectedFreeSurface(options));
   if (options.firstSpacingFromHullRow && gridOptions.firstSpacing == 0.0) {
     gridOptions.firstSpacing = waterlinePanelHeight(body.wetted.mesh);
   } else if (options.firstSpacingFromHullRowAtZeroSpeed && gridOptions.firstSpacing == 0.0 &&
@@ -180,7 +183,7 @@ TimeDomainEngine::TimeDomainEngine(const SeakeepingBody& body, double omegaE, do
     // docs/seakeeping-hemisphere.md).
     std::ostringstream message;
     message << "seakeeping: the damping beach is too strong for the time step: nu_max dt = "
-            << beachRate * dt_ << " > " << kBeachLimit << " (beach strength " << options.grid.beachStrength
+            << beachRate * dt_ << " > " << kBeachLimit << " (beach strength " << gridOptions_.beachStrength
             << ", width " << gridOptions_.beachWavelengths << " wave lengths, nu_max = " << beachRate
             << " 1/s, dt = " << dt_ << " s); use a shorter or weaker beach (--fs-beach) or at least "
             << static_cast<int>(std::ceil(period * beachRate / kBeachLimit)) << " steps per period";
@@ -423,8 +426,8 @@ void TimeDomainEngine::checkFinite(double time) const {
             << " s (max |zeta| = " << largest << " m at x = " << where.x() << " m, y = " << where.y()
             << " m, free-surface ring " << worst / grid_->around() << "); likely cause: time step " << dt_
             << " s too large for the smallest free-surface panel " << grid_->minimumSpacing()
-            << " m, or too weak a beach (strength " << options_.grid.beachStrength
-            << ") reflecting waves back" << hint_;
+            << " m, or too weak a beach (strength " << gridOptions_.beachStrength << ") reflecting waves back"
+            << hint_;
     throw SolverDivergenceError(message.str());
   }
 }

@@ -94,6 +94,9 @@ namespace {
 /// its peak over the last tail window: the part of the transform that the truncation drops is of that order
 /// relative to the peak, so the record-length limit of the usable range is not applied.
 constexpr double kNegligibleTruncatedTail = 0.02;
+/// Periods added at a time to a forced-motion record that has not settled
+/// (TimeDomainOptions::radiationPeriodLimit).
+constexpr int kRadiationExtensionPeriods = 4;
 
 using detail::Clock;
 using detail::FrequencyBand;
@@ -105,7 +108,8 @@ using Engine = detail::TimeDomainEngine;
 RadiationResult runRadiation(const SeakeepingBody& body, int mode, double omega, double amplitude,
                              const TimeDomainOptions& options, ProgressSink* progress) {
   RadiationStepper stepper(body, mode, omega, amplitude, options, progress);
-  const int steps = stepper.stepsPerPeriod() * options.periods;
+  const int periodLimit = std::max(options.periods, options.radiationPeriodLimit);
+  int steps = stepper.stepsPerPeriod() * options.periods;
 
   RadiationResult result;
   result.mode = mode;
@@ -114,6 +118,7 @@ RadiationResult runRadiation(const SeakeepingBody& body, int mode, double omega,
   // Records of rho int phi n_i dS and rho int (W.grad phi) n_i dS: the force F = d(rho Q)/dt + rho X is
   // fitted from them below (exact in time); the stepper's force (backward differences) is the time series.
   std::vector<std::vector<double>> rhoQ(6), rhoX(6);
+  SteadyWindow window;
   for (;;) {
     const int n = stepper.stepIndex();
     result.times.push_back(stepper.time());
@@ -123,30 +128,34 @@ RadiationResult runRadiation(const SeakeepingBody& body, int mode, double omega,
       rhoX[static_cast<std::size_t>(i)].push_back(stepper.convectiveForce()(i));
     }
     result.forces.push_back(stepper.force());
-    if (n == steps)
-      break;
+    if (n == steps) {
+      // Steady window from the diagonal impulse (and its convective part at speed), quadrature by quadrature.
+      std::vector<std::vector<double>> detection{rhoQ[static_cast<std::size_t>(mode)]};
+      if (hasSteadyFlow(options)) {
+        // The convective part joins the detection only when it matters against the inertial part of the
+        // force.
+        double impulseSize = 0.0, convectiveSize = 0.0;
+        for (std::size_t s = 0; s < result.times.size(); ++s) {
+          impulseSize = std::max(impulseSize, std::abs(rhoQ[static_cast<std::size_t>(mode)][s]) * omega);
+          convectiveSize = std::max(convectiveSize, std::abs(rhoX[static_cast<std::size_t>(mode)][s]));
+        }
+        if (convectiveSize > 1e-3 * impulseSize)
+          detection.push_back(rhoX[static_cast<std::size_t>(mode)]);
+      }
+      window = detectSteadyWindow(result.times, detection, omega, stepper.stepsPerPeriod(),
+                                  static_cast<int>(std::ceil(options.rampPeriods)), options.steadyTolerance,
+                                  options.minimumFitPeriods, true);
+      const int recorded = n / stepper.stepsPerPeriod();
+      if (window.settled || recorded >= periodLimit)
+        break;
+      steps = stepper.stepsPerPeriod() * std::min(periodLimit, recorded + kRadiationExtensionPeriods);
+    }
     stepper.step();  // throws SolverDivergenceError when the free surface diverges
     if (progress != nullptr && n % 20 == 0) {
       progress->report(0.1 + 0.9 * n / static_cast<double>(steps), "time stepping (radiation)");
       throwIfCancelled(progress);
     }
   }
-
-  // Steady window from the diagonal impulse (and its convective part at speed), then exact harmonic fits.
-  std::vector<std::vector<double>> detection{rhoQ[static_cast<std::size_t>(mode)]};
-  if (hasSteadyFlow(options)) {
-    // The convective part joins the detection only when it matters against the inertial part of the force.
-    double impulseSize = 0.0, convectiveSize = 0.0;
-    for (std::size_t s = 0; s < result.times.size(); ++s) {
-      impulseSize = std::max(impulseSize, std::abs(rhoQ[static_cast<std::size_t>(mode)][s]) * omega);
-      convectiveSize = std::max(convectiveSize, std::abs(rhoX[static_cast<std::size_t>(mode)][s]));
-    }
-    if (convectiveSize > 1e-3 * impulseSize)
-      detection.push_back(rhoX[static_cast<std::size_t>(mode)]);
-  }
-  const SteadyWindow window = detectSteadyWindow(result.times, detection, omega, stepper.stepsPerPeriod(),
-                                                 static_cast<int>(std::ceil(options.rampPeriods)),
-                                                 options.steadyTolerance, options.minimumFitPeriods);
   for (int i = 0; i < 6; ++i) {
     const HarmonicFit q =
         fitHarmonic(result.times, rhoQ[static_cast<std::size_t>(i)], omega, window.begin, window.end);
@@ -161,6 +170,7 @@ RadiationResult runRadiation(const SeakeepingBody& body, int mode, double omega,
   result.periodsUsed = window.periods;
   result.settled = window.settled;
   result.steadyStartTime = window.startTime;
+  result.periodsSimulated = static_cast<int>(result.times.size() - 1) / stepper.stepsPerPeriod();
   result.discretisation = stepper.discretisation();
   return result;
 }

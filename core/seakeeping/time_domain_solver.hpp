@@ -158,6 +158,11 @@ struct TimeDomainOptions {
   double steadyTolerance = 0.01;
   /// Least number of whole periods in the final fit [-].
   int minimumFitPeriods = 3;
+  /// Forced-motion runs (runRadiation): a record of `periods` periods that has not settled is extended,
+  /// kRadiationExtensionPeriods at a time, until it settles or reaches this many periods [-] (0 or at most
+  /// `periods`: never extended). The CLI sets 40 when --periods is not given. Radiation records are tested
+  /// quadrature by quadrature (detectSteadyWindow), so a small damping part must settle too.
+  int radiationPeriodLimit = 0;
   /// Safety factor on the stability limit: dt must be <= factor * dt_max [-].
   double stabilityFactor = 0.9;
   /// At forward speed, the automatic time step is this fraction of dt_max [-] (blended from stabilityFactor
@@ -257,6 +262,9 @@ struct RadiationResult {
   int periodsUsed = 0;
   bool settled = false;
   double steadyStartTime = 0.0;
+  /// Whole periods simulated: TimeDomainOptions::periods, or more when the record was extended to settle
+  /// (TimeDomainOptions::radiationPeriodLimit).
+  int periodsSimulated = 0;
   DiscretisationReport discretisation;
   /// Time series: t [s], xi_j [m or rad], hydrodynamic force on each mode [N, N m].
   std::vector<double> times;

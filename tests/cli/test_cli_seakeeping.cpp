@@ -111,6 +111,11 @@ TEST(CliSeakeeping, RadiationShortWavesAtTheDefaultsMeetHulme) {
   const double displaced = 1000.0 * 2.0 / 3.0 * M_PI;
   EXPECT_NEAR(json["added_mass"].get<double>() / displaced / 0.4111, 1.0, 0.05);
   EXPECT_NEAR(json["damping"].get<double>() / (displaced * omega) / 0.0452, 1.0, 0.05);
+  // Without --periods the record is extended until the damping part (a ninth of the force here) settles too:
+  // 18 periods instead of 14 (measured b33 +4.4 %; the 14-period fit of the amplitude-only test gave +5.4 %
+  // with the rest beach of 0.2).
+  EXPECT_TRUE(json["settled"].get<bool>());
+  EXPECT_GT(json["periods_simulated"].get<int>(), 14);
   const double firstSpacing = json["free_surface_grid"]["first_spacing_m"].get<double>();
   EXPECT_NEAR(firstSpacing, 0.028, 0.002);
   const CliRun segment = runCli(command + " --fs-first-spacing segment");
@@ -144,20 +149,24 @@ TEST(CliSeakeeping, FreeSurfacePanelsAroundIsAnOption) {
   EXPECT_NE(bad.output.find("--fs-panels-around"), std::string::npos) << bad.output;
 }
 
-// --fs-beach-strength sets the beach's alpha: on a coarse hemisphere a weaker beach (0.2) changes the damping
-// (the single-frequency beach reflection, docs/radiation-curves.md), and a non-positive alpha is refused with
-// a message naming the option.
+// --fs-beach-strength sets the beach's alpha: on a coarse hemisphere a stronger beach (1) than the automatic
+// one at rest (0.2, the same as given explicitly) changes the damping (the single-frequency beach reflection,
+// docs/radiation-curves.md), and a negative alpha is refused with a message naming the option.
 TEST(CliSeakeeping, BeachStrengthIsAnOption) {
   const std::string command =
       "radiation --hull hemisphere:r=1,grading=0 --panels 200 --dof heave --omega 3 --periods 8 --json";
-  const CliRun strong = runCli(command);
-  const CliRun weak = runCli(command + " --fs-beach-strength 0.2");
-  ASSERT_EQ(strong.exitCode, 0) << strong.output;
+  const CliRun weak = runCli(command);
   ASSERT_EQ(weak.exitCode, 0) << weak.output;
+  const CliRun explicitWeak = runCli(command + " --fs-beach-strength 0.2");
+  const CliRun strong = runCli(command + " --fs-beach-strength 1");
+  ASSERT_EQ(explicitWeak.exitCode, 0) << explicitWeak.output;
+  EXPECT_EQ(nlohmann::json::parse(explicitWeak.output)["damping"].get<double>(),
+            nlohmann::json::parse(weak.output)["damping"].get<double>());
+  ASSERT_EQ(strong.exitCode, 0) << strong.output;
   const double strongDamping = nlohmann::json::parse(strong.output)["damping"].get<double>();
   const double weakDamping = nlohmann::json::parse(weak.output)["damping"].get<double>();
   EXPECT_GT(std::abs(weakDamping / strongDamping - 1.0), 1e-4);
-  const CliRun bad = runCli(command + " --fs-beach-strength 0", true);
+  const CliRun bad = runCli(command + " --fs-beach-strength -1", true);
   EXPECT_NE(bad.exitCode, 0);
   EXPECT_NE(bad.output.find("--fs-beach-strength"), std::string::npos) << bad.output;
 }

@@ -148,12 +148,14 @@ TEST(MacCamyFuchsOracle, FarFieldFormulaAgreesWithNearField) {
 }
 
 // k a = 1 (wave length 2 pi a), the 800-panel grading-0.5 mesh (the default before 24 Dec): near field within
-// 5 % of the exact value (measured -3.6 %; a sign error in either term or a missing waterline term is off by
-// > 30 %), far field within 8 % (measured -4.6 %: it falls with the control radius, docs/drift.md), the
-// transverse force and yaw moment zero by symmetry, the period-to-period spread small.
+// 7 % of the exact value (measured -5.8 % with the rest beach of 0.2; -3.6 % with the beach of 1, whose
+// reflection happened to help, docs/radiation-curves.md; a sign error in either term or a missing waterline
+// term is off by > 30 %), far field within 8 % (measured -6.8 %, -4.6 % at beach 1: it falls with the control
+// radius, docs/drift.md), the transverse force and yaw moment zero by symmetry, the period-to-period spread
+// small. The default mesh is within 2.4 % (DefaultsMatchMacCamyFuchsOverKaRange).
 TEST(CylinderDrift, FixedCylinderMatchesMacCamyFuchsAtKaOne) {
   const CylinderRun run = runFixedCylinder(1.0);
-  EXPECT_NEAR(run.nearField / run.exact, 1.0, 0.05);
+  EXPECT_NEAR(run.nearField / run.exact, 1.0, 0.07);
   EXPECT_NEAR(run.farField / run.exact, 1.0, 0.08);
   EXPECT_LT(std::abs(run.nearFieldSway), 1e-3 * run.exact);
   EXPECT_LT(std::abs(run.nearFieldYaw), 1e-3 * run.exact);
@@ -165,16 +167,17 @@ TEST(CylinderDrift, FixedCylinderMatchesMacCamyFuchsAtKaOne) {
 // waterline and the free-surface grid starting at the top row's height (docs/drift.md, "Measured accuracy"),
 // the near field is within 5 % at both (measured -0.7 % and -1.5 %) and the far field within 5 % at k a = 2
 // (-3.4 %) and 10 % at k a = 3 (-7.6 %: the scattered wave is 10 % weak with 32 panels around, 10.7 per wave
-// length). The grading-0.5 mesh gives -7.9 % / -13.9 % and -5.6 % / -15.3 %. At k a = 2 the transient
-// detector still flags the 20-period record (it settles after 31 s, with the same drift to 0.1 %), so the
-// period-to-period spread is checked instead. About 3 s per run.
+// length). The grading-0.5 mesh gives -7.9 % / -13.9 % and -5.6 % / -15.3 %. With the beach of 1 the
+// transient detector flagged the 20-period record at k a = 2; with the rest beach of 0.2 (since 24 Dec,
+// eighteenth session) it settles from 2.8 s with the near and far field at -0.9 % and -3.1 % and a
+// period-to-period spread of 1.6 % (within 2 % required). About 3 s per run.
 TEST(CylinderDrift, GradedWaterlineMatchesMacCamyFuchsAtShortWaves) {
   for (const double ka : {2.0, 3.0}) {
     const CylinderRun run = runFixedCylinder(ka, gradedWaterline());
     EXPECT_NEAR(run.nearField / run.exact, 1.0, 0.05) << "k a " << ka;
     EXPECT_NEAR(run.farField / run.exact, 1.0, ka < 2.5 ? 0.05 : 0.10) << "k a " << ka;
     EXPECT_LT(std::abs(run.nearFieldSway), 1e-3 * run.exact);
-    EXPECT_LT(run.spread, 0.01) << "k a " << ka;
+    EXPECT_LT(run.spread, 0.02) << "k a " << ka;
   }
 }
 

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 
 #include "core/common/conventions.hpp"
@@ -159,4 +160,30 @@ TEST(HarmonicAnalysis, SlowestSignalSetsTheWindow) {
 TEST(HarmonicAnalysis, RejectsRecordShorterThanMinimum) {
   const Record record = sample(2, [](double t) { return std::cos(kOmega * t); });
   EXPECT_THROW(detectSteadyWindow(record.times, {record.values}, kOmega, kSteps, 1, 0.01, 3), InputError);
+}
+
+// A force whose quadrature part is a twentieth of its in-phase part (the hemisphere's heave at K a = 3 has
+// damping 0.047 against added mass 0.42), with a slow transient of 3 % of the amplitude in the quadrature
+// part alone (e-folding 4 periods), 40 periods. Tested against the amplitude, tolerance 1 % starts the window
+// at period 6 with the quadrature 1.6 % off its steady value (required: more than 1 %); quadrature-wise, at
+// period 15 and 0.23 % off (required: below 0.5 %, the tolerance / 4 of a tenth of the amplitude).
+TEST(HarmonicAnalysis, QuadratureWiseTestSettlesASmallDampingPart) {
+  const double quadrature = 0.05;
+  const Record record = sample(40, [quadrature](double t) {
+    return std::cos(kOmega * t) + (quadrature + 0.03 * std::exp(-t / (4.0 * kPeriod))) * std::sin(kOmega * t);
+  });
+  const auto quadratureError = [&](const SteadyWindow& window) {
+    const HarmonicFit fit = fitHarmonic(record.times, record.values, kOmega, window.begin, window.end);
+    return std::abs(fit.sine / quadrature - 1.0);
+  };
+  const SteadyWindow loose = detectSteadyWindow(record.times, {record.values}, kOmega, kSteps, 2, 0.01, 3);
+  const SteadyWindow strict =
+      detectSteadyWindow(record.times, {record.values}, kOmega, kSteps, 2, 0.01, 3, true);
+  std::printf("quadrature error: against the amplitude %.4f from period %zu, quadrature-wise %.4f from %zu\n",
+              quadratureError(loose), loose.begin / kSteps, quadratureError(strict), strict.begin / kSteps);
+  EXPECT_TRUE(loose.settled);
+  EXPECT_TRUE(strict.settled);
+  EXPECT_GT(strict.begin, loose.begin);
+  EXPECT_GT(quadratureError(loose), 0.01) << quadratureError(loose);
+  EXPECT_LT(quadratureError(strict), 0.005) << quadratureError(strict);
 }

@@ -110,6 +110,7 @@ TEST(HemisphereRadiation, HeaveAgainstHulme) {
     TimeDomainOptions options = coarseOptions();
     const bool shortWave = ka > 2.0;
     options.periods = shortWave ? 20 : 14;  // 11 periods leave the graded runs just short of "settled"
+    options.radiationPeriodLimit = 40;      // extended until the damping part settles too, as the CLI does
     const int panels = shortWave ? 400 : 324;
     const Coefficients c = radiate(2, ka, options, panels);
     const auto [a, b] = hulme("heave", ka);
@@ -162,6 +163,8 @@ TEST(HemisphereRadiation, TooStrongBeachIsRefusedAndTheAutomaticStepCopes) {
   TimeDomainOptions options = coarseOptions();
   options.grid.domainWavelengths = 5.0;
   options.grid.beachWavelengths = 2.5;
+  options.grid.beachStrength =
+      1.0;  // the strength of the moving frame (0.2, the rest default, is not too strong)
   options.stepsPerPeriod = 40;
   try {
     radiate(2, 3.0, options, 100, Junction::Uniform);
@@ -186,6 +189,7 @@ TEST(HemisphereRadiation, ZeroSpeedLimitOfForwardSpeedPath) {
   options.grid.panelsPerWavelength = 8;
   options.grid.domainWavelengths = kRestDomainWavelengths;
   options.grid.beachWavelengths = kRestBeachWavelengths;
+  options.grid.beachStrength = kRestBeachStrength;
   const Coefficients still = radiate(2, 1.0, options, 100, Junction::Uniform);
   options.speed = 1e-6;
   const Coefficients moving = radiate(2, 1.0, options, 100, Junction::Uniform);
@@ -207,6 +211,7 @@ TEST(HemisphereRadiation, DoubleBodyZeroSpeedLimitAndSwitch) {
   options.grid.panelsPerWavelength = 8;
   options.grid.domainWavelengths = kRestDomainWavelengths;
   options.grid.beachWavelengths = kRestBeachWavelengths;
+  options.grid.beachStrength = kRestBeachStrength;
   const Coefficients still = radiate(2, 1.0, options, 100, Junction::Uniform);
   options.linearisation = FreeSurfaceLinearisation::DoubleBody;
   options.speed = 1e-6;

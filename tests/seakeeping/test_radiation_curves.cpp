@@ -169,7 +169,8 @@ TEST(RadiationCurves, PulseRunEqualsSingleFrequencyRunOnTheSameGrid) {
   options.solvePrecision = bem::SolvePrecision::Double;  // several modes against one run each, to 1e-9
   options.stepsPerPeriod = 0;
   options.periods = 20;
-  const double omega = std::sqrt(kGravity);  // K a = 1
+  options.grid.beachStrength = kMovingBeachStrength;  // the broadband runs' beach, for the single run too
+  const double omega = std::sqrt(kGravity);           // K a = 1
   const RadiationResult single = runRadiation(body, 2, omega, 0.02, options);
   RadiationCurveOptions band;
   band.omegaMin = omega;

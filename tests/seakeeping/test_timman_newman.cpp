@@ -73,6 +73,7 @@ TimeDomainOptions coarseOptions(
   options.grid.panelsPerWavelength = 8.0;
   options.grid.domainWavelengths = 2.0;
   options.grid.beachWavelengths = 1.0;
+  options.grid.beachStrength = kMovingBeachStrength;  // the moving frame's, at U = 0 too (one grid for all)
   // Rings translated along the rays (the grid before 22 Dec), on which the tolerances below were set. On the
   // default offset-ring grid the Timman-Newman residuals of this coarse case converge with the hull mesh:
   // |A35(U) - A53(-U)| 0.99 / 0.72 / 0.36 and |B35(U) - B53(-U)| 0.70 / 1.10 / 1.49 at 300 / 600 / 1200 hull
