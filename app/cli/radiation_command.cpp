@@ -330,7 +330,7 @@ void runRadiationCommand(const RadiationOptions& options) {
   settings.rho = options.rho;
   settings.speed = options.speed;
   if (!options.periodsGiven)
-    settings.radiationPeriodLimit = kRadiationPeriodLimit;
+    settings.periodLimit = kRadiationPeriodLimit;
   printEstimateOnStderr(settings);
   // Default amplitude: small against the body (linear theory is amplitude-independent anyway).
   const double amplitude = options.amplitude > 0.0 ? options.amplitude : 0.01 * body.length;

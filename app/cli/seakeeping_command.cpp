@@ -55,8 +55,14 @@ struct SeakeepingOptions {
   std::string omegaRange;
   std::string format = "csv";
   CurveFlagsGiven given;
+  /// Whether --periods was given: then the record is exactly that long; otherwise a record that has not
+  /// settled is extended, up to kSeakeepingPeriodLimit periods.
+  bool periodsGiven = false;
   bool json = false;
 };
+
+/// Longest single-frequency record when --periods is not given [encounter periods].
+constexpr int kSeakeepingPeriodLimit = 40;
 
 /// First harmonic at frequency omega [rad/s] of per-panel fields sampled at times (the last-period
 /// snapshots): the complex amplitude Q per panel with q(t) = mean + Re{Q exp(i omega t)} (least squares over
@@ -565,10 +571,12 @@ void runSeakeepingCommand(const SeakeepingOptions& options) {
   seakeeping::TimeDomainOptions settings = options.numerics;
   settings.rho = options.rho;
   settings.speed = speed;
+  if (!options.periodsGiven)
+    settings.periodLimit = kSeakeepingPeriodLimit;
   printEstimateOnStderr(settings);
   TerminalProgress progress;
   const seakeeping::WaveResult result = seakeeping::runWave(body, wave, modes, settings, &progress);
-  warnIfUnsettled(result.settled, settings.periods, "the wave response");
+  warnIfUnsettled(result.settled, result.periodsSimulated, "the wave response");
 
   nlohmann::json summary;
   summary["hull"] = hull.description;
@@ -584,6 +592,7 @@ void runSeakeepingCommand(const SeakeepingOptions& options) {
   summary["convective_force"] = result.discretisation.convectiveForce;
   summary["solve_precision"] = result.discretisation.solvePrecision;
   summary["periods_used"] = result.periodsUsed;
+  summary["periods_simulated"] = result.periodsSimulated;
   summary["settled"] = result.settled;
   summary["center_of_gravity_m"] = {body.reference.x(), body.reference.y(), body.reference.z()};
   nlohmann::json rao = nlohmann::json::object();
@@ -659,7 +668,10 @@ void registerSeakeepingCommand(CLI::App& application) {
       ->check(CLI::IsMember({"csv", "wamit"}));
   addFloatingBodyOptions(command, options->body);
   addWaterDensityOption(command, options->rho);
-  addTimeDomainNumericsOptions(command, options->numerics, "simulated encounter periods");
+  addTimeDomainNumericsOptions(command, options->numerics,
+                               "simulated encounter periods (not given: 14, and a record that has not "
+                               "settled is extended 4 periods at a time up to 40; with --omega-range the "
+                               "record cap)");
   command->add_option(
       "--out", options->out,
       "directory for result.json, timeseries.csv, the last-period fields as CSV (hull_pressure.csv, "
@@ -681,6 +693,7 @@ void registerSeakeepingCommand(CLI::App& application) {
       "estimated_memory_bytes, estimated_seconds (the estimate printed on stderr before assembly)");
   command->callback([options, command]() {
     options->given = curveFlagsGiven(command);
+    options->periodsGiven = command->count("--periods") > 0;
     runSeakeepingCommand(*options);
   });
 }

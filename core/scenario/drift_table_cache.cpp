@@ -82,6 +82,7 @@ nlohmann::json numericsJson(const seakeeping::TimeDomainOptions& numerics) {
           {"first_spacing_from_hull_row_at_zero_speed", numerics.firstSpacingFromHullRowAtZeroSpeed},
           {"steps_per_period", numerics.stepsPerPeriod},
           {"periods", numerics.periods},
+          {"period_limit", numerics.periodLimit},
           {"ramp_periods", numerics.rampPeriods},
           {"steady_tolerance", numerics.steadyTolerance},
           {"minimum_fit_periods", numerics.minimumFitPeriods},

@@ -94,9 +94,9 @@ namespace {
 /// its peak over the last tail window: the part of the transform that the truncation drops is of that order
 /// relative to the peak, so the record-length limit of the usable range is not applied.
 constexpr double kNegligibleTruncatedTail = 0.02;
-/// Periods added at a time to a forced-motion record that has not settled
-/// (TimeDomainOptions::radiationPeriodLimit).
-constexpr int kRadiationExtensionPeriods = 4;
+/// Periods added at a time to a single-frequency record that has not settled
+/// (TimeDomainOptions::periodLimit).
+constexpr int kExtensionPeriods = 4;
 
 using detail::Clock;
 using detail::FrequencyBand;
@@ -108,7 +108,7 @@ using Engine = detail::TimeDomainEngine;
 RadiationResult runRadiation(const SeakeepingBody& body, int mode, double omega, double amplitude,
                              const TimeDomainOptions& options, ProgressSink* progress) {
   RadiationStepper stepper(body, mode, omega, amplitude, options, progress);
-  const int periodLimit = std::max(options.periods, options.radiationPeriodLimit);
+  const int periodLimit = std::max(options.periods, options.periodLimit);
   int steps = stepper.stepsPerPeriod() * options.periods;
 
   RadiationResult result;
@@ -148,7 +148,7 @@ RadiationResult runRadiation(const SeakeepingBody& body, int mode, double omega,
       const int recorded = n / stepper.stepsPerPeriod();
       if (window.settled || recorded >= periodLimit)
         break;
-      steps = stepper.stepsPerPeriod() * std::min(periodLimit, recorded + kRadiationExtensionPeriods);
+      steps = stepper.stepsPerPeriod() * std::min(periodLimit, recorded + kExtensionPeriods);
     }
     stepper.step();  // throws SolverDivergenceError when the free surface diverges
     if (progress != nullptr && n % 20 == 0) {
@@ -706,7 +706,8 @@ WaveResult runWave(const SeakeepingBody& body, const waves::RegularWaveParameter
   const int stepsPerPeriod = stepper.stepsPerPeriod();
   const Eigen::Index nH = stepper.hullMesh().panelCount();
   const Eigen::Index nF = stepper.freeSurfaceMesh().panelCount();
-  const int steps = stepsPerPeriod * options.periods;
+  const int periodLimit = std::max(options.periods, options.periodLimit);
+  int steps = stepsPerPeriod * options.periods;
   std::size_t nFree = 0;
   for (const bool free : modes.free)
     nFree += free ? 1 : 0;
@@ -722,9 +723,41 @@ WaveResult runWave(const SeakeepingBody& body, const waves::RegularWaveParameter
   // (FirstOrderFields). The strengths sigma~ + xi'_j sigma_j of psi_j are linear in the right-hand side of
   // phi~ and in the velocities: their harmonics are accumulated and solved for once, after the loop, so that
   // the steps need no back-substitution (TimeDomainOptions::transferSolve).
-  PeriodHarmonics rightHandSideHarmonics(nH + nF, omegaE, stepsPerPeriod, options.periods);
-  PeriodHarmonics velocityHarmonics(6, omegaE, stepsPerPeriod, options.periods);
-  PeriodHarmonics elevationHarmonics(nF, omegaE, stepsPerPeriod, options.periods);
+  PeriodHarmonics rightHandSideHarmonics(nH + nF, omegaE, stepsPerPeriod, periodLimit);
+  PeriodHarmonics velocityHarmonics(6, omegaE, stepsPerPeriod, periodLimit);
+  PeriodHarmonics elevationHarmonics(nF, omegaE, stepsPerPeriod, periodLimit);
+  // Steady window from the free motions (or the forces when the body is fixed); signals that stay negligible
+  // (e.g. sway in head seas) are dropped: they would never "settle" in relative terms.
+  const auto detectWindow = [&]() {
+    std::vector<std::vector<double>> detection;
+    for (int j = 0; j < 6; ++j) {
+      if (nFree > 0 && !modes.free[static_cast<std::size_t>(j)])
+        continue;
+      std::vector<double> signal;
+      signal.reserve(result.times.size());
+      for (std::size_t s = 0; s < result.times.size(); ++s)
+        signal.push_back(nFree > 0 ? result.motions[s](j) : result.forcesTime[s](j));
+      detection.push_back(std::move(signal));
+    }
+    double largest = 0.0;
+    std::vector<double> sizes;
+    for (const auto& signal : detection) {
+      double size = 0.0;
+      for (std::size_t s = signal.size() / 2; s < signal.size(); ++s)
+        size = std::max(size, std::abs(signal[s]));
+      sizes.push_back(size);
+      largest = std::max(largest, size);
+    }
+    std::vector<std::vector<double>> significant;
+    for (std::size_t s = 0; s < detection.size(); ++s) {
+      if (sizes[s] > 1e-3 * largest)
+        significant.push_back(detection[s]);
+    }
+    return detectSteadyWindow(result.times, significant, omegaE, stepsPerPeriod,
+                              static_cast<int>(std::ceil(options.rampPeriods)), options.steadyTolerance,
+                              options.minimumFitPeriods);
+  };
+  SteadyWindow window;
   for (;;) {
     const int n = stepper.stepIndex();
     const double t = stepper.time();
@@ -741,46 +774,23 @@ WaveResult runWave(const SeakeepingBody& body, const waves::RegularWaveParameter
       result.hullPressure.push_back(stepper.hullPressure());
       result.freeSurfaceElevation.push_back(stepper.totalFreeSurfaceElevation());
     }
-    if (n == steps)
-      break;
+    if (n == steps) {
+      window = detectWindow();
+      const int recorded = n / stepsPerPeriod;
+      if (window.settled || recorded >= periodLimit)
+        break;
+      // Extend the record; the snapshots are retaken over its new last period.
+      steps = stepsPerPeriod * std::min(periodLimit, recorded + kExtensionPeriods);
+      result.snapshotTimes.clear();
+      result.hullPressure.clear();
+      result.freeSurfaceElevation.clear();
+    }
     stepper.step();  // throws SolverDivergenceError when the free surface or the body diverges
     if (progress != nullptr && n % 20 == 0) {
       progress->report(0.1 + 0.9 * n / static_cast<double>(steps), "time stepping (waves)");
       throwIfCancelled(progress);
     }
   }
-
-  // Steady window from the free motions (or the forces when the body is fixed).
-  std::vector<std::vector<double>> detection;
-  for (int j = 0; j < 6; ++j) {
-    std::vector<double> signal;
-    signal.reserve(result.times.size());
-    for (std::size_t s = 0; s < result.times.size(); ++s) {
-      signal.push_back(nFree > 0 ? result.motions[s](j) : result.forcesTime[s](j));
-    }
-    if (nFree > 0 && !modes.free[static_cast<std::size_t>(j)])
-      continue;
-    detection.push_back(std::move(signal));
-  }
-  // Drop signals that stay negligible (e.g. sway in head seas): they would never "settle" in relative terms.
-  double largest = 0.0;
-  std::vector<double> sizes;
-  for (const auto& signal : detection) {
-    double size = 0.0;
-    for (std::size_t s = signal.size() / 2; s < signal.size(); ++s)
-      size = std::max(size, std::abs(signal[s]));
-    sizes.push_back(size);
-  }
-  std::vector<std::vector<double>> significant;
-  for (std::size_t s = 0; s < detection.size(); ++s)
-    largest = std::max(largest, sizes[s]);
-  for (std::size_t s = 0; s < detection.size(); ++s) {
-    if (sizes[s] > 1e-3 * largest)
-      significant.push_back(detection[s]);
-  }
-  const SteadyWindow window = detectSteadyWindow(result.times, significant, omegaE, stepsPerPeriod,
-                                                 static_cast<int>(std::ceil(options.rampPeriods)),
-                                                 options.steadyTolerance, options.minimumFitPeriods);
   for (int j = 0; j < 6; ++j) {
     std::vector<double> motion, force;
     for (std::size_t s = 0; s < result.times.size(); ++s) {
@@ -858,6 +868,7 @@ WaveResult runWave(const SeakeepingBody& body, const waves::RegularWaveParameter
   result.periodsUsed = window.periods;
   result.settled = window.settled;
   result.steadyStartTime = window.startTime;
+  result.periodsSimulated = static_cast<int>(result.times.size() - 1) / stepsPerPeriod;
   result.discretisation = stepper.discretisation();
   result.freeSurfaceMesh = stepper.freeSurfaceMesh();
   return result;

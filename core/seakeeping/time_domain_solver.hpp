@@ -158,11 +158,12 @@ struct TimeDomainOptions {
   double steadyTolerance = 0.01;
   /// Least number of whole periods in the final fit [-].
   int minimumFitPeriods = 3;
-  /// Forced-motion runs (runRadiation): a record of `periods` periods that has not settled is extended,
-  /// kRadiationExtensionPeriods at a time, until it settles or reaches this many periods [-] (0 or at most
-  /// `periods`: never extended). The CLI sets 40 when --periods is not given. Radiation records are tested
-  /// quadrature by quadrature (detectSteadyWindow), so a small damping part must settle too.
-  int radiationPeriodLimit = 0;
+  /// Single-frequency runs (runRadiation, runWave): a record of `periods` periods that has not settled is
+  /// extended, kExtensionPeriods at a time, until it settles or reaches this many periods [-] (0 or at most
+  /// `periods`: never extended). The CLI's radiation and seakeeping commands set 40 when --periods is not
+  /// given; drift tables do not extend. Radiation records are tested quadrature by quadrature
+  /// (detectSteadyWindow), so a small damping part must settle too.
+  int periodLimit = 0;
   /// Safety factor on the stability limit: dt must be <= factor * dt_max [-].
   double stabilityFactor = 0.9;
   /// At forward speed, the automatic time step is this fraction of dt_max [-] (blended from stabilityFactor
@@ -263,7 +264,7 @@ struct RadiationResult {
   bool settled = false;
   double steadyStartTime = 0.0;
   /// Whole periods simulated: TimeDomainOptions::periods, or more when the record was extended to settle
-  /// (TimeDomainOptions::radiationPeriodLimit).
+  /// (TimeDomainOptions::periodLimit).
   int periodsSimulated = 0;
   DiscretisationReport discretisation;
   /// Time series: t [s], xi_j [m or rad], hydrodynamic force on each mode [N, N m].
@@ -449,6 +450,9 @@ struct WaveResult {
   std::array<std::complex<double>, 6> force{};
   MotionModes modes;
   int periodsUsed = 0;
+  /// Whole periods simulated: TimeDomainOptions::periods, or more when the record was extended to settle
+  /// (TimeDomainOptions::periodLimit).
+  int periodsSimulated = 0;
   bool settled = false;
   double steadyStartTime = 0.0;
   /// A_inf used in the motion equation [SI].

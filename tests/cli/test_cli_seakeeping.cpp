@@ -183,3 +183,27 @@ TEST(CliRadiation, AnUnsettledResultSaysSoOnStderr) {
       << r.output;
   EXPECT_NE(r.output.find("try --periods 10"), std::string::npos) << r.output;
 }
+
+// Without --periods a wave record that has not settled is extended 4 periods at a time (up to 40): the coarse
+// Wigley III at Fn 0.3, lambda 3 m, has not settled after 14 encounter periods (an explicit --periods 14 says
+// so on stderr and fits the last 3) and settles after 18. An explicit --periods is taken as given.
+TEST(CliSeakeeping, AnUnsettledWaveRecordIsExtendedUnlessPeriodsIsGiven) {
+  const std::string command =
+      "seakeeping --hull wigley --panels 300 --froude 0.3 --wave-length 3 --amplitude 0.01 --json";
+  const CliRun automatic = runCli(command);
+  ASSERT_EQ(automatic.exitCode, 0) << automatic.output;
+  const auto automaticJson = nlohmann::json::parse(automatic.output);
+  EXPECT_TRUE(automaticJson["settled"].get<bool>());
+  EXPECT_GT(automaticJson["periods_simulated"].get<int>(), 14);
+  EXPECT_LE(automaticJson["periods_simulated"].get<int>(), 40);
+  const CliRun given = runCli(command + " --periods 14", true);
+  ASSERT_EQ(given.exitCode, 0) << given.output;
+  EXPECT_NE(given.output.find("did not settle within the 14 simulated periods"), std::string::npos)
+      << given.output;
+  const std::size_t begin = given.output.find('{');
+  ASSERT_NE(begin, std::string::npos) << given.output;
+  const auto givenJson =
+      nlohmann::json::parse(given.output.substr(begin, given.output.rfind('}') - begin + 1));
+  EXPECT_EQ(givenJson["periods_simulated"].get<int>(), 14);
+  EXPECT_FALSE(givenJson["settled"].get<bool>());
+}

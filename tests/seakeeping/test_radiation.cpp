@@ -110,7 +110,7 @@ TEST(HemisphereRadiation, HeaveAgainstHulme) {
     TimeDomainOptions options = coarseOptions();
     const bool shortWave = ka > 2.0;
     options.periods = shortWave ? 20 : 14;  // 11 periods leave the graded runs just short of "settled"
-    options.radiationPeriodLimit = 40;      // extended until the damping part settles too, as the CLI does
+    options.periodLimit = 40;               // extended until the damping part settles too, as the CLI does
     const int panels = shortWave ? 400 : 324;
     const Coefficients c = radiate(2, ka, options, panels);
     const auto [a, b] = hulme("heave", ka);
