@@ -142,11 +142,19 @@ void addTimeDomainNumericsOptions(CLI::App* command, seakeeping::TimeDomainOptio
 }
 
 void printEstimateOnStderr(seakeeping::TimeDomainOptions& numerics) {
-  numerics.estimateReady = [](const seakeeping::ResourceEstimate& estimate) {
+  const int periods = numerics.periods;
+  const int periodLimit = numerics.periodLimit;
+  numerics.estimateReady = [periods, periodLimit](const seakeeping::ResourceEstimate& estimate) {
     // On a terminal the progress bar may be drawn on the current line: overwrite it, the bar redraws below.
     const bool terminal = isatty(STDERR_FILENO) != 0;
-    std::fprintf(stderr, "%sestimate: %s%s\n", terminal ? "\r" : "",
-                 seakeeping::describeEstimate(estimate).c_str(), terminal ? "\033[K" : "");
+    std::string extension;
+    if (periodLimit > periods) {
+      extension = " for " + std::to_string(periods) +
+                  " periods; a record that has not settled is extended, up to " +
+                  std::to_string(periodLimit) + " periods";
+    }
+    std::fprintf(stderr, "%sestimate: %s%s%s\n", terminal ? "\r" : "",
+                 seakeeping::describeEstimate(estimate).c_str(), extension.c_str(), terminal ? "\033[K" : "");
     std::fflush(stderr);
   };
 }

@@ -190,9 +190,16 @@ TEST(CliRadiation, AnUnsettledResultSaysSoOnStderr) {
 TEST(CliSeakeeping, AnUnsettledWaveRecordIsExtendedUnlessPeriodsIsGiven) {
   const std::string command =
       "seakeeping --hull wigley --panels 300 --froude 0.3 --wave-length 3 --amplitude 0.01 --json";
-  const CliRun automatic = runCli(command);
+  const CliRun automatic = runCli(command, true);
   ASSERT_EQ(automatic.exitCode, 0) << automatic.output;
-  const auto automaticJson = nlohmann::json::parse(automatic.output);
+  // The estimate printed before assembly says that the record may be extended.
+  EXPECT_NE(automatic.output.find("a record that has not settled is extended, up to 40 periods"),
+            std::string::npos)
+      << automatic.output;
+  const std::size_t automaticBegin = automatic.output.find('{');
+  ASSERT_NE(automaticBegin, std::string::npos) << automatic.output;
+  const auto automaticJson = nlohmann::json::parse(
+      automatic.output.substr(automaticBegin, automatic.output.rfind('}') - automaticBegin + 1));
   EXPECT_TRUE(automaticJson["settled"].get<bool>());
   EXPECT_GT(automaticJson["periods_simulated"].get<int>(), 14);
   EXPECT_LE(automaticJson["periods_simulated"].get<int>(), 40);
@@ -200,6 +207,7 @@ TEST(CliSeakeeping, AnUnsettledWaveRecordIsExtendedUnlessPeriodsIsGiven) {
   ASSERT_EQ(given.exitCode, 0) << given.output;
   EXPECT_NE(given.output.find("did not settle within the 14 simulated periods"), std::string::npos)
       << given.output;
+  EXPECT_EQ(given.output.find("is extended, up to"), std::string::npos) << given.output;
   const std::size_t begin = given.output.find('{');
   ASSERT_NE(begin, std::string::npos) << given.output;
   const auto givenJson =
