@@ -37,20 +37,15 @@ struct RadiationOptions {
   std::string outDirectory;
   std::string format = "csv";
   seakeeping::RadiationCurveOptions curve;
-  /// Whether --fs-domain, --fs-beach, --fs-first-spacing were given (the curve mode has its own defaults).
-  CurveFlagsGiven given;
+  /// Which numerical flags were given (the curve mode has its own free-surface defaults; --periods sets the
+  /// record length exactly).
+  GivenNumericFlags given;
   double speed = 0.0;
   double amplitude = 0.0;
   double rho = kSeaWaterDensity;
   seakeeping::TimeDomainOptions numerics = timeDomainCliDefaults();
-  /// Whether --periods was given: then the single-frequency record is exactly that long; otherwise it is
-  /// extended until it settles, up to kRadiationPeriodLimit periods.
-  bool periodsGiven = false;
   bool json = false;
 };
-
-/// Longest single-frequency record when --periods is not given [periods].
-constexpr int kRadiationPeriodLimit = 40;
 
 seakeeping::SeakeepingBody radiationBody(const io::LoadedHull& hull, const RadiationOptions& options) {
   seakeeping::SeakeepingBody body;
@@ -329,8 +324,7 @@ void runRadiationCommand(const RadiationOptions& options) {
   seakeeping::TimeDomainOptions settings = options.numerics;
   settings.rho = options.rho;
   settings.speed = options.speed;
-  if (!options.periodsGiven)
-    settings.periodLimit = kRadiationPeriodLimit;
+  applyPeriodLimitDefault(settings, options.given);
   printEstimateOnStderr(settings);
   // Default amplitude: small against the body (linear theory is amplitude-independent anyway).
   const double amplitude = options.amplitude > 0.0 ? options.amplitude : 0.01 * body.length;
@@ -452,8 +446,7 @@ void registerRadiationCommand(CLI::App& application) {
       "periods_simulated, settled, ..., "
       "estimated_memory_bytes, estimated_seconds (the estimate printed on stderr before assembly)");
   command->callback([options, command]() {
-    options->given = curveFlagsGiven(command);
-    options->periodsGiven = command->count("--periods") > 0;
+    options->given = givenNumericFlags(command);
     runRadiationCommand(*options);
   });
 }

@@ -54,15 +54,9 @@ struct SeakeepingOptions {
   std::optional<std::string> figures;
   std::string omegaRange;
   std::string format = "csv";
-  CurveFlagsGiven given;
-  /// Whether --periods was given: then the record is exactly that long; otherwise a record that has not
-  /// settled is extended, up to kSeakeepingPeriodLimit periods.
-  bool periodsGiven = false;
+  GivenNumericFlags given;
   bool json = false;
 };
-
-/// Longest single-frequency record when --periods is not given [encounter periods].
-constexpr int kSeakeepingPeriodLimit = 40;
 
 /// First harmonic at frequency omega [rad/s] of per-panel fields sampled at times (the last-period
 /// snapshots): the complex amplitude Q per panel with q(t) = mean + Re{Q exp(i omega t)} (least squares over
@@ -571,8 +565,7 @@ void runSeakeepingCommand(const SeakeepingOptions& options) {
   seakeeping::TimeDomainOptions settings = options.numerics;
   settings.rho = options.rho;
   settings.speed = speed;
-  if (!options.periodsGiven)
-    settings.periodLimit = kSeakeepingPeriodLimit;
+  applyPeriodLimitDefault(settings, options.given);
   printEstimateOnStderr(settings);
   TerminalProgress progress;
   const seakeeping::WaveResult result = seakeeping::runWave(body, wave, modes, settings, &progress);
@@ -692,8 +685,7 @@ void registerSeakeepingCommand(CLI::App& application) {
       "print one JSON object: omega_e, rao {mode: {amplitude, phase_deg}}, ..., "
       "estimated_memory_bytes, estimated_seconds (the estimate printed on stderr before assembly)");
   command->callback([options, command]() {
-    options->given = curveFlagsGiven(command);
-    options->periodsGiven = command->count("--periods") > 0;
+    options->given = givenNumericFlags(command);
     runSeakeepingCommand(*options);
   });
 }

@@ -194,15 +194,21 @@ seakeeping::RadiationCurveOptions parseOmegaRange(const std::string& text) {
   return band;
 }
 
-CurveFlagsGiven curveFlagsGiven(const CLI::App* command) {
-  CurveFlagsGiven given;
+GivenNumericFlags givenNumericFlags(const CLI::App* command) {
+  GivenNumericFlags given;
   given.domain = command->count("--fs-domain") > 0;
   given.beach = command->count("--fs-beach") > 0;
   given.firstSpacing = command->count("--fs-first-spacing") > 0;
+  given.periods = command->count("--periods") > 0;
   return given;
 }
 
-void applyCurveDefaults(seakeeping::TimeDomainOptions& settings, const CurveFlagsGiven& given) {
+void applyPeriodLimitDefault(seakeeping::TimeDomainOptions& settings, const GivenNumericFlags& given) {
+  if (!given.periods)
+    settings.periodLimit = kAutomaticPeriodLimit;
+}
+
+void applyCurveDefaults(seakeeping::TimeDomainOptions& settings, const GivenNumericFlags& given) {
   if (!given.domain)
     settings.grid.domainWavelengths = 2.0;
   if (!given.beach)

@@ -30,21 +30,29 @@ void printEstimateOnStderr(seakeeping::TimeDomainOptions& numerics);
 /// otherwise. The result carries only omegaMin, omegaMax and count.
 seakeeping::RadiationCurveOptions parseOmegaRange(const std::string& text);
 
-/// Which of the free-surface flags with their own --omega-range defaults the command line gave.
-struct CurveFlagsGiven {
+/// Which of the numerical flags with defaults of their own the command line gave: the free-surface flags with
+/// their --omega-range defaults, and --periods.
+struct GivenNumericFlags {
   bool domain = false;
   bool beach = false;
   bool firstSpacing = false;
+  bool periods = false;
 };
 /// Reads them from a parsed command (call in its callback).
-CurveFlagsGiven curveFlagsGiven(const CLI::App* command);
+GivenNumericFlags givenNumericFlags(const CLI::App* command);
+
+/// Longest single-frequency record when --periods is not given [periods].
+inline constexpr int kAutomaticPeriodLimit = 40;
+/// Without --periods a single-frequency record that has not settled is extended up to kAutomaticPeriodLimit
+/// periods (TimeDomainOptions::periodLimit); with it, the record is exactly that long.
+void applyPeriodLimitDefault(seakeeping::TimeDomainOptions& settings, const GivenNumericFlags& given);
 
 /// The --omega-range defaults for the flags not given (docs/radiation-curves.md): the record ends before
 /// waves come back from far away, so a domain of 2 and a beach of 1 wave length of MIN suffice, and the grid
 /// starts at the hull's waterline row (first-order junction error, docs/seakeeping-hemisphere.md). The
 /// automatic resolution of broadband runs stays 12 panels per wave length at any speed (the engine's rule,
 /// withAutomaticGridValues).
-void applyCurveDefaults(seakeeping::TimeDomainOptions& settings, const CurveFlagsGiven& given);
+void applyCurveDefaults(seakeeping::TimeDomainOptions& settings, const GivenNumericFlags& given);
 
 /// The discretisation's --json keys: hull_panels, free_surface_panels, time_step_s, free_surface_grid
 /// {panels_per_wavelength, domain_wavelengths, beach_wavelengths, domain_size_m}, steps, setup_seconds,

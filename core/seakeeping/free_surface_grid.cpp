@@ -211,21 +211,22 @@ double waterlinePanelHeight(const mesh::PanelMesh& wetted) {
   throw MeshError("waterline panel height: no wetted panel has an edge on z = 0 (is the hull floating?)");
 }
 
-FreeSurfaceGridOptions withAutomaticGridValues(FreeSurfaceGridOptions options, bool movingFrame) {
+FreeSurfaceGridOptions withAutomaticGridValues(FreeSurfaceGridOptions options, GridDefaults kind) {
+  const bool moving = kind == GridDefaults::MovingFrame;
   if (options.panelsPerWavelength == 0.0)
-    options.panelsPerWavelength = movingFrame ? kMovingPanelsPerWavelength : kRestPanelsPerWavelength;
+    options.panelsPerWavelength = moving ? kMovingPanelsPerWavelength : kRestPanelsPerWavelength;
   if (options.domainWavelengths == 0.0)
-    options.domainWavelengths = movingFrame ? kMovingDomainWavelengths : kRestDomainWavelengths;
+    options.domainWavelengths = moving ? kMovingDomainWavelengths : kRestDomainWavelengths;
   if (options.beachWavelengths == 0.0)
-    options.beachWavelengths = movingFrame ? kMovingBeachWavelengths : kRestBeachWavelengths;
+    options.beachWavelengths = moving ? kMovingBeachWavelengths : kRestBeachWavelengths;
   if (options.beachStrength == 0.0)
-    options.beachStrength = movingFrame ? kMovingBeachStrength : kRestBeachStrength;
+    options.beachStrength = kind == GridDefaults::Rest ? kRestBeachStrength : kMovingBeachStrength;
   return options;
 }
 
 FreeSurfaceGrid::FreeSurfaceGrid(const mesh::VertexMatrix& waterline, double radiatedWaveLength,
                                  double resolvedWaveLength, const FreeSurfaceGridOptions& givenOptions) {
-  const FreeSurfaceGridOptions options = withAutomaticGridValues(givenOptions, false);
+  const FreeSurfaceGridOptions options = withAutomaticGridValues(givenOptions, GridDefaults::Rest);
   requirePositive(radiatedWaveLength, "radiated wave length [m]");
   requirePositive(resolvedWaveLength, "resolved wave length [m]");
   requirePositive(options.panelsPerWavelength, "panels per wave length");

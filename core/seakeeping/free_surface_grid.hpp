@@ -102,10 +102,21 @@ inline constexpr double kMovingBeachWavelengths = 1.0;
 /// Fn 0.3: 0.1 % over four domains).
 inline constexpr double kMovingBeachStrength = 1.0;
 
+/// Which automatic grid values a run takes.
+enum class GridDefaults {
+  /// A single-frequency run of a body at rest: kRest* values, beach strength kRestBeachStrength.
+  Rest,
+  /// A moving body frame (forward speed, or a maneuvering slow state): kMoving* values.
+  MovingFrame,
+  /// A broadband (radiation-curve, wave-packet) run at any speed: the rest resolution, domain and beach
+  /// width,
+  /// with the moving frame's beach strength (its callers give it a one-wave-length beach).
+  Broadband
+};
+
 /// options with each automatic (zero) value of panelsPerWavelength, domainWavelengths, beachWavelengths and
-/// beachStrength replaced by the value for a body at rest (movingFrame false) or in a moving body frame
-/// (true); given values are kept.
-FreeSurfaceGridOptions withAutomaticGridValues(FreeSurfaceGridOptions options, bool movingFrame);
+/// beachStrength replaced by the value for the kind of run; given values are kept.
+FreeSurfaceGridOptions withAutomaticGridValues(FreeSurfaceGridOptions options, GridDefaults kind);
 
 /// The waterline of a wetted mesh as its own boundary: the closed loop of mesh edges on z = 0 used by exactly
 /// one panel (vertices merged within 1e-9 of the mesh size first), longest loop if there are several. This

@@ -73,11 +73,10 @@ TimeDomainEngine::TimeDomainEngine(const SeakeepingBody& body, double omegaE, do
   if (waterline.rows() < 3)
     waterline = body.wetted.waterlines.front();
   // Broadband runs keep the rest values (the resolution their curves were validated with) at any speed.
-  FreeSurfaceGridOptions givenGrid = options.grid;
-  if (band != nullptr && givenGrid.beachStrength == 0.0)
-    givenGrid.beachStrength = kMovingBeachStrength;  // a one-wave-length beach, as in the moving frame
-  FreeSurfaceGridOptions gridOptions =
-      withAutomaticGridValues(givenGrid, band == nullptr && hasConvectedFreeSurface(options));
+  const GridDefaults gridDefaults = band != nullptr                    ? GridDefaults::Broadband
+                                    : hasConvectedFreeSurface(options) ? GridDefaults::MovingFrame
+                                                                       : GridDefaults::Rest;
+  FreeSurfaceGridOptions gridOptions = withAutomaticGridValues(options.grid, gridDefaults);
   if (options.firstSpacingFromHullRow && gridOptions.firstSpacing == 0.0) {
     gridOptions.firstSpacing = waterlinePanelHeight(body.wetted.mesh);
   } else if (options.firstSpacingFromHullRowAtZeroSpeed && gridOptions.firstSpacing == 0.0 &&

@@ -143,7 +143,7 @@ TEST(FreeSurfaceGrid, ArcLengthRingsLeaveNoStripsAheadOfTheStem) {
   meshOptions.targetPanels = 2000;
   const auto hull = mesh::makeBuiltinHull(ParameterSpec::parse("s175"), meshOptions);
   const mesh::VertexMatrix waterline = meshWaterline(hull.wetted.mesh);
-  const FreeSurfaceGridOptions options = withAutomaticGridValues({}, true);
+  const FreeSurfaceGridOptions options = withAutomaticGridValues({}, GridDefaults::MovingFrame);
   FreeSurfaceGridOptions rayOptions = options;
   rayOptions.arcLengthRings = false;
   const FreeSurfaceGrid byArc(waterline, 175.0, 175.0, options);
