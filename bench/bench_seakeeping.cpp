@@ -17,6 +17,9 @@
 //    read: memory bound).
 //  - BM_SeakeepingTimeStep: one solve + the free-surface update (what one step of the time loop does besides
 //    the hull boundary condition and the forces).
+//  - BM_MultiRhsStep: the step's product for k runs sharing one set-up
+//  (RankineProblem::solveFreeSurfaceMany),
+//    time per run and step and GFLOP/s, k = 1..13, double and single precision.
 // Memory: matrix bytes (RankineProblem::memoryBytes) and the process peak resident set (getrusage).
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
@@ -302,6 +305,52 @@ void BM_RankineTransferSolve(benchmark::State& state) {
   state.counters["N"] = n;
 }
 BENCHMARK(BM_RankineTransferSolve)->Unit(benchmark::kMillisecond)->MinTime(2.0)->UseRealTime();
+
+/// The transfer-form problem in single precision (the storage of the wave runs' default), built on first use.
+const seakeeping::RankineProblem& singleTransferProblem() {
+  static const std::unique_ptr<seakeeping::RankineProblem> instance = [] {
+    auto rankine = std::make_unique<seakeeping::RankineProblem>(s175().wetted.mesh, problem().grid->mesh(),
+                                                                std::vector<Eigen::MatrixX3d>{}, nullptr,
+                                                                bem::SolvePrecision::Single);
+    rankine->useTransferForm();
+    return rankine;
+  }();
+  return *instance;
+}
+
+// The multi-right-hand-side step of runs that share a set-up (seakeeping::runWaves, the drift tables at zero
+// speed): RankineProblem::solveFreeSurfaceMany for k runs (argument 0), in double (argument 1 = 0) or single
+// (1) precision. Reports the time per run and step (the call's time / k) and the GFLOP/s of the product,
+// 2 (F F + 12 N) k flops. One gemv per run below kManyColumnsForGemm columns, one gemm from there on.
+void BM_MultiRhsStep(benchmark::State& state) {
+  const auto k = static_cast<Eigen::Index>(state.range(0));
+  const seakeeping::RankineProblem& rankine =
+      state.range(1) == 0 ? *transferProblem().problem : singleTransferProblem();
+  const Eigen::Index nH = rankine.hullCount(), nF = rankine.freeSurfaceCount(), n = nH + nF;
+  const Eigen::MatrixXd rightHandSides = Eigen::MatrixXd::Random(n, k);
+  const Eigen::MatrixXd products = Eigen::MatrixXd::Random(nF, k);
+  const Eigen::MatrixXd functionalRows = Eigen::MatrixXd::Random(12, n);
+  Eigen::MatrixXd vertical, functionals;
+  for (auto _ : state) {
+    rankine.solveFreeSurfaceMany(rightHandSides, products, functionalRows, vertical, functionals);
+    benchmark::DoNotOptimize(vertical.data());
+  }
+  const double iterations = static_cast<double>(state.iterations());
+  const double flops = 2.0 *
+                       (static_cast<double>(nF) * static_cast<double>(nF) + 12.0 * static_cast<double>(n)) *
+                       static_cast<double>(k);
+  state.counters["runs"] = static_cast<double>(k);
+  state.counters["ms_per_run_step"] = benchmark::Counter(
+      iterations * static_cast<double>(k) / 1e3, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["GFLOP_per_s"] = benchmark::Counter(iterations * flops / 1e9, benchmark::Counter::kIsRate);
+  state.counters["single"] = static_cast<double>(state.range(1));
+  state.counters["N"] = static_cast<double>(n);
+}
+BENCHMARK(BM_MultiRhsStep)
+    ->ArgsProduct({{1, 2, 3, 4, 7, 13}, {0, 1}})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1.0)
+    ->UseRealTime();
 
 }  // namespace
 

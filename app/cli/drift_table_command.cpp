@@ -50,6 +50,7 @@ struct DriftTableOptions {
   std::string out;
   bool resume = false;
   bool noMirror = false;
+  bool separateRuns = false;
 };
 
 void runDriftTableCommand(const DriftTableOptions& options) {
@@ -109,6 +110,7 @@ void runDriftTableCommand(const DriftTableOptions& options) {
   settings.length = length;
   settings.beam = beam;
   settings.mirrorHeadings = !options.noMirror;
+  settings.shareSetUps = !options.separateRuns;
   coupling::DriftTable table;
   if (options.resume && std::filesystem::exists(out)) {
     table = coupling::readDriftTable(out);
@@ -132,6 +134,11 @@ void runDriftTableCommand(const DriftTableOptions& options) {
     if (maneuvering)
       std::cerr << ", drift angle " << row.driftAngleDeg << " deg, yaw rate " << row.yawRate << " rad/s";
     std::cerr << "\n";
+  };
+  events.rowsSharingSetUp = [](std::size_t rows) {
+    std::cerr << "drift-table: the next " << rows
+              << " rows share one set-up and are computed together (one multi-right-hand-side solve per "
+                 "step; --separate-runs gives each its own)\n";
   };
   events.rowMirrored = [&](const coupling::DriftTableRowRequest& row,
                            const coupling::DriftTableRowRequest& mirror, std::size_t position,
@@ -208,6 +215,13 @@ void registerDriftTableCommand(CLI::App& application) {
       "compute every heading; by default a row at a heading over 180 deg is the mirror image of "
       "the one at 360 - heading (drift angle and yaw rate reversed, C_YW and C_NW negated) when "
       "the hull and its loading are mirror-symmetric, which halves a 0-360 deg table");
+  command->add_flag(
+      "--separate-runs", options->separateRuns,
+      "give every row its own set-up and solves; by default the rows that can share one (the same speed, "
+      "wave length, drift angle and yaw rate, and the same encounter frequency: at zero speed every heading "
+      "of a wave length) are computed together, with one assembly and factorisation and one "
+      "multi-right-hand-side solve per time step for all of them (the same rows to the solve's rounding, "
+      "faster)");
   command->callback([options]() { runDriftTableCommand(*options); });
 }
 

@@ -4,9 +4,11 @@
 #include <cmath>
 
 #include "core/common/conventions.hpp"
+#include "core/common/errors.hpp"
 #include "core/drift/mean_drift.hpp"
 #include "core/seakeeping/rigid_body.hpp"
 #include "core/waves/dispersion.hpp"
+#include "core/waves/regular_wave.hpp"
 
 namespace helmwave::coupling {
 
@@ -78,41 +80,53 @@ DriftTable emptyDriftTable(const std::string& hullSpec, const seakeeping::Seakee
   return table;
 }
 
-DriftTableRow computeDriftTableRow(const seakeeping::SeakeepingBody& body,
-                                   const DriftTableRunSettings& settings, const DriftTableRowRequest& request,
-                                   ProgressSink* progress) {
-  // The slow state of the row: midship moves at U with the drift angle beta = atan2(-v, u).
+namespace {
+
+/// The incident wave and the numerics of a row's run (its slow state: midship moves at U with the drift
+/// angle beta = atan2(-v, u)).
+struct RowRun {
+  waves::RegularWaveParameters wave;
+  seakeeping::TimeDomainOptions numerics;
+};
+
+RowRun rowRun(const DriftTableRunSettings& settings, const DriftTableRowRequest& request) {
   const double beta = degreesToRadians(request.driftAngleDeg);
   const double u = request.speed * std::cos(beta);
   const double v = -request.speed * std::sin(beta);
-  waves::RegularWaveParameters wave;
-  wave.amplitude = settings.amplitude;
-  wave.omega = waves::frequencyFromWaveLength(request.waveLength);
-  wave.heading = degreesToRadians(request.headingDeg);
-  wave.speed = u;
-  wave.sway = v;
-  seakeeping::TimeDomainOptions numerics = settings.numerics;
-  numerics.speed = u;
-  numerics.sway = v;
-  numerics.yawRate = request.yawRate;
-  const seakeeping::WaveResult result = seakeeping::runWave(body, wave, settings.modes, numerics, progress);
+  RowRun run;
+  run.wave.amplitude = settings.amplitude;
+  run.wave.omega = waves::frequencyFromWaveLength(request.waveLength);
+  run.wave.heading = degreesToRadians(request.headingDeg);
+  run.wave.speed = u;
+  run.wave.sway = v;
+  run.numerics = settings.numerics;
+  run.numerics.speed = u;
+  run.numerics.sway = v;
+  run.numerics.yawRate = request.yawRate;
+  return run;
+}
+
+/// The row of a finished run: its mean near-field loads, C_NW about midship.
+DriftTableRow rowOfResult(const seakeeping::SeakeepingBody& body, const DriftTableRunSettings& settings,
+                          const DriftTableRowRequest& request, const RowRun& run,
+                          const seakeeping::WaveResult& result) {
   drift::MeanDriftOptions driftOptions;
-  driftOptions.rho = numerics.rho;
+  driftOptions.rho = run.numerics.rho;
   driftOptions.yawRate = request.yawRate;
-  const drift::MeanDriftLoads loads = drift::computeMeanDrift(body, result, wave, driftOptions);
+  const drift::MeanDriftLoads loads = drift::computeMeanDrift(body, result, run.wave, driftOptions);
   const seakeeping::Vector6d total = loads.nearField.total();
   // The yaw moment about midship on the waterline, the MMG model's origin (the run's moments are about the
   // centre of gravity).
   const drift::DriftCoefficients c =
       drift::driftCoefficients(total(0), total(1), drift::yawMomentAboutOrigin(total, body.reference),
-                               numerics.rho, settings.amplitude, settings.beam, settings.length);
+                               run.numerics.rho, settings.amplitude, settings.beam, settings.length);
   DriftTableRow row;
   row.speed = request.speed;
   row.headingDeg = request.headingDeg;
   row.waveLength = request.waveLength;
   row.driftAngleDeg = request.driftAngleDeg;
   row.yawRate = request.yawRate;
-  row.omega = wave.omega;
+  row.omega = run.wave.omega;
   row.omegaE = result.omegaE;
   row.amplitude = settings.amplitude;
   row.cxw = c.surge;
@@ -120,12 +134,64 @@ DriftTableRow computeDriftTableRow(const seakeeping::SeakeepingBody& body,
   row.cnw = c.yaw;
   row.settled = result.settled;
   row.periodSpread = loads.periodSpread;
-  const double forceScale = numerics.rho * kGravity * settings.amplitude * settings.amplitude *
+  const double forceScale = run.numerics.rho * kGravity * settings.amplitude * settings.amplitude *
                             settings.beam * settings.beam / settings.length;
   row.extras = {loads.nearField.waterline(0) / forceScale, loads.nearField.velocitySquared(0) / forceScale,
                 loads.nearField.motion(0) / forceScale, loads.nearField.rotation(0) / forceScale,
                 loads.sharpEdgeShare};
   return row;
+}
+
+}  // namespace
+
+DriftTableRow computeDriftTableRow(const seakeeping::SeakeepingBody& body,
+                                   const DriftTableRunSettings& settings, const DriftTableRowRequest& request,
+                                   ProgressSink* progress) {
+  const RowRun run = rowRun(settings, request);
+  const seakeeping::WaveResult result =
+      seakeeping::runWave(body, run.wave, settings.modes, run.numerics, progress);
+  return rowOfResult(body, settings, request, run, result);
+}
+
+bool rowsShareSetUp(const DriftTableRowRequest& first, const DriftTableRowRequest& second) {
+  const auto same = [](double a, double b) {
+    return std::abs(a - b) <= 1e-12 * std::max(std::abs(a), std::abs(b));
+  };
+  if (!same(first.speed, second.speed) || !same(first.waveLength, second.waveLength) ||
+      !same(first.driftAngleDeg, second.driftAngleDeg) || !same(first.yawRate, second.yawRate))
+    return false;
+  DriftTableRunSettings settings;
+  settings.amplitude = 1.0;
+  const RowRun a = rowRun(settings, first);
+  const RowRun b = rowRun(settings, second);
+  const double omegaE = waves::RegularWave(a.wave).encounterFrequency();
+  return std::abs(waves::RegularWave(b.wave).encounterFrequency() - omegaE) <= 1e-12 * std::abs(omegaE);
+}
+
+std::vector<DriftTableRow> computeDriftTableRows(const seakeeping::SeakeepingBody& body,
+                                                 const DriftTableRunSettings& settings,
+                                                 const std::vector<DriftTableRowRequest>& requests,
+                                                 ProgressSink* progress) {
+  if (requests.empty())
+    return {};
+  for (const DriftTableRowRequest& request : requests) {
+    if (!rowsShareSetUp(requests.front(), request))
+      throw InputError("drift table: rows computed together must share one set-up (rowsShareSetUp)");
+  }
+  std::vector<RowRun> runs;
+  std::vector<waves::RegularWaveParameters> waves;
+  for (const DriftTableRowRequest& request : requests) {
+    runs.push_back(rowRun(settings, request));
+    waves.push_back(runs.back().wave);
+  }
+  if (requests.size() == 1)
+    return {computeDriftTableRow(body, settings, requests.front(), progress)};
+  std::vector<DriftTableRow> rows;
+  const std::vector<seakeeping::WaveResult> results =
+      seakeeping::runWaves(body, waves, settings.modes, runs.front().numerics, progress);
+  for (std::size_t k = 0; k < requests.size(); ++k)
+    rows.push_back(rowOfResult(body, settings, requests[k], runs[k], results[k]));
+  return rows;
 }
 
 bool mirrorSymmetricBody(const seakeeping::SeakeepingBody& body) {
@@ -275,14 +341,33 @@ void fillDriftTable(DriftTable& table, const seakeeping::SeakeepingBody& body,
           continue;
         }
       }
-      if (events.rowStarting)
-        events.rowStarting(request, index + 1, requests.size());
-      DriftTableRow row = computeDriftTableRow(body, rowSettings, request,
-                                               events.rowProgress ? events.rowProgress() : nullptr);
-      row.extras.resize(table.extraColumns.size(), 0.0);
-      table.rows.push_back(std::move(row));
-      if (events.rowAdded)
-        events.rowAdded(table, table.rows.back());
+      // The rows still to compute that can share this row's set-up are computed with it (one set-up and
+      // one multi-right-hand-side solve per step for all: at zero speed every heading of a wave length).
+      std::vector<std::size_t> group{index};
+      if (settings.shareSetUps) {
+        for (std::size_t other = index + 1; other < requests.size() && group.size() < kRowsSharingSetUpLimit;
+             ++other) {
+          if (!mirroredFromGrid(requests[other]) && !containsRow(table, requests[other]) &&
+              rowsShareSetUp(request, requests[other]))
+            group.push_back(other);
+        }
+      }
+      if (group.size() > 1 && events.rowsSharingSetUp)
+        events.rowsSharingSetUp(group.size());
+      std::vector<DriftTableRowRequest> members;
+      for (const std::size_t member : group) {
+        members.push_back(requests[member]);
+        if (events.rowStarting)
+          events.rowStarting(requests[member], member + 1, requests.size());
+      }
+      std::vector<DriftTableRow> rows = computeDriftTableRows(
+          body, rowSettings, members, events.rowProgress ? events.rowProgress() : nullptr);
+      for (DriftTableRow& row : rows) {
+        row.extras.resize(table.extraColumns.size(), 0.0);
+        table.rows.push_back(std::move(row));
+        if (events.rowAdded)
+          events.rowAdded(table, table.rows.back());
+      }
     }
   }
 }

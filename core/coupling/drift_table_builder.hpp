@@ -60,7 +60,21 @@ struct DriftTableRunSettings {
   /// same, C_YW and C_NW with the opposite sign. Halves a 0-360 deg table. False computes every row (to
   /// check the solver's own symmetry: docs/drift.md).
   bool mirrorHeadings = true;
+  /// Compute the rows that can share one set-up together (rowsShareSetUp: at zero speed every heading of a
+  /// wave length; at speed the headings chi and -chi of a straight course with yaw rate): one assembly and
+  /// factorisation, and one multi-right-hand-side solve per step for all of them
+  /// (seakeeping::runWaves). The rows equal those computed one by one to the rounding of the solve's
+  /// storage precision. False computes every row with its own set-up (to time the two).
+  bool shareSetUps = true;
 };
+
+/// Most rows computed together on one set-up (their state is O(N) each; the step's product reads the
+/// factored block once for all).
+inline constexpr std::size_t kRowsSharingSetUpLimit = 16;
+
+/// Whether two rows' runs can share one set-up (seakeeping::WaveStepper::sibling): the same speed, drift
+/// angle, yaw rate and wave length, and the same encounter frequency (to 1e-12 relative).
+bool rowsShareSetUp(const DriftTableRowRequest& first, const DriftTableRowRequest& second);
 
 /// Whether the floating body is its own mirror image in y = 0: every wetted panel has a mirror panel
 /// (centroid and area within 1e-9 of the hull's size), the centre of gravity is on y = 0, and the mass and
@@ -104,6 +118,14 @@ DriftTableRow computeDriftTableRow(const seakeeping::SeakeepingBody& body,
                                    const DriftTableRunSettings& settings, const DriftTableRowRequest& request,
                                    ProgressSink* progress = nullptr);
 
+/// Rows that share one set-up (rowsShareSetUp; InputError otherwise), computed together: one set-up and one
+/// multi-right-hand-side solve per step (seakeeping::runWaves). Row k equals computeDriftTableRow of
+/// requests[k] to the rounding of the solve's storage precision. Throws as computeDriftTableRow.
+std::vector<DriftTableRow> computeDriftTableRows(const seakeeping::SeakeepingBody& body,
+                                                 const DriftTableRunSettings& settings,
+                                                 const std::vector<DriftTableRowRequest>& requests,
+                                                 ProgressSink* progress = nullptr);
+
 /// True when the table already holds the row (same grid point to 1e-9 relative).
 bool containsRow(const DriftTable& table, const DriftTableRowRequest& request);
 
@@ -112,8 +134,12 @@ struct DriftTableFillEvents {
   /// Once, before the first row is computed (also when none is missing): how many rows of the grid the
   /// table does not hold yet, and the grid's size (e.g. to estimate the time left of a resumed table).
   std::function<void(std::size_t missing, std::size_t total)> filling;
-  /// Before a row is computed: its request, its 1-based position in the grid and the grid's size.
+  /// Before a row is computed: its request, its 1-based position in the grid and the grid's size. Rows
+  /// computed together (DriftTableRunSettings::shareSetUps) are announced one after the other before their
+  /// common run, and added one after the other after it.
   std::function<void(const DriftTableRowRequest&, std::size_t position, std::size_t total)> rowStarting;
+  /// Before rows that share one set-up are computed together (2 or more; rowStarting follows for each).
+  std::function<void(std::size_t rows)> rowsSharingSetUp;
   /// After a row was added to the table (e.g. to write the table, so that an interruption keeps it).
   std::function<void(const DriftTable&, const DriftTableRow&)> rowAdded;
   /// Instead of rowStarting, for a row taken from its mirror image (DriftTableRunSettings::mirrorHeadings):

@@ -259,6 +259,57 @@ void RankineProblem::solveFreeSurface(const Eigen::VectorXd& hullNormalVelocity,
   solution.hullDirectionalDerivatives.resize(0, 0);
 }
 
+void RankineProblem::solveFreeSurfaceMany(const Eigen::MatrixXd& rightHandSides,
+                                          const Eigen::MatrixXd& hullColumnsProducts,
+                                          const Eigen::MatrixXd& functionalRows,
+                                          Eigen::MatrixXd& verticalVelocities,
+                                          Eigen::MatrixXd& functionals) const {
+  const Eigen::Index n = hullCount_ + freeSurfaceCount_;
+  const Eigen::Index k = rightHandSides.cols();
+  if (!transfer_)
+    throw InputError("Rankine problem: solveFreeSurfaceMany needs the transfer form");
+  if (rightHandSides.rows() != n || hullColumnsProducts.rows() != freeSurfaceCount_ ||
+      hullColumnsProducts.cols() != k || functionalRows.cols() != n)
+    throw InputError(
+        "Rankine problem: right-hand sides, hull-column products or functional rows of the wrong size");
+  verticalVelocities.resize(freeSurfaceCount_, k);
+  functionals.resize(functionalRows.rows(), k);
+  if (k == 0)
+    return;
+  functionals.noalias() = functionalRows * rightHandSides;
+  if (freeSurfaceCount_ == 0)
+    return;
+  if (k < kManyColumnsForGemm) {
+    for (Eigen::Index column = 0; column < k; ++column)
+      applyBlock(0, freeSurfaceCount_, hullCount_, freeSurfaceCount_,
+                 rightHandSides.col(column).data() + hullCount_, verticalVelocities.col(column).data());
+  } else {
+    // OpenBLAS's gemm is several times faster per column on a multiple of its column blocking than on a few
+    // columns more or less (S-175 sizes, bench/bench_seakeeping.cpp): the columns are padded with zeros.
+    const Eigen::Index padded = (k + kGemmColumnMultiple - 1) / kGemmColumnMultiple * kGemmColumnMultiple;
+    const int rows = static_cast<int>(freeSurfaceCount_);
+    const int columns = static_cast<int>(padded);
+    const int lead = static_cast<int>(outputRows_);
+    const Eigen::Index offset = hullCount_ * outputRows_;  // row 0 of the free-surface columns
+    if (singleOutputs_.size() == 0) {
+      Eigen::MatrixXd potentials = Eigen::MatrixXd::Zero(freeSurfaceCount_, padded);
+      potentials.leftCols(k) = rightHandSides.bottomRows(freeSurfaceCount_);
+      Eigen::MatrixXd product(freeSurfaceCount_, padded);
+      cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, rows, columns, rows, 1.0,
+                  outputs_.data() + offset, lead, potentials.data(), rows, 0.0, product.data(), rows);
+      verticalVelocities = product.leftCols(k);
+    } else {
+      Eigen::MatrixXf potentials = Eigen::MatrixXf::Zero(freeSurfaceCount_, padded);
+      potentials.leftCols(k) = rightHandSides.bottomRows(freeSurfaceCount_).cast<float>();
+      Eigen::MatrixXf product(freeSurfaceCount_, padded);
+      cblas_sgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, rows, columns, rows, 1.0f,
+                  singleOutputs_.data() + offset, lead, potentials.data(), rows, 0.0f, product.data(), rows);
+      verticalVelocities = product.leftCols(k).cast<double>();
+    }
+  }
+  verticalVelocities += hullColumnsProducts;
+}
+
 void RankineProblem::useTransferForm() {
   if (transfer_)
     return;

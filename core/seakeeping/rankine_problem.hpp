@@ -103,6 +103,26 @@ class RankineProblem {
                         const Eigen::VectorXd& freeSurfacePotential, const Eigen::MatrixXd& functionalRows,
                         RankineSolution& solution, Eigen::VectorXd& functionals,
                         const Eigen::VectorXd* hullColumnsProduct = nullptr) const;
+  /// The lean solves of one time step of k runs that share this problem (in the transfer form only; else
+  /// InputError): column c of rightHandSides (N x k, [hull normal velocity; free-surface potential], the
+  /// layout of solveFreeSurface) and of hullColumnsProducts (#free surface x k, the precomputed product of
+  /// the free-surface rows' hull columns with column c's hull part) belong to run c. Gives d phi/dz on the
+  /// free surface (#free surface x k) and functionalRows * rightHandSides (m x k). From kManyColumnsForGemm
+  /// columns on it is one BLAS gemm over the #free surface x #free surface block, its columns padded with
+  /// zeros to a multiple of kGemmColumnMultiple, so that the block is read once for all k (the
+  /// multi-right-hand-side step of the drift tables, docs/seakeeping.md, "Several headings on one set-up");
+  /// with fewer, one gemv per column, which is then faster. The result equals k solveFreeSurface calls to
+  /// the rounding of the storage precision.
+  void solveFreeSurfaceMany(const Eigen::MatrixXd& rightHandSides, const Eigen::MatrixXd& hullColumnsProducts,
+                            const Eigen::MatrixXd& functionalRows, Eigen::MatrixXd& verticalVelocities,
+                            Eigen::MatrixXd& functionals) const;
+  /// Columns from which solveFreeSurfaceMany uses gemm, and the multiple its columns are padded to
+  /// (OpenBLAS 0.3.21 on the project machine, single precision: per column, gemm on 16 columns was 4.4 times
+  /// faster than one gemv, on 13 columns 2 times; padded to 16, 13 columns are 2.8 times faster than 13
+  /// gemvs; in double precision 5 columns padded to 16 are the first to beat their gemvs, in single 4 about
+  /// break even; bench/bench_seakeeping.cpp, BM_MultiRhsStep).
+  static constexpr Eigen::Index kManyColumnsForGemm = 5;
+  static constexpr Eigen::Index kGemmColumnMultiple = 16;
   /// Transfer form only (else InputError): the hull columns of the free-surface rows, (C_F A^-1)(:, hull),
   /// times #hull x k vectors, in the storage precision (one BLAS gemv over that block per column; for the
   /// few columns a step needs, gemm's packing of the block costs more): #free surface x k.

@@ -88,7 +88,7 @@ TimeDomainEngine::TimeDomainEngine(const SeakeepingBody& body, double omegaE, do
   }
   if (band != nullptr)
     gridOptions.fineZoneDistance = band->fineZoneDistance;
-  grid_ = std::make_unique<FreeSurfaceGrid>(waterline, radiatedWaveLength, resolved, gridOptions);
+  grid_ = std::make_shared<const FreeSurfaceGrid>(waterline, radiatedWaveLength, resolved, gridOptions);
   gridOptions_ = gridOptions;
   nH_ = hull_.panelCount();
   nF_ = grid_->panelCount();
@@ -107,7 +107,7 @@ TimeDomainEngine::TimeDomainEngine(const SeakeepingBody& body, double omegaE, do
   } else if (moving_) {
     directionFields.push_back(hullRelativeVelocity_);
   }
-  problem_ = std::make_unique<RankineProblem>(hull_, grid_->mesh(), directionFields, progress,
+  problem_ = std::make_shared<RankineProblem>(hull_, grid_->mesh(), directionFields, progress,
                                               options.solvePrecision);
   if (!unitFlows_.empty())
     problem_->setDirectionWeights(slowState_.head(static_cast<Eigen::Index>(unitFlows_.size())));
@@ -349,6 +349,10 @@ void TimeDomainEngine::applySlowState(double u, double v, double r) {
         "seakeeping: the slow state can change only in a run prepared for it (variableSlowState)");
   if (!std::isfinite(u) || !std::isfinite(v) || !std::isfinite(r))
     throw InputError("seakeeping: the slow state (u, v, r) must be finite");
+  if (sharesProblem())
+    throw InputError(
+        "seakeeping: the slow state of a run that shares its factored problem with sibling runs cannot "
+        "change (their direction weights are one)");
   if (options_.surgeOnlySlowState && (v != 0.0 || r != 0.0))
     throw InputError("seakeeping: the run was prepared for a straight course (surgeOnlySlowState): v = " +
                      std::to_string(v) + " m/s, r = " + std::to_string(r) + " rad/s refused");

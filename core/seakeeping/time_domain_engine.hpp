@@ -57,8 +57,14 @@ class TimeDomainEngine {
   TimeDomainEngine(const SeakeepingBody& body, double omegaE, double shortestWaveLength,
                    const TimeDomainOptions& options, ProgressSink* progress,
                    const FrequencyBand* band = nullptr, bool transferForm = false);
-  TimeDomainEngine(const TimeDomainEngine&) = delete;
+  /// A copy for a sibling run (WaveStepper::sibling): it shares the free-surface grid and the factored
+  /// problem, which do not change after the set-up (apart from the problem's direction weights, which follow
+  /// the slow state: applySlowState refuses while the problem is shared), and copies everything else, the
+  /// free-surface state included.
+  TimeDomainEngine(const TimeDomainEngine&) = default;
   TimeDomainEngine& operator=(const TimeDomainEngine&) = delete;
+  /// Whether another engine shares this one's grid and factored problem.
+  bool sharesProblem() const { return problem_.use_count() > 1; }
 
   /// One emplicit-Euler step of the free surface from time to time + dt given d phi/dz at time.
   /// kinematicForcing (at time) and dynamicForcing (at time + dt/2, the instant on which the dynamic update
@@ -98,10 +104,11 @@ class TimeDomainEngine {
 
   /// Copy of the caller's options (estimateReady cleared).
   TimeDomainOptions options_;
-  std::unique_ptr<FreeSurfaceGrid> grid_;
+  std::shared_ptr<const FreeSurfaceGrid> grid_;
   /// The grid options used (automatic values resolved).
   FreeSurfaceGridOptions gridOptions_;
-  std::unique_ptr<RankineProblem> problem_;
+  /// Shared with the engines of sibling runs (the copy constructor).
+  std::shared_ptr<RankineProblem> problem_;
   /// Copy of the mean wetted hull mesh (body frame) [m].
   mesh::PanelMesh hull_;
   Eigen::Index nH_ = 0;

@@ -699,44 +699,91 @@ WaveCurveResult runWaveCurve(const SeakeepingBody& body, const WaveCurveOptions&
   return result;
 }
 
-WaveResult runWave(const SeakeepingBody& body, const waves::RegularWaveParameters& waveParameters,
-                   const MotionModes& modes, const TimeDomainOptions& options, ProgressSink* progress) {
-  WaveStepper stepper(body, waveParameters, modes, options, progress);
-  const double omegaE = stepper.encounterFrequency();
-  const int stepsPerPeriod = stepper.stepsPerPeriod();
-  const Eigen::Index nH = stepper.hullMesh().panelCount();
-  const Eigen::Index nF = stepper.freeSurfaceMesh().panelCount();
-  const int periodLimit = std::max(options.periods, options.periodLimit);
-  int steps = stepsPerPeriod * options.periods;
-  std::size_t nFree = 0;
-  for (const bool free : modes.free)
-    nFree += free ? 1 : 0;
+namespace {
 
-  WaveResult result;
-  result.omega = waveParameters.omega;
-  result.omegaE = omegaE;
-  result.waveAmplitude = waveParameters.amplitude;
-  result.modes = modes;
-  result.infiniteFrequencyAddedMass = stepper.infiniteFrequencyAddedMass();
-  const int snapshotEvery = std::max(1, stepsPerPeriod / 16);
-  // First harmonics of the source strengths and the free-surface elevation, period by period
-  // (FirstOrderFields). The strengths sigma~ + xi'_j sigma_j of psi_j are linear in the right-hand side of
-  // phi~ and in the velocities: their harmonics are accumulated and solved for once, after the loop, so that
-  // the steps need no back-substitution (TimeDomainOptions::transferSolve).
-  PeriodHarmonics rightHandSideHarmonics(nH + nF, omegaE, stepsPerPeriod, periodLimit);
-  PeriodHarmonics velocityHarmonics(6, omegaE, stepsPerPeriod, periodLimit);
-  PeriodHarmonics elevationHarmonics(nF, omegaE, stepsPerPeriod, periodLimit);
-  // Steady window from the free motions (or the forces when the body is fixed); signals that stay negligible
-  // (e.g. sway in head seas) are dropped: they would never "settle" in relative terms.
-  const auto detectWindow = [&]() {
+/// What runWave records of one regular-wave run while it is stepped, and the fits at its end: the time
+/// series, the snapshots of the last period, the period harmonics of FirstOrderFields, and the settling
+/// checks that end the record (or extend it, TimeDomainOptions::periodLimit).
+class WaveRecording {
+ public:
+  WaveRecording(const SeakeepingBody& body, const waves::RegularWaveParameters& waveParameters,
+                const MotionModes& modes, const TimeDomainOptions& options, const WaveStepper& stepper)
+      : body_(body),
+        waveParameters_(waveParameters),
+        modes_(modes),
+        options_(options),
+        omegaE_(stepper.encounterFrequency()),
+        stepsPerPeriod_(stepper.stepsPerPeriod()),
+        periodLimit_(std::max(options.periods, options.periodLimit)),
+        steps_(stepsPerPeriod_ * options.periods),
+        snapshotEvery_(std::max(1, stepsPerPeriod_ / 16)),
+        rightHandSideHarmonics_(stepper.hullMesh().panelCount() + stepper.freeSurfaceMesh().panelCount(),
+                                omegaE_, stepsPerPeriod_, periodLimit_),
+        velocityHarmonics_(6, omegaE_, stepsPerPeriod_, periodLimit_),
+        elevationHarmonics_(stepper.freeSurfaceMesh().panelCount(), omegaE_, stepsPerPeriod_, periodLimit_) {
+    for (const bool free : modes.free)
+      freeModes_ += free ? 1 : 0;
+    result_.omega = waveParameters.omega;
+    result_.omegaE = omegaE_;
+    result_.waveAmplitude = waveParameters.amplitude;
+    result_.modes = modes;
+    result_.infiniteFrequencyAddedMass = stepper.infiniteFrequencyAddedMass();
+  }
+
+  /// The steps the record has now (it grows when the record is extended).
+  int steps() const { return steps_; }
+
+  /// Records the stepper's current step. True when the record ends here (settled, or at its period limit):
+  /// the stepper must not be stepped for this run again, and finish gives the result.
+  bool record(const WaveStepper& stepper) {
+    const int n = stepper.stepIndex();
+    const double t = stepper.time();
+    // First harmonics of the source strengths and the free-surface elevation, period by period
+    // (FirstOrderFields). The strengths sigma~ + xi'_j sigma_j of psi_j are linear in the right-hand side of
+    // phi~ and in the velocities: their harmonics are accumulated and solved for once, in finish, so that
+    // the steps need no back-substitution (TimeDomainOptions::transferSolve).
+    rightHandSideHarmonics_.add(n, stepper.rightHandSide());
+    velocityHarmonics_.add(n, stepper.velocities());
+    elevationHarmonics_.add(n, stepper.freeSurfaceElevation());
+    result_.times.push_back(t);
+    result_.motions.push_back(stepper.motions());
+    result_.forcesTime.push_back(stepper.force());
+    result_.incidentElevation.push_back(stepper.incidentElevation());
+    // Snapshots over the last period (rendering fields).
+    if (n > steps_ - stepsPerPeriod_ && n % snapshotEvery_ == 0) {
+      result_.snapshotTimes.push_back(t);
+      result_.hullPressure.push_back(stepper.hullPressure());
+      result_.freeSurfaceElevation.push_back(stepper.totalFreeSurfaceElevation());
+    }
+    if (n != steps_)
+      return false;
+    window_ = detectWindow();
+    const int recorded = n / stepsPerPeriod_;
+    if (window_.settled || recorded >= periodLimit_)
+      return true;
+    // Extend the record; the snapshots are retaken over its new last period.
+    steps_ = stepsPerPeriod_ * std::min(periodLimit_, recorded + kExtensionPeriods);
+    result_.snapshotTimes.clear();
+    result_.hullPressure.clear();
+    result_.freeSurfaceElevation.clear();
+    return false;
+  }
+
+  /// The fits over the steady window and the first-order fields (after record returned true).
+  WaveResult finish(const WaveStepper& stepper);
+
+ private:
+  /// Steady window from the free motions (or the forces when the body is fixed); signals that stay
+  /// negligible (e.g. sway in head seas) are dropped: they would never "settle" in relative terms.
+  SteadyWindow detectWindow() const {
     std::vector<std::vector<double>> detection;
     for (int j = 0; j < 6; ++j) {
-      if (nFree > 0 && !modes.free[static_cast<std::size_t>(j)])
+      if (freeModes_ > 0 && !modes_.free[static_cast<std::size_t>(j)])
         continue;
       std::vector<double> signal;
-      signal.reserve(result.times.size());
-      for (std::size_t s = 0; s < result.times.size(); ++s)
-        signal.push_back(nFree > 0 ? result.motions[s](j) : result.forcesTime[s](j));
+      signal.reserve(result_.times.size());
+      for (std::size_t s = 0; s < result_.times.size(); ++s)
+        signal.push_back(freeModes_ > 0 ? result_.motions[s](j) : result_.forcesTime[s](j));
       detection.push_back(std::move(signal));
     }
     double largest = 0.0;
@@ -753,44 +800,35 @@ WaveResult runWave(const SeakeepingBody& body, const waves::RegularWaveParameter
       if (sizes[s] > 1e-3 * largest)
         significant.push_back(detection[s]);
     }
-    return detectSteadyWindow(result.times, significant, omegaE, stepsPerPeriod,
-                              static_cast<int>(std::ceil(options.rampPeriods)), options.steadyTolerance,
-                              options.minimumFitPeriods);
-  };
-  SteadyWindow window;
-  for (;;) {
-    const int n = stepper.stepIndex();
-    const double t = stepper.time();
-    rightHandSideHarmonics.add(n, stepper.rightHandSide());
-    velocityHarmonics.add(n, stepper.velocities());
-    elevationHarmonics.add(n, stepper.freeSurfaceElevation());
-    result.times.push_back(t);
-    result.motions.push_back(stepper.motions());
-    result.forcesTime.push_back(stepper.force());
-    result.incidentElevation.push_back(stepper.incidentElevation());
-    // Snapshots over the last period (rendering fields).
-    if (n > steps - stepsPerPeriod && n % snapshotEvery == 0) {
-      result.snapshotTimes.push_back(t);
-      result.hullPressure.push_back(stepper.hullPressure());
-      result.freeSurfaceElevation.push_back(stepper.totalFreeSurfaceElevation());
-    }
-    if (n == steps) {
-      window = detectWindow();
-      const int recorded = n / stepsPerPeriod;
-      if (window.settled || recorded >= periodLimit)
-        break;
-      // Extend the record; the snapshots are retaken over its new last period.
-      steps = stepsPerPeriod * std::min(periodLimit, recorded + kExtensionPeriods);
-      result.snapshotTimes.clear();
-      result.hullPressure.clear();
-      result.freeSurfaceElevation.clear();
-    }
-    stepper.step();  // throws SolverDivergenceError when the free surface or the body diverges
-    if (progress != nullptr && n % 20 == 0) {
-      progress->report(0.1 + 0.9 * n / static_cast<double>(steps), "time stepping (waves)");
-      throwIfCancelled(progress);
-    }
+    return detectSteadyWindow(result_.times, significant, omegaE_, stepsPerPeriod_,
+                              static_cast<int>(std::ceil(options_.rampPeriods)), options_.steadyTolerance,
+                              options_.minimumFitPeriods);
   }
+
+  const SeakeepingBody& body_;
+  waves::RegularWaveParameters waveParameters_;
+  MotionModes modes_;
+  const TimeDomainOptions& options_;
+  double omegaE_ = 0.0;
+  int stepsPerPeriod_ = 0;
+  int periodLimit_ = 0;
+  int steps_ = 0;
+  int snapshotEvery_ = 1;
+  std::size_t freeModes_ = 0;
+  PeriodHarmonics rightHandSideHarmonics_;
+  PeriodHarmonics velocityHarmonics_;
+  PeriodHarmonics elevationHarmonics_;
+  SteadyWindow window_;
+  WaveResult result_;
+};
+
+WaveResult WaveRecording::finish(const WaveStepper& stepper) {
+  WaveResult result = std::move(result_);
+  const SteadyWindow& window = window_;
+  const double omegaE = omegaE_;
+  const int stepsPerPeriod = stepsPerPeriod_;
+  const MotionModes& modes = modes_;
+  const Eigen::Index nF = stepper.freeSurfaceMesh().panelCount();
   for (int j = 0; j < 6; ++j) {
     std::vector<double> motion, force;
     for (std::size_t s = 0; s < result.times.size(); ++s) {
@@ -802,18 +840,18 @@ WaveResult runWave(const SeakeepingBody& body, const waves::RegularWaveParameter
     // made the tanker's free surge 11-23 % low, docs/mesh-import-wamit.md). Restored modes keep the plain
     // fit.
     const bool free = modes.free[static_cast<std::size_t>(j)];
-    const bool withoutRestoring = body.restoring.row(j).cwiseAbs().maxCoeff() == 0.0;
+    const bool withoutRestoring = body_.restoring.row(j).cwiseAbs().maxCoeff() == 0.0;
     result.rao[static_cast<std::size_t>(j)] =
         !free ? std::complex<double>(0.0, 0.0)
         : withoutRestoring
             ? fitHarmonicWithTrend(result.times, motion, omegaE, window.begin, window.end)
                       .complexAmplitude() /
-                  waveParameters.amplitude
+                  waveParameters_.amplitude
             : fitHarmonic(result.times, motion, omegaE, window.begin, window.end).complexAmplitude() /
-                  waveParameters.amplitude;
+                  waveParameters_.amplitude;
     result.force[static_cast<std::size_t>(j)] =
         fitHarmonic(result.times, force, omegaE, window.begin, window.end).complexAmplitude() /
-        waveParameters.amplitude;
+        waveParameters_.amplitude;
   }
   const int firstPeriod = static_cast<int>(window.begin) / stepsPerPeriod;
   const int lastPeriod = static_cast<int>(window.end) / stepsPerPeriod;
@@ -831,14 +869,14 @@ WaveResult runWave(const SeakeepingBody& body, const waves::RegularWaveParameter
   // over are put back on the instants of the source strengths.
   const std::complex<double> halfStepLead = std::polar(1.0, 0.5 * omegaE * stepper.timeStep());
   fields.waterlineRingElevationPeriods =
-      halfStepLead * elevationHarmonics.blocks().block(0, firstPeriod, ringPanels, lastPeriod - firstPeriod);
+      halfStepLead * elevationHarmonics_.blocks().block(0, firstPeriod, ringPanels, lastPeriod - firstPeriod);
   fields.sourceStrengthPeriods =
       stepper.strengthsOfRightHandSides(
-          rightHandSideHarmonics.blocks().middleCols(firstPeriod, lastPeriod - firstPeriod)) +
+          rightHandSideHarmonics_.blocks().middleCols(firstPeriod, lastPeriod - firstPeriod)) +
       stepper.infiniteFrequencySourceStrengths().cast<std::complex<double>>() *
-          velocityHarmonics.blocks().middleCols(firstPeriod, lastPeriod - firstPeriod);
+          velocityHarmonics_.blocks().middleCols(firstPeriod, lastPeriod - firstPeriod);
   fields.sourceStrengths = fields.sourceStrengthPeriods.rowwise().mean();
-  fields.freeSurfaceElevation = halfStepLead * elevationHarmonics.amplitude(firstPeriod, lastPeriod);
+  fields.freeSurfaceElevation = halfStepLead * elevationHarmonics_.amplitude(firstPeriod, lastPeriod);
   fields.motionPeriods = Eigen::MatrixXcd::Zero(6, lastPeriod - firstPeriod);
   fields.forcePeriods = Eigen::MatrixXcd::Zero(6, lastPeriod - firstPeriod);
   const std::size_t periodSamples = static_cast<std::size_t>(stepsPerPeriod);
@@ -872,6 +910,75 @@ WaveResult runWave(const SeakeepingBody& body, const waves::RegularWaveParameter
   result.discretisation = stepper.discretisation();
   result.freeSurfaceMesh = stepper.freeSurfaceMesh();
   return result;
+}
+
+}  // namespace
+
+WaveResult runWave(const SeakeepingBody& body, const waves::RegularWaveParameters& waveParameters,
+                   const MotionModes& modes, const TimeDomainOptions& options, ProgressSink* progress) {
+  WaveStepper stepper(body, waveParameters, modes, options, progress);
+  WaveRecording recording(body, waveParameters, modes, options, stepper);
+  for (;;) {
+    const int n = stepper.stepIndex();
+    if (recording.record(stepper))
+      break;
+    stepper.step();  // throws SolverDivergenceError when the free surface or the body diverges
+    if (progress != nullptr && n % 20 == 0) {
+      progress->report(0.1 + 0.9 * n / static_cast<double>(recording.steps()), "time stepping (waves)");
+      throwIfCancelled(progress);
+    }
+  }
+  return recording.finish(stepper);
+}
+
+std::vector<WaveResult> runWaves(const SeakeepingBody& body,
+                                 const std::vector<waves::RegularWaveParameters>& waves,
+                                 const MotionModes& modes, const TimeDomainOptions& options,
+                                 ProgressSink* progress) {
+  std::vector<WaveResult> results(waves.size());
+  if (waves.empty())
+    return results;
+  std::vector<WaveStepper> steppers;
+  steppers.reserve(waves.size());
+  steppers.emplace_back(body, waves.front(), modes, options, progress);
+  for (std::size_t w = 1; w < waves.size(); ++w)
+    steppers.push_back(steppers.front().sibling(waves[w]));  // InputError for a wave that cannot share
+  std::vector<WaveRecording> recordings;
+  recordings.reserve(waves.size());
+  for (std::size_t w = 0; w < waves.size(); ++w)
+    recordings.emplace_back(body, waves[w], modes, options, steppers[w]);
+  const int group = static_cast<int>(waves.size());
+  std::vector<std::size_t> active(waves.size());
+  for (std::size_t w = 0; w < waves.size(); ++w)
+    active[w] = w;
+  for (;;) {
+    // Runs whose record ends at this step leave the group; the others go on together.
+    std::vector<std::size_t> going;
+    for (const std::size_t w : active) {
+      if (recordings[w].record(steppers[w])) {
+        results[w] = recordings[w].finish(steppers[w]);
+        results[w].discretisation.runsSharingSetUp = group;
+      } else {
+        going.push_back(w);
+      }
+    }
+    active.swap(going);
+    if (active.empty())
+      break;
+    const int n = steppers[active.front()].stepIndex();
+    std::vector<WaveStepper*> pointers;
+    for (const std::size_t w : active)
+      pointers.push_back(&steppers[w]);
+    WaveStepper::stepTogether(pointers);  // throws SolverDivergenceError as step()
+    if (progress != nullptr && n % 20 == 0) {
+      int steps = 0;
+      for (const std::size_t w : active)
+        steps = std::max(steps, recordings[w].steps());
+      progress->report(0.1 + 0.9 * n / static_cast<double>(steps), "time stepping (waves, several headings)");
+      throwIfCancelled(progress);
+    }
+  }
+  return results;
 }
 
 }  // namespace helmwave::seakeeping

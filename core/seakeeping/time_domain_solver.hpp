@@ -241,8 +241,13 @@ struct DiscretisationReport {
   /// the automatic choice).
   double firstSpacing = 0.0;
   double setupSeconds = 0.0;
+  /// Mean wall-clock time of one step [s]; of runs stepped together (WaveStepper::stepTogether) the group's
+  /// step time divided by the runs in it.
   double stepSeconds = 0.0;
   int steps = 0;
+  /// Runs that shared this run's set-up (WaveStepper::sibling; setupSeconds is then the set-up they shared)
+  /// [-].
+  int runsSharingSetUp = 1;
   std::size_t matrixBytes = 0;
   /// The estimate made before assembly (resource_estimate.hpp).
   ResourceEstimate estimate;
@@ -483,6 +488,18 @@ RadiationResult runRadiation(const SeakeepingBody& body, int mode, double omega,
 WaveResult runWave(const SeakeepingBody& body, const waves::RegularWaveParameters& wave,
                    const MotionModes& modes, const TimeDomainOptions& options,
                    ProgressSink* progress = nullptr);
+
+/// Regular-wave runs in several incident waves on one set-up (WaveStepper::sibling: the same frequency,
+/// amplitude, depth and encounter frequency, e.g. the headings of a drift table at zero speed), stepped
+/// together with one multi-right-hand-side solve per step (WaveStepper::stepTogether). Result w is runWave's
+/// for waves[w] to the rounding of the solve's storage precision; a run leaves the group when its record ends
+/// (settled, or at its period limit). discretisation.stepSeconds is the group's step time divided by the
+/// runs stepped, runsSharingSetUp the group's size. Throws as runWave, and InputError for waves that cannot
+/// share one set-up.
+std::vector<WaveResult> runWaves(const SeakeepingBody& body,
+                                 const std::vector<waves::RegularWaveParameters>& waves,
+                                 const MotionModes& modes, const TimeDomainOptions& options,
+                                 ProgressSink* progress = nullptr);
 
 /// Stable time step [s] of the emplicit-Euler free-surface update with explicit upwind convection:
 /// dt <= 2 / (sqrt(g lambdaMax) + 2 R), lambdaMax [1/m] the largest eigenvalue of the discrete

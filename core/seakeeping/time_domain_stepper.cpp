@@ -37,8 +37,8 @@ WaveStepper::WaveStepper(const SeakeepingBody& body, const waves::RegularWavePar
             << " rad/s is not positive (following seas faster than the wave); not supported";
     throw InputError(message.str());
   }
-  engine_ = std::make_unique<detail::TimeDomainEngine>(body, omegaE, wave_.waveLength(), options, progress,
-                                                       nullptr, options.transferSolve);
+  engine_ = detail::CopiedPointer<detail::TimeDomainEngine>(std::make_unique<detail::TimeDomainEngine>(
+      body, omegaE, wave_.waveLength(), options, progress, nullptr, options.transferSolve));
   detail::TimeDomainEngine& engine = *engine_;
   engine.divergenceLimit_ = 1e3 * parameters.amplitude * std::max(1.0, wave_.waveNumber() * body.length);
   // The motions' own limits: 100 times the wave amplitude (translations, m) and 100 times the wave slope
@@ -134,6 +134,93 @@ WaveStepper::WaveStepper(const SeakeepingBody& body, const waves::RegularWavePar
 WaveStepper::~WaveStepper() = default;
 WaveStepper::WaveStepper(WaveStepper&&) noexcept = default;
 WaveStepper& WaveStepper::operator=(WaveStepper&&) noexcept = default;
+WaveStepper::WaveStepper(const WaveStepper&) = default;
+
+WaveStepper WaveStepper::sibling(const waves::RegularWaveParameters& waveParameters) const {
+  if (step_ != 0)
+    throw InputError("seakeeping: a sibling run is made from a run at step 0");
+  const waves::RegularWave wave = waveAtSpeed(waveParameters, engine_->options_);
+  const waves::RegularWaveParameters& current = wave_.parameters();
+  const waves::RegularWaveParameters& given = wave.parameters();
+  const double omegaE = wave_.encounterFrequency();
+  if (given.omega != current.omega || given.amplitude != current.amplitude || given.depth != current.depth ||
+      !(std::abs(wave.encounterFrequency() - omegaE) <= 1e-12 * omegaE)) {
+    std::ostringstream message;
+    message
+        << "seakeeping: a sibling run needs the frequency, amplitude, depth and encounter frequency of the "
+           "run it shares its set-up with (omega_e "
+        << omegaE << " rad/s; the wave at heading " << given.heading << " rad gives "
+        << wave.encounterFrequency() << " rad/s)";
+    throw InputError(message.str());
+  }
+  WaveStepper other(*this);
+  other.wave_ = wave;
+  other.incidentHarmonicsCurrent_ = false;
+  // Step 0 again in the new wave: a calm free surface, the body at rest, the impulse history empty.
+  other.impulse_ = {Vector6d::Zero(), Vector6d::Zero(), Vector6d::Zero()};
+  other.stepSeconds_ = 0.0;
+  other.evaluate();
+  return other;
+}
+
+int WaveStepper::runsSharingSetUp() const {
+  return static_cast<int>(engine_->problem_.use_count());
+}
+
+void WaveStepper::stepTogether(const std::vector<WaveStepper*>& steppers) {
+  if (steppers.empty())
+    return;
+  const WaveStepper& first = *steppers.front();
+  for (const WaveStepper* stepper : steppers) {
+    if (stepper->engine_->problem_ != first.engine_->problem_ || stepper->step_ != first.step_)
+      throw InputError("seakeeping: runs stepped together must share one set-up and be at the same step");
+  }
+  const detail::Clock::time_point start = detail::Clock::now();
+  const Eigen::Index k = static_cast<Eigen::Index>(steppers.size());
+  for (WaveStepper* stepper : steppers) {
+    stepper->advanceState();
+    stepper->prepareEvaluation();
+  }
+  const bool batched = k > 1 && std::all_of(steppers.begin(), steppers.end(), [](const WaveStepper* stepper) {
+                         return stepper->hullColumnsPrecomputed_;
+                       });
+  if (batched) {
+    const detail::TimeDomainEngine& engine = *first.engine_;
+    const Eigen::Index n = engine.nH_ + engine.nF_;
+    Eigen::MatrixXd rightHandSides(n, k);
+    Eigen::MatrixXd hullColumnsProducts(engine.nF_, k);
+    for (Eigen::Index c = 0; c < k; ++c) {
+      const WaveStepper& stepper = *steppers[static_cast<std::size_t>(c)];
+      rightHandSides.col(c) = stepper.rightHandSide_;
+      hullColumnsProducts.col(c) = stepper.transferHullProduct_;
+    }
+    // One functional-row matrix for all: rows 0-5 depend on the hull only, rows 6-11 on the slow state, which
+    // siblings share.
+    Eigen::MatrixXd verticalVelocities;
+    Eigen::MatrixXd functionals;
+    engine.problem_->solveFreeSurfaceMany(rightHandSides, hullColumnsProducts, first.functionalRows_,
+                                          verticalVelocities, functionals);
+    for (Eigen::Index c = 0; c < k; ++c) {
+      WaveStepper& stepper = *steppers[static_cast<std::size_t>(c)];
+      RankineSolution& solution = stepper.solution_;
+      solution.sourceStrengths.resize(0);
+      solution.freeSurfaceVerticalVelocity = verticalVelocities.col(c);
+      solution.hullPotential.resize(0);
+      solution.hullPotentialX.resize(0);
+      solution.hullDirectionalDerivatives.resize(0, 0);
+      stepper.functionals_ = functionals.col(c);
+      stepper.hullOutputsCurrent_ = false;
+    }
+  } else {
+    for (WaveStepper* stepper : steppers)
+      stepper->solveCurrentStep();
+  }
+  for (WaveStepper* stepper : steppers)
+    stepper->completeEvaluation();
+  const double share = detail::secondsSince(start) / static_cast<double>(k);
+  for (WaveStepper* stepper : steppers)
+    stepper->stepSeconds_ += share;
+}
 
 void WaveStepper::factorInertia() {
   const Eigen::Index nFree = static_cast<Eigen::Index>(free_.size());
@@ -288,29 +375,32 @@ void WaveStepper::updateTransferMTerms() {
 }
 
 void WaveStepper::evaluate() {
+  prepareEvaluation();
+  solveCurrentStep();
+  completeEvaluation();
+}
+
+void WaveStepper::prepareEvaluation() {
   detail::TimeDomainEngine& engine = *engine_;
   const Eigen::Index nH = engine.nH_;
-  const double rho = engine.options_.rho;
   const bool moving = engine.moving_;
-  const double dt = engine.dt_;
   const int n = step_;
-  const double t = n * dt;
+  const double t = n * engine.dt_;
   const double r = detail::Ramp{rampLength_}.value(t);
   ramp_ = r;
   refreshIncidentHarmonics();
-  const bool hullColumnsPrecomputed = engine.problem_->transferForm() &&
-                                      transferIncident_.size() == engine.nF_ &&
-                                      (!moving || transferMTerms_.rows() == engine.nF_);
+  hullColumnsPrecomputed_ = engine.problem_->transferForm() && transferIncident_.size() == engine.nF_ &&
+                            (!moving || transferMTerms_.rows() == engine.nF_);
   {
     const Complex rotation = r * std::polar(1.0, wave_.encounterFrequency() * t);
     hullCondition_ = (incidentHarmonics_.hullCondition * rotation).real();
     incidentPressure_ = (incidentHarmonics_.hullPressure * rotation).real();
-    if (hullColumnsPrecomputed)
+    if (hullColumnsPrecomputed_)
       transferHullProduct_ = (transferIncident_ * rotation).real();
   }
   if (moving) {
     hullCondition_ += engine.mTerms_ * position_;
-    if (hullColumnsPrecomputed)
+    if (hullColumnsPrecomputed_)
       transferHullProduct_ += transferMTerms_ * position_;
   }
   if (n > 0) {
@@ -320,9 +410,23 @@ void WaveStepper::evaluate() {
   rightHandSide_.resize(nH + engine.nF_);
   rightHandSide_.head(nH) = hullCondition_;
   rightHandSide_.tail(engine.nF_) = engine.potential_;
+}
+
+void WaveStepper::solveCurrentStep() {
+  detail::TimeDomainEngine& engine = *engine_;
   engine.problem_->solveFreeSurface(hullCondition_, engine.potential_, functionalRows_, solution_,
-                                    functionals_, hullColumnsPrecomputed ? &transferHullProduct_ : nullptr);
+                                    functionals_, hullColumnsPrecomputed_ ? &transferHullProduct_ : nullptr);
   hullOutputsCurrent_ = false;
+}
+
+void WaveStepper::completeEvaluation() {
+  detail::TimeDomainEngine& engine = *engine_;
+  const double rho = engine.options_.rho;
+  const bool moving = engine.moving_;
+  const double dt = engine.dt_;
+  const int n = step_;
+  const double t = n * dt;
+  const double r = ramp_;
   const Vector6d p0 = rho * functionals_.head<6>();
   impulse_[0] = impulse_[1];
   impulse_[1] = impulse_[2];
@@ -396,6 +500,12 @@ const RankineSolution& WaveStepper::solution() const {
 
 void WaveStepper::step() {
   const detail::Clock::time_point start = detail::Clock::now();
+  advanceState();
+  evaluate();
+  stepSeconds_ += detail::secondsSince(start);
+}
+
+void WaveStepper::advanceState() {
   detail::TimeDomainEngine& engine = *engine_;
   const double dt = engine.dt_;
   const double t = time();
@@ -418,8 +528,6 @@ void WaveStepper::step() {
   velocity_ += dt * acceleration_;
   position_ += dt * velocity_;
   ++step_;
-  evaluate();
-  stepSeconds_ += detail::secondsSince(start);
 }
 
 double WaveStepper::timeStep() const {
@@ -506,6 +614,7 @@ DiscretisationReport WaveStepper::discretisation() const {
   DiscretisationReport report = engine_->report_;
   report.steps = step_;
   report.stepSeconds = stepSeconds_ / std::max(1, step_);
+  report.runsSharingSetUp = runsSharingSetUp();
   return report;
 }
 

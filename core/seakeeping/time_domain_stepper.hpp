@@ -13,6 +13,7 @@
 #include <Eigen/LU>
 #include <array>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "core/common/progress.hpp"
@@ -27,7 +28,27 @@ namespace helmwave::seakeeping {
 
 namespace detail {
 class TimeDomainEngine;
-}
+
+/// An owning pointer whose copy owns a copy of the pointee (T's copy constructor); the pointee's type may be
+/// incomplete where the pointer is declared, and must be complete where it is copied or destroyed.
+template <class T>
+class CopiedPointer {
+ public:
+  CopiedPointer() = default;
+  explicit CopiedPointer(std::unique_ptr<T> pointer) : pointer_(std::move(pointer)) {}
+  CopiedPointer(const CopiedPointer& other)
+      : pointer_(other.pointer_ ? std::make_unique<T>(*other.pointer_) : nullptr) {}
+  CopiedPointer(CopiedPointer&&) noexcept = default;
+  CopiedPointer& operator=(CopiedPointer&&) noexcept = default;
+  CopiedPointer& operator=(const CopiedPointer&) = delete;
+  ~CopiedPointer() = default;
+  T& operator*() const { return *pointer_; }
+  T* operator->() const { return pointer_.get(); }
+
+ private:
+  std::unique_ptr<T> pointer_;
+};
+}  // namespace detail
 
 /// A body in a regular incident wave, stepped in time by the caller: the solver state of one runWave.
 ///
@@ -58,8 +79,29 @@ class WaveStepper {
   ~WaveStepper();
   WaveStepper(WaveStepper&&) noexcept;
   WaveStepper& operator=(WaveStepper&&) noexcept;
-  WaveStepper(const WaveStepper&) = delete;
   WaveStepper& operator=(const WaveStepper&) = delete;
+
+  /// @name Sibling runs (several headings on one set-up)
+  /// @{
+  /// A run in another incident wave that shares this run's set-up: the free-surface grid, the factored
+  /// problem and its transfer form, psi_j and A_inf, dt. Only the wave-dependent parts are made anew (the
+  /// incident forcing's harmonics and their hull-column product, O(N_hull N_free)), so a sibling costs no
+  /// assembly or factorisation. The wave must have this run's frequency, amplitude and depth and give the
+  /// same encounter frequency (to 1e-12 relative): the grid and dt were made for it. At zero speed every
+  /// heading qualifies; at forward speed the headings chi and -chi of a straight course do (the frame's
+  /// sway breaks that). Call on a stepper at step 0 (InputError otherwise, and for a wave that does not
+  /// qualify). A stepper whose set-up is shared cannot change its slow state (setSlowState: InputError).
+  WaveStepper sibling(const waves::RegularWaveParameters& wave) const;
+  /// Advances runs that share one set-up (sibling) by one step together, as step() would each: the
+  /// free-surface and body updates run by run, and the solves of all of them as one multi-right-hand-side
+  /// product (RankineProblem::solveFreeSurfaceMany: the factored block is read once per step for all runs,
+  /// not once per run). The results equal step() on each to the rounding of the storage precision. Throws
+  /// InputError when the runs do not share a set-up or are not at the same step, SolverDivergenceError as
+  /// step() (the runs must not be stepped further then).
+  static void stepTogether(const std::vector<WaveStepper*>& steppers);
+  /// Number of runs sharing this run's set-up (1 when it shares it with none).
+  int runsSharingSetUp() const;
+  /// @}
 
   /// Advances from step n to step n + 1: the explicit free-surface update with d phi/dz of step n (and the
   /// double-body forcing of the incident wave), the symplectic-Euler body update
@@ -181,12 +223,26 @@ class WaveStepper {
   /// @}
 
  private:
-  /// Solve and forces of the current step (incident forcing, BDF2 impulse rate, free-mode accelerations).
+  /// Private copy (sibling): the engine's copy shares the grid and the factored problem.
+  WaveStepper(const WaveStepper&);
+  /// Solve and forces of the current step (incident forcing, BDF2 impulse rate, free-mode accelerations):
+  /// prepareEvaluation, the solve, completeEvaluation.
   void evaluate();
+  /// The free-surface and body updates of step() from step n to n + 1 (before the evaluation of n + 1).
+  void advanceState();
+  /// The right-hand side of the current step (rightHandSide_, hullCondition_, transferHullProduct_,
+  /// incidentPressure_, ramp_), up to the solve.
+  void prepareEvaluation();
+  /// The solve of the current step alone (RankineProblem::solveFreeSurface).
+  void solveCurrentStep();
+  /// After the solve: impulse rate, forces, free-mode accelerations, divergence check.
+  void completeEvaluation();
+  /// Whether the step's hull-column product was precomputed (transfer form; prepareEvaluation).
+  bool hullColumnsPrecomputed_ = false;
   /// velocityDamping_ and the LU of M + A_inf + dt (B_v - K_w) over the free modes.
   void factorInertia();
 
-  std::unique_ptr<detail::TimeDomainEngine> engine_;
+  detail::CopiedPointer<detail::TimeDomainEngine> engine_;
   waves::RegularWave wave_;
   MotionModes modes_;
   /// Indices of the free modes.

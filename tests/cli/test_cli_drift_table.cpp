@@ -158,3 +158,46 @@ TEST(CliDriftTable, HeadingsOver180AreTheMirrorImagesOfASymmetricHull) {
   for (const char* column : {"C_XW", "C_YW", "C_NW"})
     EXPECT_NEAR(solved.at(column), image.at(column), 1e-5 * size) << column;
 }
+
+// Rows that share a set-up (zero speed: every heading of a wave length) are computed together by default,
+// with one multi-right-hand-side solve per step; --separate-runs gives each row its own set-up. Five headings
+// of a coarse fixed cylinder (300 hull panels, 8 free-surface panels per wave length, 10 periods: about 1 s;
+// five columns take the gemm path of the product, RankineProblem::kManyColumnsForGemm) give the same table
+// both ways to 1e-5 of each column's largest value (the single-precision product's rounding; the rows differ
+// from one another by far more), and the run says that it shares the set-up.
+TEST(CliDriftTable, RowsSharingASetUpEqualSeparateRuns) {
+  const auto directory = std::filesystem::path(HELMWAVE_BINARY_DIR) / "test_scratch" / "cli_drift_table";
+  std::filesystem::create_directories(directory);
+  const std::string shared = (directory / "cylinder_shared.csv").string();
+  const std::string separate = (directory / "cylinder_separate.csv").string();
+  std::filesystem::remove(shared);
+  std::filesystem::remove(separate);
+  const std::string common =
+      "drift-table --hull cylinder:r=1,draft=4 --speeds 0 --wave-length-ratios 3.14159265 --amplitude 0.05 "
+      "--dofs none --periods 10 --headings 0:120:30 --panels 300 --fs-panels-per-wavelength 8";
+  const CliRun together = runCli(common + " --out " + shared, true);
+  ASSERT_EQ(together.exitCode, 0) << together.output;
+  EXPECT_NE(together.output.find("the next 5 rows share one set-up"), std::string::npos) << together.output;
+  const CliRun alone = runCli(common + " --separate-runs --out " + separate, true);
+  ASSERT_EQ(alone.exitCode, 0) << alone.output;
+  EXPECT_EQ(alone.output.find("share one set-up"), std::string::npos) << alone.output;
+  const auto rowsTogether = readTableRows(shared);
+  const auto rowsAlone = readTableRows(separate);
+  ASSERT_EQ(rowsTogether.size(), 5u);
+  ASSERT_EQ(rowsAlone.size(), 5u);
+  // The scale of the coefficients is the largest drift force (C_NW is round-off on the cylinder).
+  double drift = 0.0;
+  for (const auto& row : rowsAlone)
+    drift = std::max({drift, std::abs(row.at("C_XW")), std::abs(row.at("C_YW"))});
+  for (const char* column : {"C_XW", "C_YW", "C_NW", "C_XW_waterline", "omega_e_rad_s"}) {
+    double largest = std::string(column) == "omega_e_rad_s" ? 0.0 : drift;
+    for (const auto& row : rowsAlone)
+      largest = std::max(largest, std::abs(row.at(column)));
+    for (std::size_t r = 0; r < rowsAlone.size(); ++r)
+      EXPECT_NEAR(rowsTogether[r].at(column), rowsAlone[r].at(column), 1e-5 * largest)
+          << column << " row " << r;
+  }
+  // The headings are not copies of one another: on the axisymmetric cylinder the drift turns with the
+  // heading, so at 90 deg C_YW carries what C_XW carries at 0 deg.
+  EXPECT_GT(std::abs(rowsTogether[3].at("C_YW")), 0.5 * std::abs(rowsTogether[0].at("C_XW")));
+}
