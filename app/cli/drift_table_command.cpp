@@ -1,6 +1,7 @@
 /// helmwave-cli drift-table: mean second-order wave loads C_XW, C_YW, C_NW over speed, relative heading and
 /// wave length (docs/drift.md, docs/coupling.md), one time-domain wave run per row, written as a drift table
 /// that `maneuver --drift-table` reads.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -139,6 +140,17 @@ void runDriftTableCommand(const DriftTableOptions& options) {
     std::cerr << "drift-table: the next " << rows
               << " rows share one set-up and are computed together (one multi-right-hand-side solve per "
                  "step; --separate-runs gives each its own)\n";
+  };
+  events.rowsComputed = [](const seakeeping::DiscretisationReport& run, std::size_t rows) {
+    const double surfacePanels = static_cast<double>(run.freeSurfacePanels);
+    std::ostringstream line;
+    line << std::setprecision(3) << "drift-table:   " << run.hullPanels << " hull + " << run.freeSurfacePanels
+         << " free-surface panels, set-up " << run.setupSeconds << " s"
+         << (rows > 1 ? " for " + std::to_string(rows) + " rows" : std::string()) << ", " << run.steps
+         << " steps, " << 1e3 * run.stepSeconds << " ms a step" << (rows > 1 ? " per row" : "")
+         << " (its product's 2 F^2 flops at "
+         << 2.0 * surfacePanels * surfacePanels / std::max(run.stepSeconds, 1e-12) / 1e9 << " GFLOP/s)\n";
+    std::cerr << line.str();
   };
   events.rowMirrored = [&](const coupling::DriftTableRowRequest& row,
                            const coupling::DriftTableRowRequest& mirror, std::size_t position,

@@ -171,7 +171,8 @@ bool rowsShareSetUp(const DriftTableRowRequest& first, const DriftTableRowReques
 std::vector<DriftTableRow> computeDriftTableRows(const seakeeping::SeakeepingBody& body,
                                                  const DriftTableRunSettings& settings,
                                                  const std::vector<DriftTableRowRequest>& requests,
-                                                 ProgressSink* progress) {
+                                                 ProgressSink* progress,
+                                                 seakeeping::DiscretisationReport* discretisation) {
   if (requests.empty())
     return {};
   for (const DriftTableRowRequest& request : requests) {
@@ -184,11 +185,12 @@ std::vector<DriftTableRow> computeDriftTableRows(const seakeeping::SeakeepingBod
     runs.push_back(rowRun(settings, request));
     waves.push_back(runs.back().wave);
   }
-  if (requests.size() == 1)
-    return {computeDriftTableRow(body, settings, requests.front(), progress)};
-  std::vector<DriftTableRow> rows;
+  // One wave is runWave's run (runWaves then steps it alone, with step()'s solve).
   const std::vector<seakeeping::WaveResult> results =
       seakeeping::runWaves(body, waves, settings.modes, runs.front().numerics, progress);
+  if (discretisation != nullptr)
+    *discretisation = results.front().discretisation;
+  std::vector<DriftTableRow> rows;
   for (std::size_t k = 0; k < requests.size(); ++k)
     rows.push_back(rowOfResult(body, settings, requests[k], runs[k], results[k]));
   return rows;
@@ -360,14 +362,17 @@ void fillDriftTable(DriftTable& table, const seakeeping::SeakeepingBody& body,
         if (events.rowStarting)
           events.rowStarting(requests[member], member + 1, requests.size());
       }
+      seakeeping::DiscretisationReport discretisation;
       std::vector<DriftTableRow> rows = computeDriftTableRows(
-          body, rowSettings, members, events.rowProgress ? events.rowProgress() : nullptr);
+          body, rowSettings, members, events.rowProgress ? events.rowProgress() : nullptr, &discretisation);
       for (DriftTableRow& row : rows) {
         row.extras.resize(table.extraColumns.size(), 0.0);
         table.rows.push_back(std::move(row));
         if (events.rowAdded)
           events.rowAdded(table, table.rows.back());
       }
+      if (events.rowsComputed)
+        events.rowsComputed(discretisation, rows.size());
     }
   }
 }

@@ -121,10 +121,13 @@ DriftTableRow computeDriftTableRow(const seakeeping::SeakeepingBody& body,
 /// Rows that share one set-up (rowsShareSetUp; InputError otherwise), computed together: one set-up and one
 /// multi-right-hand-side solve per step (seakeeping::runWaves). Row k equals computeDriftTableRow of
 /// requests[k] to the rounding of the solve's storage precision. Throws as computeDriftTableRow.
+/// discretisation (may be null) receives the first run's report: panels, set-up time (shared by the rows),
+/// steps, and a row's share of the step time (seakeeping::runWaves).
 std::vector<DriftTableRow> computeDriftTableRows(const seakeeping::SeakeepingBody& body,
                                                  const DriftTableRunSettings& settings,
                                                  const std::vector<DriftTableRowRequest>& requests,
-                                                 ProgressSink* progress = nullptr);
+                                                 ProgressSink* progress = nullptr,
+                                                 seakeeping::DiscretisationReport* discretisation = nullptr);
 
 /// True when the table already holds the row (same grid point to 1e-9 relative).
 bool containsRow(const DriftTable& table, const DriftTableRowRequest& request);
@@ -140,6 +143,9 @@ struct DriftTableFillEvents {
   std::function<void(const DriftTableRowRequest&, std::size_t position, std::size_t total)> rowStarting;
   /// Before rows that share one set-up are computed together (2 or more; rowStarting follows for each).
   std::function<void(std::size_t rows)> rowsSharingSetUp;
+  /// After the rows of one run (one row, or rows sharing a set-up) were added: the run's discretisation
+  /// (computeDriftTableRows) and the number of rows, e.g. to report set-up and step times.
+  std::function<void(const seakeeping::DiscretisationReport&, std::size_t rows)> rowsComputed;
   /// After a row was added to the table (e.g. to write the table, so that an interruption keeps it).
   std::function<void(const DriftTable&, const DriftTableRow&)> rowAdded;
   /// Instead of rowStarting, for a row taken from its mirror image (DriftTableRunSettings::mirrorHeadings):

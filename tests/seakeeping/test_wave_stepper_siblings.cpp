@@ -1,11 +1,11 @@
 // Sibling runs (WaveStepper::sibling) stepped together with one multi-right-hand-side solve per step
 // (WaveStepper::stepTogether, runWaves) against the same runs made one by one.
 //
-// Case: the coarse Wigley III of the stepper tests (wigley_support.hpp: 200 hull panels, heave and pitch free,
-// double precision, 6 panels per wave length, domain 1.5 and beach 0.75 wave lengths), lambda/L 1.5. At zero
-// speed five headings share one set-up, so the step's product is a gemm (kManyColumnsForGemm = 5 columns or
-// more, padded to 16); at Fn 0.3 the headings 150 and 210 deg do (the same encounter frequency on a straight course), two
-// columns, one gemv each. About 2 s in Release.
+// Case: the coarse Wigley III of the stepper tests (wigley_support.hpp: 200 hull panels, heave and pitch
+// free, double precision, 6 panels per wave length, domain 1.5 and beach 0.75 wave lengths), lambda/L 1.5. At
+// zero speed five headings share one set-up, so the step's product is a gemm (kManyColumnsForGemm = 5 columns
+// or more, padded to 16); at Fn 0.3 the headings 150 and 210 deg do (the same encounter frequency on a
+// straight course), two columns, one gemv each. About 2 s in Release.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -107,8 +107,9 @@ TEST(WaveStepperSiblings, HeadingsAtZeroSpeedSteppedTogetherEqualSeparateRuns) {
   EXPECT_LT(togetherAgainstAlone(setup, {180.0, 135.0, 90.0, 45.0, 0.0}, 300), 1e-9);
 }
 
-// At Fn 0.3 with the double body the headings 150 and 210 deg share the encounter frequency and so the set-up;
-// stepped together (two columns: one gemv each) they are the separate runs to 1e-12 (the same operations).
+// At Fn 0.3 with the double body the headings 150 and 210 deg share the encounter frequency and so the
+// set-up; stepped together (two columns: one gemv each) they are the separate runs to 1e-12 (the same
+// operations).
 TEST(WaveStepperSiblings, MirrorHeadingsAtSpeedShareASetUp) {
   StepperCase setup = coarseWigleyAtSpeed();
   EXPECT_LT(togetherAgainstAlone(setup, {150.0, 210.0}, 300), 1e-12);
@@ -177,8 +178,8 @@ TEST(WaveStepperSiblings, RunWavesEqualsRunWavePerHeading) {
   }
 }
 
-// The batched product itself: solveFreeSurfaceMany on k = 1..6 and 17 columns equals k solveFreeSurface calls, on
-// both sides of the gemm threshold and in both storage precisions.
+// The batched product itself: solveFreeSurfaceMany on k = 1..6 and 17 columns equals k solveFreeSurface
+// calls, on both sides of the gemm threshold and in both storage precisions.
 TEST(WaveStepperSiblings, SolveFreeSurfaceManyEqualsSingleSolves) {
   StepperCase setup = coarseWigleyAtSpeed();
   setup.options.speed = 0.0;
@@ -216,8 +217,9 @@ TEST(WaveStepperSiblings, SolveFreeSurfaceManyEqualsSingleSolves) {
   // Outside the transfer form it is refused.
   RankineProblem plain(hull, surface, false);
   Eigen::MatrixXd vertical, functionals;
-  EXPECT_THROW(plain.solveFreeSurfaceMany(Eigen::MatrixXd::Zero(plain.unknownCount(), 1),
-                                          Eigen::MatrixXd::Zero(plain.freeSurfaceCount(), 1),
-                                          Eigen::MatrixXd::Zero(6, plain.unknownCount()), vertical, functionals),
-               InputError);
+  EXPECT_THROW(
+      plain.solveFreeSurfaceMany(Eigen::MatrixXd::Zero(plain.unknownCount(), 1),
+                                 Eigen::MatrixXd::Zero(plain.freeSurfaceCount(), 1),
+                                 Eigen::MatrixXd::Zero(6, plain.unknownCount()), vertical, functionals),
+      InputError);
 }
