@@ -171,24 +171,50 @@ class TableRowProgress final : public ProgressSink {
  public:
   explicit TableRowProgress(ProgressSink& run) : run_(run) {}
 
+  /// The next `rows` rows share one set-up and are computed together (startRow follows for each): their
+  /// run's fraction counts for all of them.
+  void startGroup(std::size_t rows) {
+    groupRows_ = std::max<std::size_t>(rows, 1);
+    groupStarted_ = 0;
+  }
   void startRow(const coupling::DriftTableRowRequest& row, std::size_t position, std::size_t total) {
+    if (groupStarted_ == 0) {
+      firstPosition_ = position;
+      firstHeading_ = row.headingDeg;
+    }
+    ++groupStarted_;
     std::ostringstream text;
-    text << "drift table made on demand, row " << position << "/" << total << " (U " << row.speed
-         << " m/s, heading " << row.headingDeg << " deg";
+    if (groupRows_ > 1) {
+      text << "drift table made on demand, rows " << firstPosition_ << "-" << position << "/" << total
+           << " on one set-up (U " << row.speed << " m/s, headings " << firstHeading_ << "-" << row.headingDeg
+           << " deg";
+    } else {
+      text << "drift table made on demand, row " << position << "/" << total << " (U " << row.speed
+           << " m/s, heading " << row.headingDeg << " deg";
+    }
     if (row.driftAngleDeg != 0.0 || row.yawRate != 0.0)
       text << ", drift angle " << row.driftAngleDeg << " deg, yaw rate " << row.yawRate << " rad/s";
     text << ")";
     row_ = text.str();
     rowFraction_ = 0.0;
+    if (groupStarted_ < groupRows_)
+      return;  // the group's label is complete at its last row
     report(0.0, "");
     throwIfCancelled(this);  // a cancel between rows stops before the next row's set-up
   }
-  void rowDone() { ++done_; }
+  /// A row was added: the fraction of its group's run now counts in done_.
+  void rowDone() {
+    ++done_;
+    rowFraction_ = 0.0;
+    groupRows_ = 1;
+    groupStarted_ = 0;
+  }
   void setMissing(std::size_t missing) { missing_ = std::max<std::size_t>(missing, 1); }
 
   void report(double fraction, const std::string& stage) override {
     rowFraction_ = std::max(rowFraction_, std::clamp(fraction, 0.0, 1.0));
-    run_.report((static_cast<double>(done_) + rowFraction_) / static_cast<double>(missing_),
+    run_.report((static_cast<double>(done_) + static_cast<double>(groupRows_) * rowFraction_) /
+                    static_cast<double>(missing_),
                 stage.empty() ? row_ : row_ + ": " + stage);
   }
   bool cancelRequested() const override { return run_.cancelRequested(); }
@@ -198,6 +224,12 @@ class TableRowProgress final : public ProgressSink {
   std::string row_;
   double rowFraction_ = 0.0;
   std::size_t done_ = 0;
+  /// Rows of the run in progress (1, or a group sharing a set-up), how many of them startRow has seen, and
+  /// the first one's position and heading (for the label).
+  std::size_t groupRows_ = 1;
+  std::size_t groupStarted_ = 0;
+  std::size_t firstPosition_ = 0;
+  double firstHeading_ = 0.0;
   std::size_t missing_ = 1;
 };
 
@@ -226,6 +258,7 @@ std::filesystem::path onDemandDriftTable(const maneuvering::MmgShip& ship, doubl
     total = totalRows;
     rows.setMissing(missingRows);
   };
+  events.rowsSharingSetUp = [&rows](std::size_t count) { rows.startGroup(count); };
   events.rowStarting = [&rows](const coupling::DriftTableRowRequest& row, std::size_t position,
                                std::size_t size) { rows.startRow(row, position, size); };
   events.rowProgress = [&rows]() -> ProgressSink* { return &rows; };
