@@ -44,6 +44,8 @@ struct SeakeepingOptions {
   std::optional<double> speed;
   std::optional<double> froude;
   double headingDegrees = 180.0;
+  /// --headings: several headings on one set-up (runWaves); empty: the one --heading.
+  std::string headings;
   std::optional<double> waveLength;
   std::optional<double> omega;
   double amplitude = 0.0;
@@ -522,8 +524,123 @@ void runSeakeepingCurveCommand(const SeakeepingOptions& options) {
   }
 }
 
+/// "rao" {mode: {amplitude, phase_deg}} of the free modes and "force_per_amplitude" of all six of a wave run.
+void addRaoAndForce(nlohmann::json& out, const seakeeping::WaveResult& result,
+                    const seakeeping::MotionModes& modes) {
+  nlohmann::json rao = nlohmann::json::object();
+  nlohmann::json force = nlohmann::json::object();
+  for (int j = 0; j < 6; ++j) {
+    const std::string& name = seakeeping::modeNames()[static_cast<std::size_t>(j)];
+    const std::complex<double> f = result.force[static_cast<std::size_t>(j)];
+    force[name] = {{"amplitude", std::abs(f)}, {"phase_deg", radiansToDegrees(std::arg(f))}};
+    if (!modes.free[static_cast<std::size_t>(j)])
+      continue;
+    const std::complex<double> x = result.rao[static_cast<std::size_t>(j)];
+    rao[name] = {{"amplitude", std::abs(x)}, {"phase_deg", radiansToDegrees(std::arg(x))}};
+  }
+  out["rao"] = rao;
+  out["force_per_amplitude"] = force;
+}
+
+/// --headings: one wave run per heading, all on one set-up (seakeeping::runWaves: one assembly and
+/// factorisation, one multi-right-hand-side solve per step), which needs one encounter frequency for all of
+/// them (any headings at zero speed; chi and -chi at forward speed).
+void runSeakeepingHeadingsCommand(const SeakeepingOptions& options) {
+  if (!options.out.empty() || options.figures)
+    throw InputError("--out and --figures are for one heading; with --headings use --json");
+  if (options.speed && options.froude)
+    throw InputError("give either --speed or --froude, not both");
+  if (options.waveLength.has_value() == options.omega.has_value())
+    throw InputError("give exactly one of --wave-length M or --omega W");
+  if (!(options.amplitude > 0.0))
+    throw InputError("--amplitude must be a positive wave amplitude in m");
+  const std::vector<double> headings = parseNumberList(options.headings, "--headings");
+  const io::LoadedHull hull = options.hull.load();
+  const double length = hull.length > 0.0 ? hull.length : 1.0;
+  const double speed =
+      options.froude ? *options.froude * std::sqrt(kGravity * length) : options.speed.value_or(0.0);
+  const seakeeping::SeakeepingBody body = makeFloatingBody(hull, options.hull, options.body, options.rho);
+  std::vector<waves::RegularWaveParameters> waves;
+  for (const double heading : headings) {
+    waves::RegularWaveParameters wave;
+    wave.amplitude = options.amplitude;
+    wave.omega = options.omega ? *options.omega : waves::frequencyFromWaveLength(*options.waveLength);
+    wave.heading = degreesToRadians(heading);
+    wave.speed = speed;
+    if (std::abs(waves::RegularWave(wave).encounterFrequency() -
+                 waves::RegularWave(waves.empty() ? wave : waves.front()).encounterFrequency()) >
+        1e-12 * wave.omega) {
+      std::ostringstream message;
+      message << "--headings: heading " << heading << " deg has another encounter frequency than "
+              << headings.front() << " deg at U " << speed
+              << " m/s; headings on one set-up need one (any at zero speed, chi and 360 - chi at speed): "
+                 "give them in separate runs";
+      throw InputError(message.str());
+    }
+    waves.push_back(wave);
+  }
+  const seakeeping::MotionModes modes = parseModes(options.body.dofs);
+  seakeeping::TimeDomainOptions settings = options.numerics;
+  settings.rho = options.rho;
+  settings.speed = speed;
+  applyPeriodLimitDefault(settings, options.given);
+  printEstimateOnStderr(settings);
+  TerminalProgress progress;
+  const std::vector<seakeeping::WaveResult> results =
+      seakeeping::runWaves(body, waves, modes, settings, &progress);
+  nlohmann::json summary;
+  summary["hull"] = hull.description;
+  summary["omega"] = waves.front().omega;
+  summary["omega_e"] = results.front().omegaE;
+  summary["wave_length_m"] = 2.0 * kPi / waves::waveNumber(waves.front().omega);
+  summary["speed_m_s"] = speed;
+  summary["froude_number"] = froudeNumber(speed, length);
+  summary["amplitude_m"] = options.amplitude;
+  summary["rho_kg_m3"] = options.rho;
+  summary["center_of_gravity_m"] = {body.reference.x(), body.reference.y(), body.reference.z()};
+  nlohmann::json perHeading = nlohmann::json::array();
+  for (std::size_t h = 0; h < results.size(); ++h) {
+    const seakeeping::WaveResult& result = results[h];
+    std::ostringstream what;
+    what << "the wave response at heading " << headings[h] << " deg";
+    warnIfUnsettled(result.settled, result.periodsSimulated, what.str());
+    nlohmann::json entry;
+    entry["heading_deg"] = headings[h];
+    entry["periods_used"] = result.periodsUsed;
+    entry["periods_simulated"] = result.periodsSimulated;
+    entry["settled"] = result.settled;
+    addRaoAndForce(entry, result, modes);
+    addMeanDrift(entry, body, result, waves[h], speed, options.rho, hull.beam > 0.0 ? hull.beam : length,
+                 length, headings[h]);
+    perHeading.push_back(entry);
+  }
+  summary["headings"] = perHeading;
+  addDiscretisationToJson(results.front().discretisation, summary);
+  summary["runs_sharing_set_up"] = results.front().discretisation.runsSharingSetUp;
+  if (options.json) {
+    printJson(summary);
+    return;
+  }
+  std::cout << hull.description << "\n  omega " << waves.front().omega << " rad/s, omega_e "
+            << results.front().omegaE << " rad/s, U " << speed << " m/s (Fn " << froudeNumber(speed, length)
+            << "), " << results.size() << " headings on one set-up\n";
+  for (const nlohmann::json& entry : perHeading) {
+    std::cout << "  heading " << std::setw(6) << entry["heading_deg"].get<double>() << " deg:";
+    for (const auto& [name, value] : entry["rao"].items())
+      std::cout << " " << name << " " << value["amplitude"].get<double>();
+    if (entry["rao"].empty()) {
+      std::cout << " exciting force per amplitude [N/m, N m/m]:";
+      for (const auto& [name, value] : entry["force_per_amplitude"].items())
+        std::cout << " " << name << " " << value["amplitude"].get<double>();
+    }
+    std::cout << (entry["settled"].get<bool>() ? "" : " (not settled)") << "\n";
+  }
+}
+
 void runSeakeepingCommand(const SeakeepingOptions& options) {
   requirePositiveDensity(options.rho);
+  if (!options.omegaRange.empty() && !options.headings.empty())
+    throw InputError("--headings is for one frequency (--omega or --wave-length), not --omega-range");
   if (!options.omegaRange.empty()) {
     if (options.speed && options.froude)
       throw InputError("give either --speed or --froude, not both");
@@ -532,6 +649,10 @@ void runSeakeepingCommand(const SeakeepingOptions& options) {
   }
   if (!options.out.empty() && options.format != "csv")
     throw InputError("--format wamit needs --omega-range (the WAMIT files hold curves)");
+  if (!options.headings.empty()) {
+    runSeakeepingHeadingsCommand(options);
+    return;
+  }
 #ifdef HELMWAVE_HAVE_RENDER
   if (options.figures)
     render::createFigureDirectory(*options.figures);  // a bad path fails now, not after the run
@@ -588,19 +709,8 @@ void runSeakeepingCommand(const SeakeepingOptions& options) {
   summary["periods_simulated"] = result.periodsSimulated;
   summary["settled"] = result.settled;
   summary["center_of_gravity_m"] = {body.reference.x(), body.reference.y(), body.reference.z()};
-  nlohmann::json rao = nlohmann::json::object();
-  nlohmann::json force = nlohmann::json::object();
-  for (int j = 0; j < 6; ++j) {
-    const std::string& name = seakeeping::modeNames()[static_cast<std::size_t>(j)];
-    const std::complex<double> f = result.force[static_cast<std::size_t>(j)];
-    force[name] = {{"amplitude", std::abs(f)}, {"phase_deg", radiansToDegrees(std::arg(f))}};
-    if (!modes.free[static_cast<std::size_t>(j)])
-      continue;
-    const std::complex<double> x = result.rao[static_cast<std::size_t>(j)];
-    rao[name] = {{"amplitude", std::abs(x)}, {"phase_deg", radiansToDegrees(std::arg(x))}};
-  }
-  summary["rao"] = rao;
-  summary["force_per_amplitude"] = force;
+  addRaoAndForce(summary, result, modes);
+  const nlohmann::json& rao = summary["rao"];
   addMeanDrift(summary, body, result, wave, speed, options.rho, hull.beam > 0.0 ? hull.beam : length, length,
                options.headingDegrees);
   addDiscretisationToJson(result.discretisation, summary);
@@ -639,10 +749,19 @@ void registerSeakeepingCommand(CLI::App& application) {
   auto* speed = command->add_option("--speed", options->speed, "forward speed U [m/s]");
   auto* froude = command->add_option("--froude", options->froude, "Froude number U / sqrt(g L)");
   speed->excludes(froude);
+  auto* heading = command
+                      ->add_option("--heading", options->headingDegrees,
+                                   "wave heading relative to the ship [deg], 180 = head seas")
+                      ->capture_default_str();
   command
-      ->add_option("--heading", options->headingDegrees,
-                   "wave heading relative to the ship [deg], 180 = head seas")
-      ->capture_default_str();
+      ->add_option(
+          "--headings", options->headings,
+          "several headings [deg] on one set-up: LIST or START:STOP:STEP; one assembly and "
+          "factorisation and one multi-right-hand-side solve per step for all of them, so they need "
+          "one encounter frequency (any headings at zero speed; chi and 360 - chi at forward speed); "
+          "--json then gives \"headings\": one object per heading with heading_deg, rao, "
+          "force_per_amplitude, settled and the drift keys")
+      ->excludes(heading);
   auto* length = command->add_option("--wave-length", options->waveLength, "wave length [m] (deep water)");
   auto* omega = command->add_option("--omega", options->omega, "wave frequency [rad/s]");
   length->excludes(omega);

@@ -215,3 +215,41 @@ TEST(CliSeakeeping, AnUnsettledWaveRecordIsExtendedUnlessPeriodsIsGiven) {
   EXPECT_EQ(givenJson["periods_simulated"].get<int>(), 14);
   EXPECT_FALSE(givenJson["settled"].get<bool>());
 }
+
+// --headings: several headings on one set-up (runWaves). The fixed cylinder at k a 1 (coarse: 300 hull
+// panels, 8 free-surface panels per wave length, 10 periods; about 1 s) at 0, 45 and 90 deg gives per heading
+// the exciting forces of a --heading run to 1e-5 (the single-precision product's rounding), turned with the
+// heading (surge at 0 deg is sway at 90 deg); headings with different encounter frequencies at forward
+// speed are refused with a message naming them.
+TEST(CliSeakeeping, HeadingsShareOneSetUp) {
+  const std::string common =
+      "seakeeping --hull cylinder:r=1,draft=4 --panels 300 --fs-panels-per-wavelength 8 --wave-length 6.2832 "
+      "--amplitude 0.05 --dofs none --periods 10 --json";
+  const CliRun together = runCli(common + " --headings 0,45,90");
+  ASSERT_EQ(together.exitCode, 0) << together.output;
+  const auto json = nlohmann::json::parse(together.output);
+  ASSERT_EQ(json["headings"].size(), 3u);
+  EXPECT_EQ(json["runs_sharing_set_up"].get<int>(), 3);
+  const auto surge = [](const nlohmann::json& run) {
+    return run["force_per_amplitude"]["surge"]["amplitude"].get<double>();
+  };
+  const auto sway = [](const nlohmann::json& run) {
+    return run["force_per_amplitude"]["sway"]["amplitude"].get<double>();
+  };
+  const nlohmann::json& oblique = json["headings"][1];
+  EXPECT_EQ(oblique["heading_deg"].get<double>(), 45.0);
+  const CliRun alone = runCli(common + " --heading 45");
+  ASSERT_EQ(alone.exitCode, 0) << alone.output;
+  const auto single = nlohmann::json::parse(alone.output);
+  EXPECT_NEAR(surge(oblique) / surge(single), 1.0, 1e-5);
+  EXPECT_NEAR(sway(oblique) / sway(single), 1.0, 1e-5);
+  EXPECT_NEAR(surge(json["headings"][0]) / sway(json["headings"][2]), 1.0, 1e-3);
+  EXPECT_NEAR(surge(oblique) / surge(json["headings"][0]), std::cos(M_PI / 4.0), 1e-3);
+  ASSERT_TRUE(oblique.contains("mean_drift_force_N"));
+
+  const CliRun refused = runCli(
+      "seakeeping --hull wigley --froude 0.2 --wave-length 4 --amplitude 0.01 --headings 150,120", true);
+  EXPECT_NE(refused.exitCode, 0);
+  EXPECT_NE(refused.output.find("heading 120 deg has another encounter frequency"), std::string::npos)
+      << refused.output;
+}
