@@ -322,6 +322,30 @@ void writeWamitComplexTable(std::ostream& stream, const std::vector<double>& ome
   }
 }
 
+/// What every seakeeping run of the command starts from: the loaded hull, its length [m] (1 when unknown, for
+/// the Froude number), the forward speed [m/s] from --speed or --froude, the floating body, and the numerics
+/// with the density and speed set (their defaults for the kind of run are the caller's).
+struct SeakeepingSetUp {
+  io::LoadedHull hull;
+  double length = 1.0;
+  double speed = 0.0;
+  seakeeping::SeakeepingBody body;
+  seakeeping::TimeDomainOptions settings;
+};
+
+SeakeepingSetUp loadSeakeepingSetUp(const SeakeepingOptions& options) {
+  SeakeepingSetUp setUp;
+  setUp.hull = options.hull.load();
+  setUp.length = setUp.hull.length > 0.0 ? setUp.hull.length : 1.0;
+  setUp.speed =
+      options.froude ? *options.froude * std::sqrt(kGravity * setUp.length) : options.speed.value_or(0.0);
+  setUp.body = makeFloatingBody(setUp.hull, options.hull, options.body, options.rho);
+  setUp.settings = options.numerics;
+  setUp.settings.rho = options.rho;
+  setUp.settings.speed = setUp.speed;
+  return setUp;
+}
+
 /// --omega-range: exciting forces from one wave-packet run with the body fixed, and for the free modes the
 /// added mass and damping from one pulse run on the same encounter band; RAOs from the frequency-domain
 /// equation of motion (docs/radiation-curves.md).
@@ -333,15 +357,13 @@ void runSeakeepingCurveCommand(const SeakeepingOptions& options) {
   if (options.format == "wamit" && options.out.empty())
     throw InputError("--format wamit writes files: give --out DIR");
   const seakeeping::RadiationCurveOptions range = parseOmegaRange(options.omegaRange);
-  const io::LoadedHull hull = options.hull.load();
-  const double length = hull.length > 0.0 ? hull.length : 1.0;
-  const double speed =
-      options.froude ? *options.froude * std::sqrt(kGravity * length) : options.speed.value_or(0.0);
-  const seakeeping::SeakeepingBody body = makeFloatingBody(hull, options.hull, options.body, options.rho);
+  SeakeepingSetUp setUp = loadSeakeepingSetUp(options);
+  const io::LoadedHull& hull = setUp.hull;
+  const double length = setUp.length;
+  const double speed = setUp.speed;
+  const seakeeping::SeakeepingBody& body = setUp.body;
   const seakeeping::MotionModes modes = parseModes(options.body.dofs);
-  seakeeping::TimeDomainOptions settings = options.numerics;
-  settings.rho = options.rho;
-  settings.speed = speed;
+  seakeeping::TimeDomainOptions& settings = setUp.settings;
   applyCurveDefaults(settings, options.given);
   printEstimateOnStderr(settings);
   TerminalProgress progress;
@@ -555,11 +577,11 @@ void runSeakeepingHeadingsCommand(const SeakeepingOptions& options) {
   if (!(options.amplitude > 0.0))
     throw InputError("--amplitude must be a positive wave amplitude in m");
   const std::vector<double> headings = parseNumberList(options.headings, "--headings");
-  const io::LoadedHull hull = options.hull.load();
-  const double length = hull.length > 0.0 ? hull.length : 1.0;
-  const double speed =
-      options.froude ? *options.froude * std::sqrt(kGravity * length) : options.speed.value_or(0.0);
-  const seakeeping::SeakeepingBody body = makeFloatingBody(hull, options.hull, options.body, options.rho);
+  SeakeepingSetUp setUp = loadSeakeepingSetUp(options);
+  const io::LoadedHull& hull = setUp.hull;
+  const double length = setUp.length;
+  const double speed = setUp.speed;
+  const seakeeping::SeakeepingBody& body = setUp.body;
   std::vector<waves::RegularWaveParameters> waves;
   for (const double heading : headings) {
     waves::RegularWaveParameters wave;
@@ -580,9 +602,7 @@ void runSeakeepingHeadingsCommand(const SeakeepingOptions& options) {
     waves.push_back(wave);
   }
   const seakeeping::MotionModes modes = parseModes(options.body.dofs);
-  seakeeping::TimeDomainOptions settings = options.numerics;
-  settings.rho = options.rho;
-  settings.speed = speed;
+  seakeeping::TimeDomainOptions& settings = setUp.settings;
   applyPeriodLimitDefault(settings, options.given);
   printEstimateOnStderr(settings);
   TerminalProgress progress;
@@ -670,12 +690,11 @@ void runSeakeepingCommand(const SeakeepingOptions& options) {
   }
   if (!(options.amplitude > 0.0))
     throw InputError("--amplitude must be a positive wave amplitude in m");
-  const io::LoadedHull hull = options.hull.load();
-  const double length = hull.length > 0.0 ? hull.length : 1.0;
-  const double speed =
-      options.froude ? *options.froude * std::sqrt(kGravity * length) : options.speed.value_or(0.0);
-
-  const seakeeping::SeakeepingBody body = makeFloatingBody(hull, options.hull, options.body, options.rho);
+  SeakeepingSetUp setUp = loadSeakeepingSetUp(options);
+  const io::LoadedHull& hull = setUp.hull;
+  const double length = setUp.length;
+  const double speed = setUp.speed;
+  const seakeeping::SeakeepingBody& body = setUp.body;
 
   waves::RegularWaveParameters wave;
   wave.amplitude = options.amplitude;
@@ -683,9 +702,7 @@ void runSeakeepingCommand(const SeakeepingOptions& options) {
   wave.heading = degreesToRadians(options.headingDegrees);
   const seakeeping::MotionModes modes = parseModes(options.body.dofs);
 
-  seakeeping::TimeDomainOptions settings = options.numerics;
-  settings.rho = options.rho;
-  settings.speed = speed;
+  seakeeping::TimeDomainOptions& settings = setUp.settings;
   applyPeriodLimitDefault(settings, options.given);
   printEstimateOnStderr(settings);
   TerminalProgress progress;
