@@ -223,3 +223,39 @@ TEST(WaveStepperSiblings, SolveFreeSurfaceManyEqualsSingleSolves) {
                                  Eigen::MatrixXd::Zero(6, plain.unknownCount()), vertical, functionals),
       InputError);
 }
+
+// Haskind's relation on one grid: the damping of a forced-motion run against the one that the exciting forces
+// of 13 headings (0-180 deg, one runWaves group, body fixed) give, B_jj = omega^3 / (4 pi rho g^3) int_0^2pi
+// |X_j|^2 d beta (deep water; the hull is symmetric, so twice the half circle, by the trapezoid rule). The
+// coarse Wigley III hull of this file (200 panels) at zero speed, lambda/L 1, on the default free surface
+// (about 12 s). The two are different problems on one discretisation: measured, sway 0.963 and heave 1.047
+// times the Haskind value (the MSS tanker at the defaults: -4.4 % and +4.2 %, docs/mesh-import-wamit.md);
+// tolerance 6 %. On the coarse free surface of the other tests (6 panels per wave length, domain 1.5 and
+// beach 0.75 wave lengths) the sway run gives half of it: too short a beach at the rest strength reflects
+// the waves that sway sends abeam.
+TEST(WaveStepperSiblings, HaskindRelationBetweenTheRadiationAndTheDiffractionRuns) {
+  StepperCase setup = coarseWigleyAtSpeed();
+  setup.options.speed = 0.0;
+  setup.options.periods = 14;
+  setup.options.periodLimit = 40;
+  setup.modes = MotionModes{};  // body fixed
+  setup.options.grid = FreeSurfaceGridOptions{};
+  setup.wave.omega = waves::frequencyFromWaveLength(3.0);
+  std::vector<waves::RegularWaveParameters> waves;
+  for (int h = 0; h <= 12; ++h)
+    waves.push_back(waveAtHeading(setup, 15.0 * h));
+  const std::vector<WaveResult> results = runWaves(setup.body, waves, setup.modes, setup.options);
+  const double omega = setup.wave.omega;
+  const double rho = setup.options.rho;
+  for (const int mode : {1, 2}) {
+    double integral = 0.0;
+    for (std::size_t h = 0; h < results.size(); ++h) {
+      const double weight = (h == 0 || h + 1 == results.size() ? 0.5 : 1.0) * 2.0 * degreesToRadians(15.0);
+      integral += weight * std::norm(results[h].force[static_cast<std::size_t>(mode)]);
+    }
+    const double haskind = std::pow(omega, 3) / (4.0 * kPi * rho * std::pow(kGravity, 3)) * integral;
+    const RadiationResult radiation = runRadiation(setup.body, mode, omega, 0.005, setup.options);
+    const double damping = radiation.damping(mode);
+    EXPECT_NEAR(damping / haskind, 1.0, 0.06) << "mode " << mode;
+  }
+}
