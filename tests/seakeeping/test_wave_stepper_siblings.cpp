@@ -231,8 +231,9 @@ TEST(WaveStepperSiblings, SolveFreeSurfaceManyEqualsSingleSolves) {
 // (about 12 s). The two are different problems on one discretisation: measured, sway 0.963 and heave 1.047
 // times the Haskind value (the MSS tanker at the defaults: -4.4 % and +4.2 %, docs/mesh-import-wamit.md);
 // tolerance 6 %. On the coarse free surface of the other tests (6 panels per wave length, domain 1.5 and
-// beach 0.75 wave lengths) the sway run gives half of it: too short a beach at the rest strength reflects
-// the waves that sway sends abeam.
+// beach 0.75 wave lengths) the sway run gives half of it: a beach that short at the rest strength 0.2
+// reflects the waves that sway sends abeam (with strength 1 it gives 225 against 239; docs/radiation-
+// curves.md).
 TEST(WaveStepperSiblings, HaskindRelationBetweenTheRadiationAndTheDiffractionRuns) {
   StepperCase setup = coarseWigleyAtSpeed();
   setup.options.speed = 0.0;
