@@ -291,21 +291,22 @@ void RankineProblem::solveFreeSurfaceMany(const Eigen::MatrixXd& rightHandSides,
     const int columns = static_cast<int>(padded);
     const int lead = static_cast<int>(outputRows_);
     const Eigen::Index offset = hullCount_ * outputRows_;  // row 0 of the free-surface columns
-    if (singleOutputs_.size() == 0) {
-      Eigen::MatrixXd potentials = Eigen::MatrixXd::Zero(freeSurfaceCount_, padded);
-      potentials.leftCols(k) = rightHandSides.bottomRows(freeSurfaceCount_);
-      Eigen::MatrixXd product(freeSurfaceCount_, padded);
-      cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, rows, columns, rows, 1.0,
-                  outputs_.data() + offset, lead, potentials.data(), rows, 0.0, product.data(), rows);
-      verticalVelocities = product.leftCols(k);
-    } else {
-      Eigen::MatrixXf potentials = Eigen::MatrixXf::Zero(freeSurfaceCount_, padded);
-      potentials.leftCols(k) = rightHandSides.bottomRows(freeSurfaceCount_).cast<float>();
-      Eigen::MatrixXf product(freeSurfaceCount_, padded);
-      cblas_sgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, rows, columns, rows, 1.0f,
-                  singleOutputs_.data() + offset, lead, potentials.data(), rows, 0.0f, product.data(), rows);
-      verticalVelocities = product.leftCols(k).cast<double>();
-    }
+    // One product for either storage precision, in work matrices kept between steps (no allocation once
+    // their size is reached).
+    const auto paddedProduct = [&](auto& potentials, auto& product, const auto* block, auto gemm) {
+      using Scalar = typename std::decay_t<decltype(potentials)>::Scalar;
+      potentials.resize(freeSurfaceCount_, padded);
+      potentials.rightCols(padded - k).setZero();
+      potentials.leftCols(k) = rightHandSides.bottomRows(freeSurfaceCount_).template cast<Scalar>();
+      product.resize(freeSurfaceCount_, padded);
+      gemm(CblasColMajor, CblasNoTrans, CblasNoTrans, rows, columns, rows, Scalar(1), block + offset, lead,
+           potentials.data(), rows, Scalar(0), product.data(), rows);
+      verticalVelocities = product.leftCols(k).template cast<double>();
+    };
+    if (singleOutputs_.size() == 0)
+      paddedProduct(manyPotentials_, manyProduct_, outputs_.data(), cblas_dgemm);
+    else
+      paddedProduct(manySinglePotentials_, manySingleProduct_, singleOutputs_.data(), cblas_sgemm);
   }
   verticalVelocities += hullColumnsProducts;
 }

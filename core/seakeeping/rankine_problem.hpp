@@ -203,6 +203,11 @@ class RankineProblem {
   double factorSeconds_ = 0.0;
   mutable Eigen::VectorXd work_;
   mutable Eigen::VectorXd outputWork_;
+  /// solveFreeSurfaceMany's padded free-surface potentials and product, in the storage precision.
+  mutable Eigen::MatrixXd manyPotentials_;
+  mutable Eigen::MatrixXd manyProduct_;
+  mutable Eigen::MatrixXf manySinglePotentials_;
+  mutable Eigen::MatrixXf manySingleProduct_;
 };
 
 }  // namespace helmwave::seakeeping

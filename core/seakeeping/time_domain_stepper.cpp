@@ -185,10 +185,16 @@ void WaveStepper::stepTogether(const std::vector<WaveStepper*>& steppers) {
                          return stepper->hullColumnsPrecomputed_;
                        });
   if (batched) {
-    const detail::TimeDomainEngine& engine = *first.engine_;
+    // The group's matrices live in the first run and are reused from step to step.
+    WaveStepper& lead = *steppers.front();
+    const detail::TimeDomainEngine& engine = *lead.engine_;
     const Eigen::Index n = engine.nH_ + engine.nF_;
-    Eigen::MatrixXd rightHandSides(n, k);
-    Eigen::MatrixXd hullColumnsProducts(engine.nF_, k);
+    Eigen::MatrixXd& rightHandSides = lead.groupRightHandSides_;
+    Eigen::MatrixXd& hullColumnsProducts = lead.groupHullColumnsProducts_;
+    Eigen::MatrixXd& verticalVelocities = lead.groupVerticalVelocities_;
+    Eigen::MatrixXd& functionals = lead.groupFunctionals_;
+    rightHandSides.resize(n, k);
+    hullColumnsProducts.resize(engine.nF_, k);
     for (Eigen::Index c = 0; c < k; ++c) {
       const WaveStepper& stepper = *steppers[static_cast<std::size_t>(c)];
       rightHandSides.col(c) = stepper.rightHandSide_;
@@ -196,9 +202,7 @@ void WaveStepper::stepTogether(const std::vector<WaveStepper*>& steppers) {
     }
     // One functional-row matrix for all: rows 0-5 depend on the hull only, rows 6-11 on the slow state, which
     // siblings share.
-    Eigen::MatrixXd verticalVelocities;
-    Eigen::MatrixXd functionals;
-    engine.problem_->solveFreeSurfaceMany(rightHandSides, hullColumnsProducts, first.functionalRows_,
+    engine.problem_->solveFreeSurfaceMany(rightHandSides, hullColumnsProducts, lead.functionalRows_,
                                           verticalVelocities, functionals);
     for (Eigen::Index c = 0; c < k; ++c) {
       WaveStepper& stepper = *steppers[static_cast<std::size_t>(c)];

@@ -239,6 +239,12 @@ class WaveStepper {
   void completeEvaluation();
   /// Whether the step's hull-column product was precomputed (transfer form; prepareEvaluation).
   bool hullColumnsPrecomputed_ = false;
+  /// stepTogether's right-hand sides, hull-column products, d phi/dz and functionals of the group (one column
+  /// per run), held by the group's first run so that the steps reuse them.
+  Eigen::MatrixXd groupRightHandSides_;
+  Eigen::MatrixXd groupHullColumnsProducts_;
+  Eigen::MatrixXd groupVerticalVelocities_;
+  Eigen::MatrixXd groupFunctionals_;
   /// velocityDamping_ and the LU of M + A_inf + dt (B_v - K_w) over the free modes.
   void factorInertia();
 
