@@ -112,6 +112,11 @@ void runDriftTableCommand(const DriftTableOptions& options) {
   settings.beam = beam;
   settings.mirrorHeadings = !options.noMirror;
   settings.shareSetUps = !options.separateRuns;
+  if (std::find(speeds.begin(), speeds.end(), 0.0) != speeds.end()) {
+    seakeeping::TimeDomainOptions atRest = settings.numerics;
+    atRest.speed = 0.0;
+    warnIfShortBeachAtRest(atRest);
+  }
   coupling::DriftTable table;
   if (options.resume && std::filesystem::exists(out)) {
     table = coupling::readDriftTable(out);

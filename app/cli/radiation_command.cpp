@@ -325,6 +325,7 @@ void runRadiationCommand(const RadiationOptions& options) {
   settings.rho = options.rho;
   settings.speed = options.speed;
   applyPeriodLimitDefault(settings, options.given);
+  warnIfShortBeachAtRest(settings);
   printEstimateOnStderr(settings);
   // Default amplitude: small against the body (linear theory is amplitude-independent anyway).
   const double amplitude = options.amplitude > 0.0 ? options.amplitude : 0.01 * body.length;

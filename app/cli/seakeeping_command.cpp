@@ -604,6 +604,7 @@ void runSeakeepingHeadingsCommand(const SeakeepingOptions& options) {
   const seakeeping::MotionModes modes = parseModes(options.body.dofs);
   seakeeping::TimeDomainOptions& settings = setUp.settings;
   applyPeriodLimitDefault(settings, options.given);
+  warnIfShortBeachAtRest(settings);
   printEstimateOnStderr(settings);
   TerminalProgress progress;
   const std::vector<seakeeping::WaveResult> results =
@@ -704,6 +705,7 @@ void runSeakeepingCommand(const SeakeepingOptions& options) {
 
   seakeeping::TimeDomainOptions& settings = setUp.settings;
   applyPeriodLimitDefault(settings, options.given);
+  warnIfShortBeachAtRest(settings);
   printEstimateOnStderr(settings);
   TerminalProgress progress;
   const seakeeping::WaveResult result = seakeeping::runWave(body, wave, modes, settings, &progress);

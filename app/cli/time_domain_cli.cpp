@@ -7,6 +7,7 @@
 #include <exception>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include "core/common/atomic_file.hpp"
@@ -48,11 +49,12 @@ void addTimeDomainNumericsOptions(CLI::App* command, seakeeping::TimeDomainOptio
   command
       ->add_option(
           "--fs-beach-strength", numerics.grid.beachStrength,
-          "damping-beach strength alpha in nu = alpha omega ((s - s0) / lambda)^2 (0 = automatic: 0.2 "
-          "at zero speed, 1 at forward speed and with --omega-range); a weaker beach reflects less from "
-          "its rise (at rest 0.2 takes the single-frequency ripple with the beach position from 2-8 % "
-          "at alpha 1 to 0.4-0.8 %), too weak a one lets the outer edge reflect "
-          "(docs/radiation-curves.md, \"The beach strength at rest\")")
+          "damping-beach strength alpha in nu = alpha omega ((s - s0) / lambda)^2 (0 = automatic: at "
+          "zero speed 0.2 on a beach of 1.5 wave lengths or more and 0.2 (1.5 / W)^3 on a shorter one of W, "
+          "so that the outer edge reflects no more than on the default beach; 1 at forward speed and with "
+          "--omega-range); a weaker beach reflects less from its rise (at rest 0.2 takes the "
+          "single-frequency ripple with the beach position from 2-8 % at alpha 1 to 0.4-0.8 %), too weak a "
+          "one lets the outer edge reflect (docs/radiation-curves.md, \"The beach strength at rest\")")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   command
@@ -159,6 +161,21 @@ void printEstimateOnStderr(seakeeping::TimeDomainOptions& numerics) {
   };
 }
 
+void warnIfShortBeachAtRest(const seakeeping::TimeDomainOptions& settings) {
+  const double width = settings.grid.beachWavelengths;
+  if (seakeeping::hasConvectedFreeSurface(settings) || !(width > 0.0) ||
+      width >= seakeeping::kShortestRestBeachWavelengths)
+    return;
+  std::ostringstream message;
+  message << "helmwave-cli: warning: --fs-beach " << width << ": at zero speed a beach narrower than "
+          << seakeeping::kShortestRestBeachWavelengths
+          << " wave lengths reflects at any strength (the Wigley III's sway and heave damping are 7-12 % "
+             "off on 0.5 wave lengths); give at least "
+          << seakeeping::kShortestRestBeachWavelengths << ", or leave the default "
+          << seakeeping::kRestBeachWavelengths << " (docs/radiation-curves.md)\n";
+  std::cerr << message.str();
+}
+
 void addEstimateToJson(const seakeeping::DiscretisationReport& report, nlohmann::json& json) {
   json["estimated_memory_bytes"] = report.estimate.memoryBytes;
   json["estimated_seconds"] = report.estimate.seconds;
@@ -224,6 +241,7 @@ void addDiscretisationToJson(const seakeeping::DiscretisationReport& report, nlo
   json["free_surface_grid"] = {{"panels_per_wavelength", report.panelsPerWavelength},
                                {"domain_wavelengths", report.domainWavelengths},
                                {"beach_wavelengths", report.beachWavelengths},
+                               {"beach_strength", report.beachStrength},
                                {"domain_size_m", report.domainSize},
                                {"first_spacing_m", report.firstSpacing}};
   json["steps"] = report.steps;

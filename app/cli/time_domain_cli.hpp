@@ -26,6 +26,10 @@ void addTimeDomainNumericsOptions(CLI::App* command, seakeeping::TimeDomainOptio
 /// matrix is assembled, whatever --json says (stdout stays one JSON object).
 void printEstimateOnStderr(seakeeping::TimeDomainOptions& numerics);
 
+/// Warns on stderr when a single-frequency run at zero speed (settings.speed 0, no slow state) is given a
+/// beach narrower than seakeeping::kShortestRestBeachWavelengths: such a beach reflects at any strength.
+void warnIfShortBeachAtRest(const seakeeping::TimeDomainOptions& settings);
+
 /// MIN:MAX:N of --omega-range [rad/s, rad/s, -]: 0 < MIN < MAX, N >= 2; InputError naming the text
 /// otherwise. The result carries only omegaMin, omegaMax and count.
 seakeeping::RadiationCurveOptions parseOmegaRange(const std::string& text);
@@ -55,8 +59,8 @@ void applyPeriodLimitDefault(seakeeping::TimeDomainOptions& settings, const Give
 void applyCurveDefaults(seakeeping::TimeDomainOptions& settings, const GivenNumericFlags& given);
 
 /// The discretisation's --json keys: hull_panels, free_surface_panels, time_step_s, free_surface_grid
-/// {panels_per_wavelength, domain_wavelengths, beach_wavelengths, domain_size_m}, steps, setup_seconds,
-/// seconds_per_step, linearisation, convective_force and the estimate's (addEstimateToJson).
+/// {panels_per_wavelength, domain_wavelengths, beach_wavelengths, beach_strength, domain_size_m}, steps,
+/// setup_seconds, seconds_per_step, linearisation, convective_force and the estimate's (addEstimateToJson).
 void addDiscretisationToJson(const seakeeping::DiscretisationReport& report, nlohmann::json& json);
 
 /// The estimate's --json keys: estimated_memory_bytes [bytes] and estimated_seconds [s].

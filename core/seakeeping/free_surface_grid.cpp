@@ -211,6 +211,15 @@ double waterlinePanelHeight(const mesh::PanelMesh& wetted) {
   throw MeshError("waterline panel height: no wetted panel has an edge on z = 0 (is the hull floating?)");
 }
 
+double automaticBeachStrength(GridDefaults kind, double beachWavelengths) {
+  if (kind != GridDefaults::Rest)
+    return kMovingBeachStrength;
+  if (!(beachWavelengths > 0.0) || beachWavelengths >= kRestBeachWavelengths)
+    return kRestBeachStrength;
+  const double widthRatio = kRestBeachWavelengths / beachWavelengths;
+  return kRestBeachStrength * widthRatio * widthRatio * widthRatio;
+}
+
 FreeSurfaceGridOptions withAutomaticGridValues(FreeSurfaceGridOptions options, GridDefaults kind) {
   const bool moving = kind == GridDefaults::MovingFrame;
   if (options.panelsPerWavelength == 0.0)
@@ -220,7 +229,7 @@ FreeSurfaceGridOptions withAutomaticGridValues(FreeSurfaceGridOptions options, G
   if (options.beachWavelengths == 0.0)
     options.beachWavelengths = moving ? kMovingBeachWavelengths : kRestBeachWavelengths;
   if (options.beachStrength == 0.0)
-    options.beachStrength = kind == GridDefaults::Rest ? kRestBeachStrength : kMovingBeachStrength;
+    options.beachStrength = automaticBeachStrength(kind, options.beachWavelengths);
   return options;
 }
 

@@ -36,8 +36,9 @@ struct FreeSurfaceGridOptions {
   double minimumDomainLengths = 1.0;
   /// Width of the damping beach at the outer edge, in wave lengths [-] (0: automatic).
   double beachWavelengths = 0.0;
-  /// Beach strength alpha in nu = alpha omega ((s - s0)/lambda)^2 [-] (0: automatic, kRestBeachStrength at
-  /// rest, kMovingBeachStrength in a moving frame and for broadband runs).
+  /// Beach strength alpha in nu = alpha omega ((s - s0)/lambda)^2 [-] (0: automatic, automaticBeachStrength:
+  /// kRestBeachStrength at rest, raised on a beach shorter than kRestBeachWavelengths; kMovingBeachStrength
+  /// in a moving frame and for broadband runs).
   double beachStrength = 0.0;
   /// Growth ratio of consecutive radial spacings [-] (> 1).
   double growthRatio = 1.12;
@@ -89,6 +90,11 @@ inline constexpr double kRestBeachWavelengths = 1.5;
 /// amplitude; at 0.1 the edge reflects and the spread is 10-18 %). docs/radiation-curves.md, "The beach
 /// strength at rest".
 inline constexpr double kRestBeachStrength = 0.2;
+/// Below this beach width [radiated wave lengths] a beach at rest reflects at any strength: on the Wigley III
+/// at lambda/L 1 a 0.5-wave-length beach gives the sway and heave damping 7-12 % off at its best strength,
+/// a 0.75-wave-length one within 5 % (docs/radiation-curves.md, "A short beach at rest"). The CLI warns below
+/// it.
+inline constexpr double kShortestRestBeachWavelengths = 0.75;
 /// The same in a moving body frame (forward speed, or a maneuvering slow state): the steady flow carries the
 /// radiated waves downstream, and 8 panels per wave length, a domain of 2 and a beach of 1 wave length give
 /// the S-175 at Fn 0.275 and the Wigley III at Fn 0.2 within 0.1 % of 12, 3 and 1.5 at a third to a fifth
@@ -114,8 +120,19 @@ enum class GridDefaults {
   Broadband
 };
 
+/// The automatic beach strength [-] of a beach beachWavelengths [radiated wave lengths] wide. At rest,
+/// kRestBeachStrength on a beach of kRestBeachWavelengths or more, and kRestBeachStrength
+/// (kRestBeachWavelengths / beachWavelengths)^3 on a shorter one: the round trip through the beach attenuates
+/// a wave by exp(-c alpha W^3) (c = 8.3), so this keeps the outer edge's reflection at the default beach's
+/// 0.4 % in amplitude. At 0.2 a 0.75-wave-length beach let the edge reflect 50 % and halved the Wigley III's
+/// sway damping; at 1.6 it is within 4 % of a long beach (docs/radiation-curves.md, "A short beach at rest").
+/// Otherwise (moving frame, broadband) kMovingBeachStrength at any width: at forward speed the Wigley III's
+/// A and B on a 0.75-wave-length beach at alpha 1 are within 1 % of a 1.5-wave-length one.
+double automaticBeachStrength(GridDefaults kind, double beachWavelengths);
+
 /// options with each automatic (zero) value of panelsPerWavelength, domainWavelengths, beachWavelengths and
-/// beachStrength replaced by the value for the kind of run; given values are kept.
+/// beachStrength replaced by the value for the kind of run (the strength after the width:
+/// automaticBeachStrength); given values are kept.
 FreeSurfaceGridOptions withAutomaticGridValues(FreeSurfaceGridOptions options, GridDefaults kind);
 
 /// The waterline of a wetted mesh as its own boundary: the closed loop of mesh edges on z = 0 used by exactly

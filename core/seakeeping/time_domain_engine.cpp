@@ -170,7 +170,7 @@ TimeDomainEngine::TimeDomainEngine(const SeakeepingBody& body, double omegaE, do
     message << "seakeeping: time step " << dt_ << " s (" << steps
             << " steps per period) exceeds the stability limit " << stableDt_
             << " s of the free-surface grid (smallest panel " << grid_->minimumSpacing()
-            << " m, emplicit Euler / Vada-Nakos, safety factor " << options.stabilityFactor
+            << " m, explicit Euler / Vada-Nakos, safety factor " << options.stabilityFactor
             << "); use at least "
             << static_cast<int>(std::ceil(period / (options.stabilityFactor * stableDt_)))
             << " steps per period or coarser free-surface panels next to the hull";
@@ -196,6 +196,7 @@ TimeDomainEngine::TimeDomainEngine(const SeakeepingBody& body, double omegaE, do
   report_.panelsPerWavelength = gridOptions_.panelsPerWavelength;
   report_.domainWavelengths = gridOptions_.domainWavelengths;
   report_.beachWavelengths = gridOptions_.beachWavelengths;
+  report_.beachStrength = gridOptions_.beachStrength;
   report_.domainSize = grid_->domainSize();
   report_.beachStart = grid_->beachStart();
   report_.firstSpacing = grid_->firstRadialSpacing();

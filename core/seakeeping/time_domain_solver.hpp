@@ -235,6 +235,8 @@ struct DiscretisationReport {
   double panelsPerWavelength = 0.0;
   double domainWavelengths = 0.0;
   double beachWavelengths = 0.0;
+  /// The beach strength alpha used (automaticBeachStrength when none was given) [-].
+  double beachStrength = 0.0;
   double domainSize = 0.0;
   double beachStart = 0.0;
   /// Radial width of the free-surface ring at the waterline [m] (FreeSurfaceGridOptions::firstSpacing, or

@@ -365,3 +365,28 @@ TEST(FreeSurfaceGrid, UnevenWaterlineSegmentsGiveUnfoldedPanels) {
     EXPECT_LT(worstDrift, 2.0) << "first spacing " << firstSpacing;
   }
 }
+
+// The automatic beach strength at rest keeps alpha W^3 (the edge's round-trip reflection) on beaches narrower
+// than the default 1.5 wave lengths, and the default on wider ones; the moving frame keeps its 1.
+TEST(FreeSurfaceGrid, AutomaticBeachStrengthGrowsOnAShortBeachAtRest) {
+  EXPECT_DOUBLE_EQ(automaticBeachStrength(GridDefaults::Rest, kRestBeachWavelengths), kRestBeachStrength);
+  EXPECT_DOUBLE_EQ(automaticBeachStrength(GridDefaults::Rest, 3.0), kRestBeachStrength);
+  EXPECT_NEAR(automaticBeachStrength(GridDefaults::Rest, 0.75), 1.6, 1e-12);
+  EXPECT_NEAR(automaticBeachStrength(GridDefaults::Rest, 1.0), 0.675, 1e-12);
+  for (const double width : {0.5, 0.75, 1.0, 1.25}) {
+    const double alpha = automaticBeachStrength(GridDefaults::Rest, width);
+    EXPECT_NEAR(alpha * width * width * width,
+                kRestBeachStrength * kRestBeachWavelengths * kRestBeachWavelengths * kRestBeachWavelengths,
+                1e-12);
+  }
+  EXPECT_DOUBLE_EQ(automaticBeachStrength(GridDefaults::MovingFrame, 0.75), kMovingBeachStrength);
+  EXPECT_DOUBLE_EQ(automaticBeachStrength(GridDefaults::Broadband, 0.75), kMovingBeachStrength);
+  // withAutomaticGridValues takes the strength after the width, and keeps a given strength.
+  FreeSurfaceGridOptions options;
+  options.beachWavelengths = 0.75;
+  EXPECT_NEAR(withAutomaticGridValues(options, GridDefaults::Rest).beachStrength, 1.6, 1e-12);
+  options.beachStrength = 0.3;
+  EXPECT_DOUBLE_EQ(withAutomaticGridValues(options, GridDefaults::Rest).beachStrength, 0.3);
+  EXPECT_DOUBLE_EQ(withAutomaticGridValues(FreeSurfaceGridOptions{}, GridDefaults::Rest).beachStrength,
+                   kRestBeachStrength);
+}

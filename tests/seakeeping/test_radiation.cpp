@@ -19,6 +19,7 @@
 #include "core/mesh/builtin_hulls.hpp"
 #include "core/seakeeping/time_domain_solver.hpp"
 #include "tests/seakeeping/hemisphere_support.hpp"
+#include "tests/seakeeping/wigley_support.hpp"
 
 using namespace helmwave;
 using namespace helmwave::seakeeping;
@@ -177,6 +178,34 @@ TEST(HemisphereRadiation, TooStrongBeachIsRefusedAndTheAutomaticStepCopes) {
   const auto automatic = radiate(2, 3.0, options, 100, Junction::Uniform);
   EXPECT_GT(automatic.damping, 0.0);
   EXPECT_TRUE(std::isfinite(automatic.addedMass));
+}
+
+// A beach of 0.75 wave lengths at rest with the automatic strength (1.6 there, 0.2 on 1.5 wave lengths) gives
+// the Wigley III's sway and heave damping of a 1.5-wave-length beach: measured -4.1 % and -5.2 %
+// (docs/radiation-curves.md, "A short beach at rest"). At the old fixed 0.2 the outer edge reflected and gave
+// -52 % and -32 %.
+TEST(WigleyRadiation, ShortBeachAtRestAbsorbsWithTheAutomaticStrength) {
+  constexpr double rho = 1000.0;
+  const SeakeepingBody body = helmwave::testing::coarseWigleyIII(200, rho);
+  const double omega = std::sqrt(2.0 * kPi * kGravity / body.length);  // lambda / L = 1
+  TimeDomainOptions shortBeach;
+  shortBeach.rho = rho;
+  shortBeach.stepsPerPeriod = 0;
+  shortBeach.grid.panelsPerWavelength = 6.0;
+  shortBeach.grid.domainWavelengths = 1.5;
+  shortBeach.grid.beachWavelengths = 0.75;
+  TimeDomainOptions longBeach = shortBeach;
+  longBeach.grid.domainWavelengths = 2.25;
+  longBeach.grid.beachWavelengths = kRestBeachWavelengths;
+  for (const int mode : {1, 2}) {
+    const RadiationResult reference = runRadiation(body, mode, omega, 0.03, longBeach);
+    const RadiationResult result = runRadiation(body, mode, omega, 0.03, shortBeach);
+    EXPECT_NEAR(result.discretisation.beachStrength, 1.6, 1e-12);
+    EXPECT_NEAR(reference.discretisation.beachStrength, kRestBeachStrength, 1e-12);
+    EXPECT_TRUE(result.settled) << "mode " << mode;
+    EXPECT_NEAR(result.damping(mode) / reference.damping(mode), 1.0, 0.07) << "mode " << mode;
+    EXPECT_NEAR(result.addedMass(mode) / reference.addedMass(mode), 1.0, 0.07) << "mode " << mode;
+  }
 }
 
 // The forward-speed code path (m-terms, hull d phi/dx, upwind convective operator) at U -> 0 equals the
