@@ -169,8 +169,8 @@ void warnIfShortBeachAtRest(const seakeeping::TimeDomainOptions& settings) {
   std::ostringstream message;
   message << "helmwave-cli: warning: --fs-beach " << width << ": at zero speed a beach narrower than "
           << seakeeping::kShortestRestBeachWavelengths
-          << " wave lengths reflects at any strength (the Wigley III's sway and heave damping are 7-12 % "
-             "off on 0.5 wave lengths); give at least "
+          << " wave length ripples with its position at any strength (sway damping +-4-7 % on 0.75 wave "
+             "lengths, 7-12 % off on 0.5); give at least "
           << seakeeping::kShortestRestBeachWavelengths << ", or leave the default "
           << seakeeping::kRestBeachWavelengths << " (docs/radiation-curves.md)\n";
   std::cerr << message.str();

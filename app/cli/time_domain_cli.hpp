@@ -27,7 +27,8 @@ void addTimeDomainNumericsOptions(CLI::App* command, seakeeping::TimeDomainOptio
 void printEstimateOnStderr(seakeeping::TimeDomainOptions& numerics);
 
 /// Warns on stderr when a single-frequency run at zero speed (settings.speed 0, no slow state) is given a
-/// beach narrower than seakeeping::kShortestRestBeachWavelengths: such a beach reflects at any strength.
+/// beach narrower than seakeeping::kShortestRestBeachWavelengths: such a beach ripples with its position at
+/// any strength.
 void warnIfShortBeachAtRest(const seakeeping::TimeDomainOptions& settings);
 
 /// MIN:MAX:N of --omega-range [rad/s, rad/s, -]: 0 < MIN < MAX, N >= 2; InputError naming the text

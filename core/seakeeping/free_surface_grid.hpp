@@ -90,11 +90,12 @@ inline constexpr double kRestBeachWavelengths = 1.5;
 /// amplitude; at 0.1 the edge reflects and the spread is 10-18 %). docs/radiation-curves.md, "The beach
 /// strength at rest".
 inline constexpr double kRestBeachStrength = 0.2;
-/// Below this beach width [radiated wave lengths] a beach at rest reflects at any strength: on the Wigley III
-/// at lambda/L 1 a 0.5-wave-length beach gives the sway and heave damping 7-12 % off at its best strength,
-/// a 0.75-wave-length one within 5 % (docs/radiation-curves.md, "A short beach at rest"). The CLI warns below
-/// it.
-inline constexpr double kShortestRestBeachWavelengths = 0.75;
+/// Below this beach width [radiated wave lengths] a beach at rest ripples with its position at any strength:
+/// the sway damping B22 moves by +-4 % (Wigley III) and +-7 % (MSS tanker) with the beach's position on 0.75
+/// wave lengths at automaticBeachStrength, by +-1.2 % and +-0.6 % on 1 wave length, by +-0.25 % on 1.5; a
+/// 0.5-wave-length beach is 7-12 % off at its best strength (docs/radiation-curves.md, "A short beach at
+/// rest"). The CLI warns below it.
+inline constexpr double kShortestRestBeachWavelengths = 1.0;
 /// The same in a moving body frame (forward speed, or a maneuvering slow state): the steady flow carries the
 /// radiated waves downstream, and 8 panels per wave length, a domain of 2 and a beach of 1 wave length give
 /// the S-175 at Fn 0.275 and the Wigley III at Fn 0.2 within 0.1 % of 12, 3 and 1.5 at a third to a fifth

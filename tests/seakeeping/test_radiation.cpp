@@ -180,10 +180,10 @@ TEST(HemisphereRadiation, TooStrongBeachIsRefusedAndTheAutomaticStepCopes) {
   EXPECT_TRUE(std::isfinite(automatic.addedMass));
 }
 
-// A beach of 0.75 wave lengths at rest with the automatic strength (1.6 there, 0.2 on 1.5 wave lengths) gives
-// the Wigley III's sway and heave damping of a 1.5-wave-length beach: measured -4.1 % and -5.2 %
-// (docs/radiation-curves.md, "A short beach at rest"). At the old fixed 0.2 the outer edge reflected and gave
-// -52 % and -32 %.
+// A beach of 1 wave length at rest with the automatic strength (0.675 there, 0.2 on 1.5 wave lengths) gives
+// the Wigley III's sway and heave added mass and damping of a 1.5-wave-length beach: measured within 0.3 %,
+// the beach-position ripple there is +-1.2 % (docs/radiation-curves.md, "A short beach at rest"). At the old
+// fixed 0.2 the outer edge reflected: B22 +13 %, A33 -21 %.
 TEST(WigleyRadiation, ShortBeachAtRestAbsorbsWithTheAutomaticStrength) {
   constexpr double rho = 1000.0;
   const SeakeepingBody body = helmwave::testing::coarseWigleyIII(200, rho);
@@ -192,19 +192,19 @@ TEST(WigleyRadiation, ShortBeachAtRestAbsorbsWithTheAutomaticStrength) {
   shortBeach.rho = rho;
   shortBeach.stepsPerPeriod = 0;
   shortBeach.grid.panelsPerWavelength = 6.0;
-  shortBeach.grid.domainWavelengths = 1.5;
-  shortBeach.grid.beachWavelengths = 0.75;
+  shortBeach.grid.domainWavelengths = 1.75;
+  shortBeach.grid.beachWavelengths = 1.0;
   TimeDomainOptions longBeach = shortBeach;
   longBeach.grid.domainWavelengths = 2.25;
   longBeach.grid.beachWavelengths = kRestBeachWavelengths;
   for (const int mode : {1, 2}) {
     const RadiationResult reference = runRadiation(body, mode, omega, 0.03, longBeach);
     const RadiationResult result = runRadiation(body, mode, omega, 0.03, shortBeach);
-    EXPECT_NEAR(result.discretisation.beachStrength, 1.6, 1e-12);
+    EXPECT_NEAR(result.discretisation.beachStrength, 0.675, 1e-12);
     EXPECT_NEAR(reference.discretisation.beachStrength, kRestBeachStrength, 1e-12);
     EXPECT_TRUE(result.settled) << "mode " << mode;
-    EXPECT_NEAR(result.damping(mode) / reference.damping(mode), 1.0, 0.07) << "mode " << mode;
-    EXPECT_NEAR(result.addedMass(mode) / reference.addedMass(mode), 1.0, 0.07) << "mode " << mode;
+    EXPECT_NEAR(result.damping(mode) / reference.damping(mode), 1.0, 0.04) << "mode " << mode;
+    EXPECT_NEAR(result.addedMass(mode) / reference.addedMass(mode), 1.0, 0.04) << "mode " << mode;
   }
 }
 
