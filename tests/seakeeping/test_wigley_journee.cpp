@@ -25,6 +25,7 @@
 #include "core/seakeeping/rigid_body.hpp"
 #include "core/seakeeping/time_domain_solver.hpp"
 #include "core/waves/regular_wave.hpp"
+#include "tests/seakeeping/journee_components.hpp"
 
 using namespace helmwave;
 using namespace helmwave::seakeeping;
@@ -69,6 +70,7 @@ HeavePitch headSeasRao(const SeakeepingBody& body, double froude, double lambdaO
   options.rho = kRho;
   options.speed = froude * std::sqrt(kGravity * kLength);
   options.stepsPerPeriod = 0;  // automatic, as the CLI
+  options.periodLimit = 40;    // a record that has not settled is extended, as the CLI does without --periods
   const WaveResult result = runWave(body, wave, modes, options);
   EXPECT_TRUE(result.settled) << "Fn " << froude << " lambda/L " << lambdaOverL;
   return {result.rao[2], result.rao[4]};
@@ -141,4 +143,29 @@ TEST(WigleyJournee, ForwardSpeedHeaveMatchesTable8III) {
 // m-term form 1.483 (+16%) (docs/seakeeping-wigley.md).
 TEST(WigleyJournee, ForwardSpeedHeaveResonanceMatchesTable8III) {
   expectFroude03Heave(1.25, 1.28, 0.10);
+}
+
+// Fn 0.3 near the coupled resonance, lambda/L 1.0 and 1.25, against the heave and pitch that Journee's own
+// component tests imply (forced oscillation, Tables 2-III and 3-III, and restrained wave loads, Table 6-III,
+// through the equation of motion: journee_components.hpp): heave 0.958 / 1.383, pitch 0.834 / 1.788. His
+// free-motion runs (Table 8-III) give pitch 0.745 at lambda/L 1.0, 12 % below his components, which no linear
+// code can follow (docs/seakeeping-wigley.md, "Journee's motions against his own components"). Measured here
+// (400 hull panels, the defaults): heave 0.955 / 1.396, pitch 0.860 / 1.895 (+3.1 / +6.0 %). Tolerance 8 %:
+// the components carry the interpolation of A and B between measured frequencies 0.5 apart in omega'. A wrong
+// forward-speed model fails it (400 panels, lambda/L 1.25): Neumann-Kelvin gives heave 2.164 (+57 %) and
+// pitch 2.260 (+26 %), the encounter-frequency (strip-theory) model pitch 1.266 (-29 %).
+TEST(WigleyJournee, ForwardSpeedHeaveAndPitchMatchJourneesComponentsAtFroude03) {
+  const SeakeepingBody body = wigleyThree();
+  for (const double lambdaOverL : {1.0, 1.25}) {
+    const auto [componentHeave, componentPitch] = helmwave::testing::journeeComponentRao(0.3, lambdaOverL);
+    const HeavePitch rao = headSeasRao(body, 0.3, lambdaOverL);
+    std::cout << "Fn 0.3 lambda/L " << lambdaOverL << ": heave " << std::abs(rao.heave) << " (components "
+              << componentHeave << "), pitch " << journeePitch(rao.pitch) << " (components " << componentPitch
+              << ")\n";
+    EXPECT_NEAR(std::abs(rao.heave), componentHeave, 0.08 * componentHeave) << "lambda/L " << lambdaOverL;
+    EXPECT_NEAR(journeePitch(rao.pitch), componentPitch, 0.08 * componentPitch) << "lambda/L " << lambdaOverL;
+  }
+  // The reference itself: the values scripts/wigley-component-check printed from the same tables.
+  EXPECT_NEAR(helmwave::testing::journeeComponentRao(0.3, 1.0).second, 0.834, 0.002);
+  EXPECT_NEAR(helmwave::testing::journeeComponentRao(0.3, 1.25).first, 1.383, 0.002);
 }
