@@ -59,7 +59,9 @@ inline std::vector<std::map<std::string, std::string>> readReferenceCsv(const st
 /// Throws std::runtime_error when Table 6-III has no row there or omega' lies outside the forced tests.
 inline std::pair<double, double> journeeComponentRao(double froude, double lambdaOverL) {
   constexpr double kLength = 3.0, kMass = 78.0, kPitchRadius = 0.75, kC33 = 6119.0, kC55 = 2874.0;
-  const auto near = [](const std::string& text, double value) { return std::abs(std::stod(text) - value) < 1e-9; };
+  const auto near = [](const std::string& text, double value) {
+    return std::abs(std::stod(text) - value) < 1e-9;
+  };
   // Forced oscillation: term -> (omega', value), the two amplitude groups of a row averaged.
   std::map<std::pair<std::string, std::string>, std::vector<std::map<std::string, std::string>>> byLine;
   for (const auto& row : readReferenceCsv("wigley3_journee1992_tables2_3_forced_oscillation.csv"))
@@ -125,7 +127,8 @@ inline std::pair<double, double> journeeComponentRao(double froude, double lambd
   const std::complex<double> k33 = -w2 * (kMass + a33) + i * omegaE * b33 + kC33;
   const std::complex<double> k35 = -w2 * a35 + i * omegaE * b35;
   const std::complex<double> k53 = -w2 * a53 + i * omegaE * b53;
-  const std::complex<double> k55 = -w2 * (kMass * kPitchRadius * kPitchRadius + a55) + i * omegaE * b55 + kC55;
+  const std::complex<double> k55 =
+      -w2 * (kMass * kPitchRadius * kPitchRadius + a55) + i * omegaE * b55 + kC55;
   const std::complex<double> determinant = k33 * k55 - k35 * k53;
   const std::complex<double> heave = (force3 * k55 - k35 * moment5) / determinant;
   const std::complex<double> pitch = (k33 * moment5 - k53 * force3) / determinant;
