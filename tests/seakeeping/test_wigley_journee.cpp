@@ -116,13 +116,15 @@ TEST(WigleyJournee, ZeroSpeedHeaveAndPitchMatchTable10III) {
 namespace {
 
 /// Fn 0.3 heave (free heave and pitch, head seas) against Journee's Table 8-III value within the relative
-/// tolerance; prints the pitch, for which the transcription has no data at speed.
+/// tolerance; prints the pitch, for which the transcription has no data at speed (Table 8-III of the archive
+/// has it: docs/drift.md).
 void expectFroude03Heave(double lambdaOverL, double journeeHeave, double tolerance) {
   const SeakeepingBody body = wigleyThree();
   const HeavePitch rao = headSeasRao(body, 0.3, lambdaOverL);
   EXPECT_NEAR(std::abs(rao.heave), journeeHeave, tolerance * journeeHeave) << "lambda/L " << lambdaOverL;
   std::cout << "Fn 0.3 lambda/L " << lambdaOverL << ": heave " << std::abs(rao.heave) << " (Journee "
-            << journeeHeave << "), pitch " << journeePitch(rao.pitch) << " (no data)\n";
+            << journeeHeave << "), pitch " << journeePitch(rao.pitch)
+            << " (not in the transcription; Table 8-III's pitch: the component test below)\n";
 }
 
 }  // namespace
