@@ -324,9 +324,7 @@ void runRadiationCommand(const RadiationOptions& options) {
   seakeeping::TimeDomainOptions settings = options.numerics;
   settings.rho = options.rho;
   settings.speed = options.speed;
-  applyPeriodLimitDefault(settings, options.given);
-  warnIfShortBeachAtRest(settings);
-  printEstimateOnStderr(settings);
+  prepareSingleFrequencyRun(settings, options.given);
   // Default amplitude: small against the body (linear theory is amplitude-independent anyway).
   const double amplitude = options.amplitude > 0.0 ? options.amplitude : 0.01 * body.length;
   TerminalProgress progress;

@@ -603,9 +603,7 @@ void runSeakeepingHeadingsCommand(const SeakeepingOptions& options) {
   }
   const seakeeping::MotionModes modes = parseModes(options.body.dofs);
   seakeeping::TimeDomainOptions& settings = setUp.settings;
-  applyPeriodLimitDefault(settings, options.given);
-  warnIfShortBeachAtRest(settings);
-  printEstimateOnStderr(settings);
+  prepareSingleFrequencyRun(settings, options.given);
   TerminalProgress progress;
   const std::vector<seakeeping::WaveResult> results =
       seakeeping::runWaves(body, waves, modes, settings, &progress);
@@ -704,9 +702,7 @@ void runSeakeepingCommand(const SeakeepingOptions& options) {
   const seakeeping::MotionModes modes = parseModes(options.body.dofs);
 
   seakeeping::TimeDomainOptions& settings = setUp.settings;
-  applyPeriodLimitDefault(settings, options.given);
-  warnIfShortBeachAtRest(settings);
-  printEstimateOnStderr(settings);
+  prepareSingleFrequencyRun(settings, options.given);
   TerminalProgress progress;
   const seakeeping::WaveResult result = seakeeping::runWave(body, wave, modes, settings, &progress);
   warnIfUnsettled(result.settled, result.periodsSimulated, "the wave response");

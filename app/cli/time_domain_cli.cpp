@@ -176,6 +176,12 @@ void warnIfShortBeachAtRest(const seakeeping::TimeDomainOptions& settings) {
   std::cerr << message.str();
 }
 
+void prepareSingleFrequencyRun(seakeeping::TimeDomainOptions& settings, const GivenNumericFlags& given) {
+  applyPeriodLimitDefault(settings, given);
+  warnIfShortBeachAtRest(settings);
+  printEstimateOnStderr(settings);
+}
+
 void addEstimateToJson(const seakeeping::DiscretisationReport& report, nlohmann::json& json) {
   json["estimated_memory_bytes"] = report.estimate.memoryBytes;
   json["estimated_seconds"] = report.estimate.seconds;

@@ -52,6 +52,10 @@ inline constexpr int kAutomaticPeriodLimit = 40;
 /// periods (TimeDomainOptions::periodLimit); with it, the record is exactly that long.
 void applyPeriodLimitDefault(seakeeping::TimeDomainOptions& settings, const GivenNumericFlags& given);
 
+/// The set-up of a single-frequency run's settings before it starts: applyPeriodLimitDefault, then
+/// warnIfShortBeachAtRest and printEstimateOnStderr.
+void prepareSingleFrequencyRun(seakeeping::TimeDomainOptions& settings, const GivenNumericFlags& given);
+
 /// The --omega-range defaults for the flags not given (docs/radiation-curves.md): the record ends before
 /// waves come back from far away, so a domain of 2 and a beach of 1 wave length of MIN suffice, and the grid
 /// starts at the hull's waterline row (first-order junction error, docs/seakeeping-hemisphere.md). The
