@@ -16,6 +16,7 @@ io::HullLoadOptions HullOptions::loadOptions() const {
   load.draft = draft;
   load.trimDegrees = trimDegrees;
   load.scale = scale;
+  load.sideStrips = sideStrips;
   return load;
 }
 
@@ -32,6 +33,12 @@ void addHullOptions(CLI::App* command, HullOptions& hull, const HullOptionChoice
       "the largest panels are split to reach it, below it the wetted surface is coarsened to "
       "about N triangles by edge collapse with the waterline kept, refused unless the count "
       "comes within 10 % of N and volume and waterplane area within 0.1 %)");
+  command
+      ->add_option("--side-strips", hull.sideStrips,
+                   "mesh files: cut every side panel (one leaning less than 30 deg from vertical) into K "
+                   "strips in depth, surface and waterline kept; the sway and yaw damping converge with the "
+                   "rows at the waterline (docs/mesh-import-wamit.md)")
+      ->capture_default_str();
   command->add_option("--draft", hull.draft,
                       "draught [m], keel to waterline (built-ins: default design draught; mesh files: lowest "
                       "point moved to -draft; without it the file's z = 0 is the waterline)");

@@ -21,9 +21,10 @@ struct HullOptions {
   std::optional<double> draft;  ///< --draft [m], keel to waterline
   double trimDegrees = 0.0;     ///< --trim [deg], positive bow down (0 where the command has no --trim)
   double scale = 1.0;           ///< --scale: factor on a mesh file's coordinates (1 where not offered)
+  int sideStrips = 1;           ///< --side-strips: strips in depth per side panel of a mesh file
   std::optional<double> kg;     ///< --kg [m]: centre of gravity above the keel (where offered)
 
-  /// The loader's options: panels, draft, trim and scale.
+  /// The loader's options: panels, draft, trim, scale and side strips.
   io::HullLoadOptions loadOptions() const;
   /// io::loadHull(spec, loadOptions()): the hull built or read, floated and clipped at the waterline.
   io::LoadedHull load() const;
@@ -38,8 +39,8 @@ struct HullOptionChoice {
   std::string kgUse;
 };
 
-/// Adds --hull (required), --panels, --draft and, as chosen, --trim, --scale and --kg, bound to hull; and
-/// the built-in hulls' catalogue (mesh::builtinHullSpecHelp) as the command's footer.
+/// Adds --hull (required), --panels, --side-strips, --draft and, as chosen, --trim, --scale and --kg, bound
+/// to hull; and the built-in hulls' catalogue (mesh::builtinHullSpecHelp) as the command's footer.
 void addHullOptions(CLI::App* command, HullOptions& hull, const HullOptionChoice& choice = {});
 
 /// Adds --rho, the water density [kg/m^3], bound to rho (its value is the default shown).

@@ -52,6 +52,10 @@ LoadedHull loadBuiltin(const std::string& spec, const HullLoadOptions& options) 
   if (options.scale != 1.0) {
     throw InputError("--scale applies to mesh files only, not to the built-in hull '" + spec + "'");
   }
+  if (options.sideStrips != 1) {
+    throw InputError("--side-strips applies to mesh files only, not to the built-in hull '" + spec +
+                     "' (its rows follow --panels)");
+  }
   mesh::HullMeshOptions meshOptions;
   meshOptions.targetPanels = options.targetPanels;
   meshOptions.draft = options.draft;
@@ -315,6 +319,23 @@ void loadFile(const std::string& spec, const HullLoadOptions& options, FileLoad&
     } else {
       coarsen = true;  // once the waterline is closed (below)
     }
+  }
+  if (options.sideStrips < 1) {
+    throw InputError("--side-strips must be a positive number of strips (got " +
+                     std::to_string(options.sideStrips) + ")");
+  }
+  if (options.sideStrips > 1) {
+    if (coarsen) {
+      throw InputError("--side-strips " + std::to_string(options.sideStrips) + " with --panels " +
+                       std::to_string(*options.targetPanels) +
+                       " below the file's count: a coarsened surface has no rows to split; give one of them");
+    }
+    const Eigen::Index before = wetted.panelCount();
+    wetted = mesh::splitSidePanels(wetted, options.sideStrips);
+    loaded.notes.push_back("--side-strips " + std::to_string(options.sideStrips) +
+                           ": side panels cut in depth, " + std::to_string(before) + " -> " +
+                           std::to_string(wetted.panelCount()) +
+                           " wetted panels (surface and waterline kept)");
   }
   mesh::WaterlineRepair waterline = mesh::closeWaterline(wetted, gapTolerance, tolerance);
   if (waterline.joinedGaps > 0) {

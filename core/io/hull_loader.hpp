@@ -38,6 +38,11 @@ struct HullLoadOptions {
   double trimDegrees = 0.0;
   /// Mesh files only: factor applied to the file's coordinates (e.g. 0.001 for millimetres).
   double scale = 1.0;
+  /// Mesh files only: cut every side panel of the wetted surface into this many strips stacked in depth
+  /// (mesh::splitSidePanels), after a refinement by targetPanels (a coarsening by it is refused with it). 1
+  /// keeps the panels. It resolves the waterline rows that the sway and yaw damping converge with
+  /// (docs/mesh-import-wamit.md).
+  int sideStrips = 1;
 };
 
 /// Defects and repairs of a mesh file, as segments [m] in the body frame (after scaling and floating), for

@@ -2,8 +2,10 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <queue>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -93,6 +95,66 @@ PanelMesh refineToPanelCount(const PanelMesh& mesh, Eigen::Index targetPanels) {
     panels.push_back(second);
     largest.emplace(panelArea(points, first), index);
     largest.emplace(panelArea(points, second), static_cast<Eigen::Index>(panels.size()) - 1);
+  }
+  VertexMatrix vertices(static_cast<Eigen::Index>(points.size()), 3);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    vertices.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
+  }
+  return PanelMesh(std::move(vertices), std::move(panels));
+}
+
+PanelMesh splitSidePanels(const PanelMesh& mesh, int strips) {
+  if (strips <= 1) {
+    return mesh;
+  }
+  std::vector<Eigen::Vector3d> points;
+  for (Eigen::Index v = 0; v < mesh.vertexCount(); ++v) {
+    points.push_back(mesh.vertices().row(v).transpose());
+  }
+  // Division point k of the edge a-b (k = 1 .. strips-1 counted from a), made once for both panels beside it.
+  std::map<std::tuple<int, int, int>, int> divisions;
+  auto division = [&](int a, int b, int k) {
+    const bool forward = a < b;
+    const auto key = std::make_tuple(std::min(a, b), std::max(a, b), forward ? k : strips - k);
+    const auto [found, added] = divisions.emplace(key, 0);
+    if (added) {
+      const double t = static_cast<double>(k) / strips;
+      points.push_back((1.0 - t) * points[static_cast<std::size_t>(a)] +
+                       t * points[static_cast<std::size_t>(b)]);
+      found->second = static_cast<int>(points.size()) - 1;
+    }
+    return found->second;
+  };
+  std::vector<Panel> panels;
+  panels.reserve(mesh.panels().size() * static_cast<std::size_t>(strips));
+  for (std::size_t p = 0; p < mesh.panels().size(); ++p) {
+    const Panel& panel = mesh.panels()[p];
+    if (panel.isTriangle() ||
+        std::abs(mesh.normals()(static_cast<Eigen::Index>(p), 2)) >= kSidePanelNormalZLimit) {
+      panels.push_back(panel);
+      continue;
+    }
+    const auto& v = panel.vertices;
+    const auto rise = [&](int a, int b) {
+      return std::abs(points[static_cast<std::size_t>(a)].z() - points[static_cast<std::size_t>(b)].z());
+    };
+    // Divide the pair (1-2, 3-0) or (0-1, 2-3), whichever rises more; s is the first corner of the kept pair.
+    const bool divide12 = rise(v[1], v[2]) + rise(v[3], v[0]) >= rise(v[0], v[1]) + rise(v[2], v[3]);
+    const int s = divide12 ? 0 : 1;
+    const int a = v[static_cast<std::size_t>(s)];
+    const int b = v[static_cast<std::size_t>(s + 1)];
+    const int c = v[static_cast<std::size_t>((s + 2) % 4)];
+    const int d = v[static_cast<std::size_t>((s + 3) % 4)];
+    // Edge a-b is kept; b-c and d-a are divided: strip k runs from fraction k to k+1 along b->c and a->d.
+    int previousB = b;
+    int previousA = a;
+    for (int k = 1; k <= strips; ++k) {
+      const int nextB = k == strips ? c : division(b, c, k);
+      const int nextA = k == strips ? d : division(a, d, k);
+      panels.push_back(Panel::quad(previousA, previousB, nextB, nextA));
+      previousA = nextA;
+      previousB = nextB;
+    }
   }
   VertexMatrix vertices(static_cast<Eigen::Index>(points.size()), 3);
   for (std::size_t i = 0; i < points.size(); ++i) {

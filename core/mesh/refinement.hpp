@@ -19,4 +19,20 @@ namespace helmwave::mesh {
 /// method accepts (core/mesh/seams.hpp). Each corner keeps its orientation.
 PanelMesh refineToPanelCount(const PanelMesh& mesh, Eigen::Index targetPanels);
 
+/// A panel whose unit normal has a vertical component below this is a side panel for splitSidePanels: its
+/// surface leans less than 30 deg from the vertical.
+inline constexpr double kSidePanelNormalZLimit = 0.5;
+
+/// The mesh with every side panel (a quadrilateral with |n_z| below kSidePanelNormalZLimit) cut into `strips`
+/// quadrilaterals stacked in depth: its two opposite edges that rise or fall the most (the larger sum of
+/// |dz|) are divided into `strips` equal parts and the division points joined. Triangles and bottom panels
+/// are kept. Neighbours that share a divided edge share its points (one per fraction, whichever side divides
+/// it first); a kept panel beside a divided edge sees hanging nodes, which a source panel method accepts
+/// (core/mesh/seams.hpp). New vertices lie on the edges, so planar panels keep their area, volume and
+/// waterplane exactly; the waterline edges (which do not rise) are kept whole. Orientation is kept. Why
+/// (docs/mesh-import-wamit.md, "Sway and yaw damping and the hull's rows at the waterline"): the horizontal
+/// modes' radiation damping of the time-domain Rankine method converges with the depth of the hull's panel
+/// rows at the waterline; strips = 1 returns the mesh unchanged.
+PanelMesh splitSidePanels(const PanelMesh& mesh, int strips);
+
 }  // namespace helmwave::mesh

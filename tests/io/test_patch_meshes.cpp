@@ -230,6 +230,45 @@ TEST(PatchMeshes, RefiningTheTankerKeepsVolumeAndWaterplaneWithinATenthOfAPercen
   ASSERT_EQ(fine.wetted.waterlines.size(), 1u);
 }
 
+TEST(PatchMeshes, SideStripsCutTheTankersSidesAndKeepItsHydrostaticsExactly) {
+  HullLoadOptions options;
+  options.sideStrips = 4;
+  const LoadedHull file = loadHull(tankerFile("tanker.gdf").string(), {});
+  const LoadedHull cut = loadHull(tankerFile("tanker.gdf").string(), options);
+  // 2096 of the 4750 wetted panels are side panels (|n_z| < 0.5): each becomes 4.
+  EXPECT_EQ(cut.wetted.mesh.panelCount(), 4750 + 3 * 2096);
+  EXPECT_TRUE(hasNote(cut, "--side-strips 4"));
+  const hydrostatics::Hydrostatics a = hydrostatics::computeHydrostatics(file.wetted);
+  const hydrostatics::Hydrostatics b = hydrostatics::computeHydrostatics(cut.wetted);
+  EXPECT_NEAR(b.volume / a.volume - 1.0, 0.0, 1e-12);
+  EXPECT_NEAR(b.waterplaneArea / a.waterplaneArea - 1.0, 0.0, 1e-12);
+  ASSERT_EQ(cut.wetted.waterlines.size(), 1u);
+  // The wetted area: a warped quadrilateral's strips follow its bilinear surface, so 2e-6 apart here.
+  EXPECT_NEAR(cut.wetted.mesh.totalArea() / file.wetted.mesh.totalArea() - 1.0, 0.0, 1e-5);
+  // The top row is a quarter as deep: no waterline panel reaches below a quarter of the file's deepest one.
+  const auto deepestTopRow = [](const LoadedHull& hull) {
+    double deepest = 0.0;
+    for (Eigen::Index p = 0; p < hull.wetted.mesh.panelCount(); ++p) {
+      const auto& panel = hull.wetted.mesh.panels()[static_cast<std::size_t>(p)];
+      double top = -1e9;
+      double bottom = 1e9;
+      for (int c = 0; c < panel.cornerCount(); ++c) {
+        const double z = hull.wetted.mesh.vertices()(panel.vertices[static_cast<std::size_t>(c)], 2);
+        top = std::max(top, z);
+        bottom = std::min(bottom, z);
+      }
+      if (top > -1e-9 && std::abs(hull.wetted.mesh.normals()(p, 2)) < 0.5) {
+        deepest = std::max(deepest, -bottom);
+      }
+    }
+    return deepest;
+  };
+  EXPECT_NEAR(deepestTopRow(cut), 0.25 * deepestTopRow(file), 1e-9);
+  options.targetPanels = 1000;
+  expectErrorMentioning<InputError>([&] { loadHull(tankerFile("tanker.gdf").string(), options); },
+                                    {"--side-strips 4", "--panels 1000", "give one of them"});
+}
+
 /// The MSS FPSO's and semi-submersible's low-order meshes (cybergalactic/MSS, HYDRO/vessels_wamit/, MIT
 /// licence), when they are in ../shared/reference/mss-wamit/ or $HELMWAVE_MSS_WAMIT_DIR (they are not in this
 /// repository).

@@ -3,6 +3,8 @@
 // split into hanging nodes.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/mesh/mesh_checks.hpp"
 #include "core/mesh/panel_mesh.hpp"
 #include "core/mesh/refinement.hpp"
@@ -60,5 +62,35 @@ TEST(Refinement, AMissingFaceIsAHoleNotASeam) {
     const auto& edge = topology.boundaryEdges[static_cast<std::size_t>(e)];
     EXPECT_NEAR(open.vertices()(edge[0], 0), 1.0, 1e-12) << "only the rim of the missing face is a hole";
     EXPECT_NEAR(open.vertices()(edge[1], 0), 1.0, 1e-12);
+  }
+}
+
+TEST(Refinement, SidePanelsAreCutIntoStripsInDepth) {
+  const PanelMesh cube = unitCube();
+  for (const int strips : {1, 2, 5}) {
+    SCOPED_TRACE(strips);
+    const PanelMesh cut = helmwave::mesh::splitSidePanels(cube, strips);
+    // The four vertical faces are cut, the top and the bottom are kept.
+    ASSERT_EQ(cut.panelCount(), 2 + 4 * strips);
+    EXPECT_NEAR(cut.totalArea(), 6.0, 1e-12);
+    EXPECT_NEAR(helmwave::mesh::enclosedVolume(
+                    cut.transformed(Eigen::Matrix3d::Identity(), Eigen::Vector3d(0, 0, -0.5))),
+                1.0, 1e-12);
+    for (Eigen::Index p = 0; p < cut.panelCount(); ++p) {
+      const Eigen::Vector3d outward = cut.centroids().row(p).transpose() - Eigen::Vector3d(0.5, 0.5, 0.5);
+      const Eigen::Vector3d normal = cut.normals().row(p).transpose();
+      // Orientation kept: each normal is its face's outward normal.
+      EXPECT_NEAR(normal.dot(outward), 0.5, 1e-12);
+      if (std::abs(normal.z()) < 0.5) {
+        EXPECT_NEAR(cut.areas()(p), 1.0 / strips, 1e-12) << "equal strips";
+      }
+    }
+    // Every vertex sits at a fraction k / strips of the height; the faces beside each vertical edge share
+    // its division points, so the cut cube is still closed and conforming.
+    for (Eigen::Index v = 0; v < cut.vertexCount(); ++v) {
+      const double level = cut.vertices()(v, 2) * strips;
+      EXPECT_NEAR(level, std::round(level), 1e-12);
+    }
+    EXPECT_TRUE(helmwave::mesh::analyzeEdges(cut).boundaryEdges.empty());
   }
 }
