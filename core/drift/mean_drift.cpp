@@ -1,5 +1,6 @@
 #include "core/drift/mean_drift.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -245,6 +246,10 @@ HullNeighbourhood hullNeighbourhood(const mesh::PanelMesh& hull) {
   return neighbourhood;
 }
 
+/// A surface-fit stencil whose weighted spread along its narrower tangential direction is below this fraction
+/// of the wider one is taken as collinear (and widened to the second ring of neighbours).
+constexpr double kCollinearStencil = 1e-3;
+
 std::array<Eigen::MatrixXcd, 3> surfaceFitGradient(const mesh::PanelMesh& hull,
                                                    const HullNeighbourhood& neighbourhood,
                                                    const Eigen::MatrixX3d& points,
@@ -282,6 +287,22 @@ std::array<Eigen::MatrixXcd, 3> surfaceFitGradient(const mesh::PanelMesh& hull,
       addPoint(points.row(q).transpose(), values.row(q));
     for (const ExtraPoint& point : extra[static_cast<std::size_t>(p)])
       addPoint(point.point, point.value);
+    // Neighbours in a line (a strip of --side-strips beside kept panels, whose hanging nodes share no
+    // vertex with it) leave one tangential direction undetermined: widen the stencil to their neighbours.
+    const auto collinear = [&] {
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> spread(normalMatrix, Eigen::EigenvaluesOnly);
+      return !(spread.eigenvalues()(0) > kCollinearStencil * spread.eigenvalues()(1));
+    };
+    if (collinear()) {
+      std::vector<int> secondRing;
+      for (int q : neighbours)
+        for (int r : neighbourhood.smooth[static_cast<std::size_t>(q)])
+          if (r != p && std::find(neighbours.begin(), neighbours.end(), r) == neighbours.end() &&
+              std::find(secondRing.begin(), secondRing.end(), r) == secondRing.end())
+            secondRing.push_back(r);
+      for (int r : secondRing)
+        addPoint(points.row(r).transpose(), values.row(r));
+    }
     if (std::abs(normalMatrix.determinant()) < 1e-12 * normalMatrix.squaredNorm())
       continue;  // isolated panel: no tangential gradient
     const Eigen::Matrix2d inverse = normalMatrix.inverse();
