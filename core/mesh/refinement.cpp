@@ -22,17 +22,58 @@ double panelArea(const std::vector<Eigen::Vector3d>& points, const Panel& panel)
   return 0.5 * (at(2) - at(0)).cross(at(3) - at(1)).norm();
 }
 
+/// The mesh's vertices as a growable list.
+std::vector<Eigen::Vector3d> pointsOf(const PanelMesh& mesh) {
+  std::vector<Eigen::Vector3d> points;
+  points.reserve(static_cast<std::size_t>(mesh.vertexCount()));
+  for (Eigen::Index v = 0; v < mesh.vertexCount(); ++v) {
+    points.push_back(mesh.vertices().row(v).transpose());
+  }
+  return points;
+}
+
+PanelMesh meshFrom(const std::vector<Eigen::Vector3d>& points, std::vector<Panel> panels) {
+  VertexMatrix vertices(static_cast<Eigen::Index>(points.size()), 3);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    vertices.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
+  }
+  return PanelMesh(std::move(vertices), std::move(panels));
+}
+
+/// Points on the mesh's edges, each made once: the neighbours that divide the same edge share them.
+class EdgePoints {
+ public:
+  explicit EdgePoints(std::vector<Eigen::Vector3d>& points) : points_(points) {}
+  /// The point at fraction k / n of the edge from vertex a to vertex b (0 < k < n).
+  int at(int a, int b, int k, int n) {
+    const auto key = std::make_tuple(std::min(a, b), std::max(a, b), a < b ? k : n - k, n);
+    const auto [found, added] = made_.emplace(key, 0);
+    if (added) {
+      const Eigen::Vector3d from = points_[static_cast<std::size_t>(a)];
+      const Eigen::Vector3d to = points_[static_cast<std::size_t>(b)];
+      const double t = static_cast<double>(k) / n;
+      // Halves as 0.5 (a + b), so that refineToPanelCount's midpoints are what they were.
+      const Eigen::Vector3d point =
+          2 * k == n ? Eigen::Vector3d(0.5 * (from + to)) : Eigen::Vector3d((1.0 - t) * from + t * to);
+      points_.push_back(point);
+      found->second = static_cast<int>(points_.size()) - 1;
+    }
+    return found->second;
+  }
+
+ private:
+  std::vector<Eigen::Vector3d>& points_;
+  std::map<std::tuple<int, int, int, int>, int> made_;
+};
+
 }  // namespace
 
 PanelMesh refineToPanelCount(const PanelMesh& mesh, Eigen::Index targetPanels) {
   if (targetPanels <= mesh.panelCount()) {
     return mesh;
   }
-  std::vector<Eigen::Vector3d> points;
+  std::vector<Eigen::Vector3d> points = pointsOf(mesh);
   points.reserve(static_cast<std::size_t>(mesh.vertexCount() + 2 * (targetPanels - mesh.panelCount())));
-  for (Eigen::Index v = 0; v < mesh.vertexCount(); ++v) {
-    points.push_back(mesh.vertices().row(v).transpose());
-  }
   std::vector<Panel> panels = mesh.panels();
   // Largest area first; the index breaks ties so that the result does not depend on the queue.
   using Entry = std::pair<double, Eigen::Index>;
@@ -44,15 +85,8 @@ PanelMesh refineToPanelCount(const PanelMesh& mesh, Eigen::Index targetPanels) {
     largest.emplace(panelArea(points, panels[p]), static_cast<Eigen::Index>(p));
   }
   // An edge's midpoint is made once: a neighbour that splits the same edge later shares it.
-  std::map<std::pair<int, int>, int> midpoints;
-  auto midpoint = [&](int a, int b) {
-    const auto [found, added] = midpoints.emplace(std::make_pair(std::min(a, b), std::max(a, b)), 0);
-    if (added) {
-      points.push_back(0.5 * (points[static_cast<std::size_t>(a)] + points[static_cast<std::size_t>(b)]));
-      found->second = static_cast<int>(points.size()) - 1;
-    }
-    return found->second;
-  };
+  EdgePoints edgePoints(points);
+  auto midpoint = [&](int a, int b) { return edgePoints.at(a, b, 1, 2); };
   auto length = [&](int a, int b) {
     return (points[static_cast<std::size_t>(a)] - points[static_cast<std::size_t>(b)]).norm();
   };
@@ -96,35 +130,17 @@ PanelMesh refineToPanelCount(const PanelMesh& mesh, Eigen::Index targetPanels) {
     largest.emplace(panelArea(points, first), index);
     largest.emplace(panelArea(points, second), static_cast<Eigen::Index>(panels.size()) - 1);
   }
-  VertexMatrix vertices(static_cast<Eigen::Index>(points.size()), 3);
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    vertices.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
-  }
-  return PanelMesh(std::move(vertices), std::move(panels));
+  return meshFrom(points, std::move(panels));
 }
 
 PanelMesh splitSidePanels(const PanelMesh& mesh, int strips) {
   if (strips <= 1) {
     return mesh;
   }
-  std::vector<Eigen::Vector3d> points;
-  for (Eigen::Index v = 0; v < mesh.vertexCount(); ++v) {
-    points.push_back(mesh.vertices().row(v).transpose());
-  }
+  std::vector<Eigen::Vector3d> points = pointsOf(mesh);
   // Division point k of the edge a-b (k = 1 .. strips-1 counted from a), made once for both panels beside it.
-  std::map<std::tuple<int, int, int>, int> divisions;
-  auto division = [&](int a, int b, int k) {
-    const bool forward = a < b;
-    const auto key = std::make_tuple(std::min(a, b), std::max(a, b), forward ? k : strips - k);
-    const auto [found, added] = divisions.emplace(key, 0);
-    if (added) {
-      const double t = static_cast<double>(k) / strips;
-      points.push_back((1.0 - t) * points[static_cast<std::size_t>(a)] +
-                       t * points[static_cast<std::size_t>(b)]);
-      found->second = static_cast<int>(points.size()) - 1;
-    }
-    return found->second;
-  };
+  EdgePoints edgePoints(points);
+  auto division = [&](int a, int b, int k) { return edgePoints.at(a, b, k, strips); };
   std::vector<Panel> panels;
   panels.reserve(mesh.panels().size() * static_cast<std::size_t>(strips));
   for (std::size_t p = 0; p < mesh.panels().size(); ++p) {
@@ -156,11 +172,7 @@ PanelMesh splitSidePanels(const PanelMesh& mesh, int strips) {
       previousB = nextB;
     }
   }
-  VertexMatrix vertices(static_cast<Eigen::Index>(points.size()), 3);
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    vertices.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
-  }
-  return PanelMesh(std::move(vertices), std::move(panels));
+  return meshFrom(points, std::move(panels));
 }
 
 }  // namespace helmwave::mesh
