@@ -17,6 +17,7 @@ io::HullLoadOptions HullOptions::loadOptions() const {
   load.trimDegrees = trimDegrees;
   load.scale = scale;
   load.sideStrips = sideStrips;
+  load.waterlineRowDepth = waterlineRowDepth;
   return load;
 }
 
@@ -39,6 +40,10 @@ void addHullOptions(CLI::App* command, HullOptions& hull, const HullOptionChoice
                    "strips in depth, surface and waterline kept; the sway and yaw damping converge with the "
                    "rows at the waterline (docs/mesh-import-wamit.md)")
       ->capture_default_str();
+  command->add_option("--waterline-row-depth", hull.waterlineRowDepth,
+                      "mesh files: cut every panel on the waterline that reaches deeper than D [m] into a "
+                      "top strip of depth D and the rest (after --side-strips), surface and waterline kept; "
+                      "the rows below stay as they are (docs/mesh-import-wamit.md)");
   command->add_option("--draft", hull.draft,
                       "draught [m], keel to waterline (built-ins: default design draught; mesh files: lowest "
                       "point moved to -draft; without it the file's z = 0 is the waterline)");

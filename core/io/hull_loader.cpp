@@ -56,6 +56,10 @@ LoadedHull loadBuiltin(const std::string& spec, const HullLoadOptions& options) 
     throw InputError("--side-strips applies to mesh files only, not to the built-in hull '" + spec +
                      "' (its rows follow --panels)");
   }
+  if (options.waterlineRowDepth) {
+    throw InputError("--waterline-row-depth applies to mesh files only, not to the built-in hull '" + spec +
+                     "' (its rows follow --panels)");
+  }
   mesh::HullMeshOptions meshOptions;
   meshOptions.targetPanels = options.targetPanels;
   meshOptions.draft = options.draft;
@@ -335,6 +339,25 @@ void loadFile(const std::string& spec, const HullLoadOptions& options, FileLoad&
     loaded.notes.push_back("--side-strips " + std::to_string(options.sideStrips) +
                            ": side panels cut in depth, " + std::to_string(before) + " -> " +
                            std::to_string(wetted.panelCount()) +
+                           " wetted panels (surface and waterline kept)");
+  }
+  if (options.waterlineRowDepth) {
+    const double depth = *options.waterlineRowDepth;
+    if (!(depth > 0.0) || !std::isfinite(depth)) {
+      throw InputError("--waterline-row-depth must be a positive depth in m (got " + shortNumber(depth) +
+                       ")");
+    }
+    if (coarsen) {
+      throw InputError("--waterline-row-depth " + shortNumber(depth) + " with --panels " +
+                       std::to_string(*options.targetPanels) +
+                       " below the file's count: a coarsened surface has no rows to split; give one of them");
+    }
+    const Eigen::Index before = wetted.panelCount();
+    wetted = mesh::splitWaterlineRow(wetted, depth);
+    loaded.notes.push_back("--waterline-row-depth " + shortNumber(depth) + ": " +
+                           std::to_string(wetted.panelCount() - before) +
+                           " panels on the waterline cut into a top strip of that depth and the rest, " +
+                           std::to_string(before) + " -> " + std::to_string(wetted.panelCount()) +
                            " wetted panels (surface and waterline kept)");
   }
   mesh::WaterlineRepair waterline = mesh::closeWaterline(wetted, gapTolerance, tolerance);

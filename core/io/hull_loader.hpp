@@ -43,6 +43,10 @@ struct HullLoadOptions {
   /// keeps the panels. It resolves the waterline rows that the sway and yaw damping converge with
   /// (docs/mesh-import-wamit.md).
   int sideStrips = 1;
+  /// Mesh files only: cut every panel on the waterline that reaches deeper than this [m] into a top
+  /// strip of this depth and the rest (mesh::splitWaterlineRow), after sideStrips; a coarsening by
+  /// targetPanels is refused with it. Unset keeps the panels. Positive and finite (InputError otherwise).
+  std::optional<double> waterlineRowDepth;
 };
 
 /// Defects and repairs of a mesh file, as segments [m] in the body frame (after scaling and floating), for

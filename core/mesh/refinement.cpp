@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/common/errors.hpp"
+
 namespace helmwave::mesh {
 namespace {
 
@@ -171,6 +173,65 @@ PanelMesh splitSidePanels(const PanelMesh& mesh, int strips) {
       previousA = nextA;
       previousB = nextB;
     }
+  }
+  return meshFrom(points, std::move(panels));
+}
+
+PanelMesh splitWaterlineRow(const PanelMesh& mesh, double depth) {
+  if (!(depth > 0.0) || !std::isfinite(depth)) {
+    throw InputError("the depth of the waterline strip must be a positive length in m");
+  }
+  std::vector<Eigen::Vector3d> points = pointsOf(mesh);
+  const double size =
+      mesh.vertexCount() > 0
+          ? (mesh.vertices().colwise().maxCoeff() - mesh.vertices().colwise().minCoeff()).norm()
+          : 0.0;
+  const double onWaterline = 1e-9 * std::max(size, 1.0);
+  const auto z = [&](int vertex) { return points[static_cast<std::size_t>(vertex)].z(); };
+  // The point `depth` below the waterline on the edge from waterline vertex w to vertex q, made once per
+  // edge so that both panels beside it share it.
+  std::map<std::pair<int, int>, int> divisions;
+  const auto division = [&](int w, int q) {
+    const auto [found, added] = divisions.emplace(std::make_pair(std::min(w, q), std::max(w, q)), 0);
+    if (added) {
+      const Eigen::Vector3d from = points[static_cast<std::size_t>(w)];
+      const Eigen::Vector3d to = points[static_cast<std::size_t>(q)];
+      points.push_back(from + (depth / (from.z() - to.z())) * (to - from));
+      found->second = static_cast<int>(points.size()) - 1;
+    }
+    return found->second;
+  };
+  std::vector<Panel> panels;
+  panels.reserve(mesh.panels().size() + mesh.panels().size() / 4);
+  const double reaches = -(1.0 + 1e-9) * depth;
+  for (const Panel& panel : mesh.panels()) {
+    const int corners = panel.cornerCount();
+    const auto corner = [&](int c) { return panel.vertices[static_cast<std::size_t>(c % corners)]; };
+    // s: the first corner of the waterline edge (corners s and s + 1 on z = 0, the others deeper than depth).
+    int s = -1;
+    for (int c = 0; c < corners; ++c) {
+      bool below = true;
+      for (int k = 2; k < corners; ++k) {
+        below = below && z(corner(c + k)) < reaches;
+      }
+      if (std::abs(z(corner(c))) <= onWaterline && std::abs(z(corner(c + 1))) <= onWaterline && below) {
+        s = c;
+      }
+    }
+    if (s < 0) {
+      panels.push_back(panel);
+      continue;
+    }
+    const int a = corner(s);
+    const int b = corner(s + 1);
+    // Edges b-c and d-a rise from the waterline (c = d: the apex of a triangle); the top strip runs from a-b
+    // down to depth.
+    const int c = corner(s + 2);
+    const int d = corner(s + corners - 1);
+    const int belowB = division(b, c);
+    const int belowA = division(a, d);
+    panels.push_back(Panel::quad(a, b, belowB, belowA));
+    panels.push_back(corners == 4 ? Panel::quad(belowA, belowB, c, d) : Panel::triangle(belowA, belowB, c));
   }
   return meshFrom(points, std::move(panels));
 }

@@ -35,4 +35,17 @@ inline constexpr double kSidePanelNormalZLimit = 0.5;
 /// rows at the waterline; strips = 1 returns the mesh unchanged.
 PanelMesh splitSidePanels(const PanelMesh& mesh, int strips);
 
+/// The mesh with every panel on the waterline (a quadrilateral or triangle with one edge on z = 0, whatever
+/// its slope) whose other corners lie deeper than `depth` [m] cut in two: a top strip, the quadrilateral
+/// between the waterline edge and the points `depth` below the waterline on the two rising edges, and the
+/// rest of the panel (a quadrilateral, or the triangle's apex). Each division point lies on its edge at that
+/// depth, so the two panels beside a shared edge share it, and the waterline edges stay whole. Other panels
+/// are kept (also one with a corner less than 1e-9 relative deeper than `depth`); a kept panel beside a
+/// divided edge sees a hanging node (core/mesh/seams.hpp). Planar panels keep their area, volume and
+/// waterplane exactly; orientation is kept. Why: as splitSidePanels, with
+/// the rows below the top one left as they are (docs/mesh-import-wamit.md, "A thin strip at the
+/// waterline"). Vertices within 1e-9 of the mesh's size of z = 0 count as on the waterline. depth must be
+/// positive and finite (InputError otherwise).
+PanelMesh splitWaterlineRow(const PanelMesh& mesh, double depth);
+
 }  // namespace helmwave::mesh

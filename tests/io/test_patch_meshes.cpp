@@ -13,9 +13,11 @@
 /// parameters of tanker.out), within the 0.5 %.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <utility>
 
 #include "core/common/conventions.hpp"
 #include "core/common/errors.hpp"
@@ -267,6 +269,66 @@ TEST(PatchMeshes, SideStripsCutTheTankersSidesAndKeepItsHydrostaticsExactly) {
   options.targetPanels = 1000;
   expectErrorMentioning<InputError>([&] { loadHull(tankerFile("tanker.gdf").string(), options); },
                                     {"--side-strips 4", "--panels 1000", "give one of them"});
+}
+
+TEST(PatchMeshes, AWaterlineStripCutsTheTankersTopRowAndKeepsItsHydrostaticsExactly) {
+  HullLoadOptions options;
+  options.waterlineRowDepth = 0.2;
+  const LoadedHull file = loadHull(tankerFile("tanker.gdf").string(), {});
+  const LoadedHull cut = loadHull(tankerFile("tanker.gdf").string(), options);
+  // Panels on the waterline (top at z = 0) and the deepest of them.
+  const auto topRow = [](const LoadedHull& hull) {
+    int count = 0;
+    double deepest = 0.0;
+    for (Eigen::Index p = 0; p < hull.wetted.mesh.panelCount(); ++p) {
+      const auto& panel = hull.wetted.mesh.panels()[static_cast<std::size_t>(p)];
+      double top = -1e9;
+      double bottom = 1e9;
+      for (int c = 0; c < panel.cornerCount(); ++c) {
+        const double z = hull.wetted.mesh.vertices()(panel.vertices[static_cast<std::size_t>(c)], 2);
+        top = std::max(top, z);
+        bottom = std::min(bottom, z);
+      }
+      if (top > -1e-9) {
+        ++count;
+        deepest = std::max(deepest, -bottom);
+      }
+    }
+    return std::make_pair(count, deepest);
+  };
+  const auto [fileTopRow, fileDeepest] = topRow(file);
+  const auto [cutTopRow, cutDeepest] = topRow(cut);
+  // Every panel on the file's waterline is deeper than 0.2 m and is cut once: 186 side panels and 60 that
+  // lean more than 30 deg (the flare at the bow and the stern).
+  EXPECT_EQ(fileTopRow, 246);
+  EXPECT_GT(fileDeepest, 0.7);
+  EXPECT_EQ(cut.wetted.mesh.panelCount(), file.wetted.mesh.panelCount() + fileTopRow);
+  EXPECT_EQ(cutTopRow, fileTopRow);
+  EXPECT_NEAR(cutDeepest, 0.2, 1e-9);
+  EXPECT_TRUE(hasNote(cut, "--waterline-row-depth 0.2"));
+  const hydrostatics::Hydrostatics a = hydrostatics::computeHydrostatics(file.wetted);
+  const hydrostatics::Hydrostatics b = hydrostatics::computeHydrostatics(cut.wetted);
+  EXPECT_NEAR(b.volume / a.volume - 1.0, 0.0, 1e-12);
+  EXPECT_NEAR(b.waterplaneArea / a.waterplaneArea - 1.0, 0.0, 1e-12);
+  ASSERT_EQ(cut.wetted.waterlines.size(), 1u);
+  EXPECT_NEAR(cut.wetted.mesh.totalArea() / file.wetted.mesh.totalArea() - 1.0, 0.0, 1e-5);
+  // With side strips first: the strips' top row is cut again (0.71 / 4 > 0.1).
+  options.sideStrips = 4;
+  options.waterlineRowDepth = 0.1;
+  const LoadedHull both = loadHull(tankerFile("tanker.gdf").string(), options);
+  EXPECT_NEAR(topRow(both).second, 0.1, 1e-9);
+  options.waterlineRowDepth = -0.2;
+  expectErrorMentioning<InputError>([&] { loadHull(tankerFile("tanker.gdf").string(), options); },
+                                    {"--waterline-row-depth", "positive"});
+  options.sideStrips = 1;
+  options.waterlineRowDepth = 0.2;
+  options.targetPanels = 1000;
+  expectErrorMentioning<InputError>([&] { loadHull(tankerFile("tanker.gdf").string(), options); },
+                                    {"--waterline-row-depth 0.2", "--panels 1000", "give one of them"});
+  HullLoadOptions builtin;
+  builtin.waterlineRowDepth = 0.2;
+  expectErrorMentioning<InputError>([&] { loadHull("s175", builtin); },
+                                    {"--waterline-row-depth", "mesh files"});
 }
 
 /// The MSS FPSO's and semi-submersible's low-order meshes (cybergalactic/MSS, HYDRO/vessels_wamit/, MIT

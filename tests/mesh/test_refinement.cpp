@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
+#include "core/common/errors.hpp"
 #include "core/mesh/mesh_checks.hpp"
 #include "core/mesh/panel_mesh.hpp"
 #include "core/mesh/refinement.hpp"
@@ -93,4 +95,70 @@ TEST(Refinement, SidePanelsAreCutIntoStripsInDepth) {
     }
     EXPECT_TRUE(helmwave::mesh::analyzeEdges(cut).boundaryEdges.empty());
   }
+}
+
+// A box of depth 1 open at the waterline (z = 0), its sides in two rows of 0.5 m and leaning 16.7 deg in x
+// (x += 0.3 z): only the top row's side panels are cut, at exactly the requested depth on every rising edge.
+TEST(Refinement, TheWaterlineRowGetsATopStripOfTheRequestedDepth) {
+  const PanelMesh rows = helmwave::mesh::splitSidePanels(unitCube(), 2);
+  std::vector<Panel> wettedPanels;
+  for (Eigen::Index p = 0; p < rows.panelCount(); ++p) {
+    if (rows.normals()(p, 2) < 0.5) {  // drop the lid: the wetted surface ends on the waterline
+      wettedPanels.push_back(rows.panels()[static_cast<std::size_t>(p)]);
+    }
+  }
+  Eigen::Matrix3d shear = Eigen::Matrix3d::Identity();
+  shear(0, 2) = 0.3;
+  const PanelMesh box =
+      PanelMesh(rows.vertices(), wettedPanels).transformed(shear, Eigen::Vector3d(-0.3, 0.0, -1.0));
+  ASSERT_EQ(box.panelCount(), 9);
+  const double area = box.totalArea();
+  const PanelMesh cut = helmwave::mesh::splitWaterlineRow(box, 0.1);
+  ASSERT_EQ(cut.panelCount(), 9 + 4) << "the four top-row side panels, each in two";
+  EXPECT_NEAR(cut.totalArea(), area, 1e-12);
+  // New vertices only at z = -0.1, one per rising edge of the top row (4 corners of the box), shared by the
+  // two faces beside it: the cut box stays conforming, open only along the whole waterline edges.
+  EXPECT_EQ(cut.vertexCount(), box.vertexCount() + 4);
+  for (Eigen::Index v = box.vertexCount(); v < cut.vertexCount(); ++v) {
+    EXPECT_NEAR(cut.vertices()(v, 2), -0.1, 1e-15);
+  }
+  const auto topology = helmwave::mesh::analyzeEdges(cut);
+  EXPECT_EQ(topology.boundaryEdges.size(), 4u);
+  for (const auto& edge : topology.boundaryEdges) {
+    EXPECT_EQ(cut.vertices()(edge[0], 2), 0.0);
+    EXPECT_EQ(cut.vertices()(edge[1], 2), 0.0);
+  }
+  // Orientation kept: every panel's normal is the normal of the box face it lies on.
+  int strips = 0;
+  for (Eigen::Index p = 0; p < cut.panelCount(); ++p) {
+    bool matched = false;
+    for (Eigen::Index q = 0; q < box.panelCount(); ++q) {
+      matched = matched || cut.normals().row(p).dot(box.normals().row(q)) > 1.0 - 1e-12;
+    }
+    EXPECT_TRUE(matched) << "panel " << p;
+    const auto& panel = cut.panels()[static_cast<std::size_t>(p)];
+    double bottom = 0.0;
+    for (int c = 0; c < panel.cornerCount(); ++c) {
+      bottom = std::min(bottom, cut.vertices()(panel.vertices[static_cast<std::size_t>(c)], 2));
+    }
+    strips += std::abs(bottom + 0.1) < 1e-15 ? 1 : 0;
+  }
+  EXPECT_EQ(strips, 4);
+  // A triangle on the waterline: a quadrilateral strip on top, the apex below.
+  VertexMatrix corners(3, 3);
+  corners << 0.0, 0.0, 0.0, 0.5, 0.0, -1.0, 1.0, 0.0, 0.0;
+  const PanelMesh triangle(corners, {Panel::triangle(0, 1, 2)});
+  const PanelMesh cutTriangle = helmwave::mesh::splitWaterlineRow(triangle, 0.25);
+  ASSERT_EQ(cutTriangle.panelCount(), 2);
+  EXPECT_FALSE(cutTriangle.panels()[0].isTriangle());
+  EXPECT_TRUE(cutTriangle.panels()[1].isTriangle());
+  EXPECT_NEAR(cutTriangle.areas()(0), 0.25 * (1.0 + 0.75) / 2.0, 1e-15);
+  EXPECT_NEAR(cutTriangle.totalArea(), triangle.totalArea(), 1e-15);
+  EXPECT_NEAR(cutTriangle.normals().row(0).dot(triangle.normals().row(0)), 1.0, 1e-15);
+  EXPECT_NEAR(cutTriangle.normals().row(1).dot(triangle.normals().row(0)), 1.0, 1e-15);
+  // A depth that the top row does not exceed cuts nothing; a depth that is not positive is refused.
+  EXPECT_EQ(helmwave::mesh::splitWaterlineRow(box, 0.5).panelCount(), 9);
+  EXPECT_EQ(helmwave::mesh::splitWaterlineRow(box, 0.7).panelCount(), 9);
+  EXPECT_THROW(helmwave::mesh::splitWaterlineRow(box, 0.0), helmwave::InputError);
+  EXPECT_THROW(helmwave::mesh::splitWaterlineRow(box, std::nan("")), helmwave::InputError);
 }
