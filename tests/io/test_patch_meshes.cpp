@@ -232,6 +232,43 @@ TEST(PatchMeshes, RefiningTheTankerKeepsVolumeAndWaterplaneWithinATenthOfAPercen
   ASSERT_EQ(fine.wetted.waterlines.size(), 1u);
 }
 
+/// The panels on the waterline of a hull (top corner at z = 0; with sidesOnly those leaning less than 30 deg
+/// from vertical only): how many, and how deep the deepest reaches [m].
+struct TopRow {
+  int count = 0;
+  double deepest = 0.0;
+};
+
+TopRow topRowOf(const LoadedHull& hull, bool sidesOnly) {
+  TopRow row;
+  for (Eigen::Index p = 0; p < hull.wetted.mesh.panelCount(); ++p) {
+    const auto& panel = hull.wetted.mesh.panels()[static_cast<std::size_t>(p)];
+    double top = -1e9;
+    double bottom = 1e9;
+    for (int c = 0; c < panel.cornerCount(); ++c) {
+      const double z = hull.wetted.mesh.vertices()(panel.vertices[static_cast<std::size_t>(c)], 2);
+      top = std::max(top, z);
+      bottom = std::min(bottom, z);
+    }
+    if (top > -1e-9 && (!sidesOnly || std::abs(hull.wetted.mesh.normals()(p, 2)) < 0.5)) {
+      ++row.count;
+      row.deepest = std::max(row.deepest, -bottom);
+    }
+  }
+  return row;
+}
+
+/// A cut of the file's panels keeps its volume and waterplane exactly, its one waterline and its wetted area
+/// (a warped quadrilateral's parts follow its bilinear surface: 2e-6 apart on the tanker).
+void expectTheSameFloatingSurface(const LoadedHull& file, const LoadedHull& cut) {
+  const hydrostatics::Hydrostatics a = hydrostatics::computeHydrostatics(file.wetted);
+  const hydrostatics::Hydrostatics b = hydrostatics::computeHydrostatics(cut.wetted);
+  EXPECT_NEAR(b.volume / a.volume - 1.0, 0.0, 1e-12);
+  EXPECT_NEAR(b.waterplaneArea / a.waterplaneArea - 1.0, 0.0, 1e-12);
+  EXPECT_EQ(cut.wetted.waterlines.size(), 1u);
+  EXPECT_NEAR(cut.wetted.mesh.totalArea() / file.wetted.mesh.totalArea() - 1.0, 0.0, 1e-5);
+}
+
 TEST(PatchMeshes, SideStripsCutTheTankersSidesAndKeepItsHydrostaticsExactly) {
   HullLoadOptions options;
   options.sideStrips = 4;
@@ -240,32 +277,9 @@ TEST(PatchMeshes, SideStripsCutTheTankersSidesAndKeepItsHydrostaticsExactly) {
   // 2096 of the 4750 wetted panels are side panels (|n_z| < 0.5): each becomes 4.
   EXPECT_EQ(cut.wetted.mesh.panelCount(), 4750 + 3 * 2096);
   EXPECT_TRUE(hasNote(cut, "--side-strips 4"));
-  const hydrostatics::Hydrostatics a = hydrostatics::computeHydrostatics(file.wetted);
-  const hydrostatics::Hydrostatics b = hydrostatics::computeHydrostatics(cut.wetted);
-  EXPECT_NEAR(b.volume / a.volume - 1.0, 0.0, 1e-12);
-  EXPECT_NEAR(b.waterplaneArea / a.waterplaneArea - 1.0, 0.0, 1e-12);
-  ASSERT_EQ(cut.wetted.waterlines.size(), 1u);
-  // The wetted area: a warped quadrilateral's strips follow its bilinear surface, so 2e-6 apart here.
-  EXPECT_NEAR(cut.wetted.mesh.totalArea() / file.wetted.mesh.totalArea() - 1.0, 0.0, 1e-5);
+  expectTheSameFloatingSurface(file, cut);
   // The top row is a quarter as deep: no waterline panel reaches below a quarter of the file's deepest one.
-  const auto deepestTopRow = [](const LoadedHull& hull) {
-    double deepest = 0.0;
-    for (Eigen::Index p = 0; p < hull.wetted.mesh.panelCount(); ++p) {
-      const auto& panel = hull.wetted.mesh.panels()[static_cast<std::size_t>(p)];
-      double top = -1e9;
-      double bottom = 1e9;
-      for (int c = 0; c < panel.cornerCount(); ++c) {
-        const double z = hull.wetted.mesh.vertices()(panel.vertices[static_cast<std::size_t>(c)], 2);
-        top = std::max(top, z);
-        bottom = std::min(bottom, z);
-      }
-      if (top > -1e-9 && std::abs(hull.wetted.mesh.normals()(p, 2)) < 0.5) {
-        deepest = std::max(deepest, -bottom);
-      }
-    }
-    return deepest;
-  };
-  EXPECT_NEAR(deepestTopRow(cut), 0.25 * deepestTopRow(file), 1e-9);
+  EXPECT_NEAR(topRowOf(cut, true).deepest, 0.25 * topRowOf(file, true).deepest, 1e-9);
   options.targetPanels = 1000;
   expectErrorMentioning<InputError>([&] { loadHull(tankerFile("tanker.gdf").string(), options); },
                                     {"--side-strips 4", "--panels 1000", "give one of them"});
@@ -276,28 +290,8 @@ TEST(PatchMeshes, AWaterlineStripCutsTheTankersTopRowAndKeepsItsHydrostaticsExac
   options.waterlineRowDepth = 0.2;
   const LoadedHull file = loadHull(tankerFile("tanker.gdf").string(), {});
   const LoadedHull cut = loadHull(tankerFile("tanker.gdf").string(), options);
-  // Panels on the waterline (top at z = 0) and the deepest of them.
-  const auto topRow = [](const LoadedHull& hull) {
-    int count = 0;
-    double deepest = 0.0;
-    for (Eigen::Index p = 0; p < hull.wetted.mesh.panelCount(); ++p) {
-      const auto& panel = hull.wetted.mesh.panels()[static_cast<std::size_t>(p)];
-      double top = -1e9;
-      double bottom = 1e9;
-      for (int c = 0; c < panel.cornerCount(); ++c) {
-        const double z = hull.wetted.mesh.vertices()(panel.vertices[static_cast<std::size_t>(c)], 2);
-        top = std::max(top, z);
-        bottom = std::min(bottom, z);
-      }
-      if (top > -1e-9) {
-        ++count;
-        deepest = std::max(deepest, -bottom);
-      }
-    }
-    return std::make_pair(count, deepest);
-  };
-  const auto [fileTopRow, fileDeepest] = topRow(file);
-  const auto [cutTopRow, cutDeepest] = topRow(cut);
+  const auto [fileTopRow, fileDeepest] = topRowOf(file, false);
+  const auto [cutTopRow, cutDeepest] = topRowOf(cut, false);
   // Every panel on the file's waterline is deeper than 0.2 m and is cut once: 186 side panels and 60 that
   // lean more than 30 deg (the flare at the bow and the stern).
   EXPECT_EQ(fileTopRow, 246);
@@ -306,17 +300,12 @@ TEST(PatchMeshes, AWaterlineStripCutsTheTankersTopRowAndKeepsItsHydrostaticsExac
   EXPECT_EQ(cutTopRow, fileTopRow);
   EXPECT_NEAR(cutDeepest, 0.2, 1e-9);
   EXPECT_TRUE(hasNote(cut, "--waterline-row-depth 0.2"));
-  const hydrostatics::Hydrostatics a = hydrostatics::computeHydrostatics(file.wetted);
-  const hydrostatics::Hydrostatics b = hydrostatics::computeHydrostatics(cut.wetted);
-  EXPECT_NEAR(b.volume / a.volume - 1.0, 0.0, 1e-12);
-  EXPECT_NEAR(b.waterplaneArea / a.waterplaneArea - 1.0, 0.0, 1e-12);
-  ASSERT_EQ(cut.wetted.waterlines.size(), 1u);
-  EXPECT_NEAR(cut.wetted.mesh.totalArea() / file.wetted.mesh.totalArea() - 1.0, 0.0, 1e-5);
+  expectTheSameFloatingSurface(file, cut);
   // With side strips first: the strips' top row is cut again (0.71 / 4 > 0.1).
   options.sideStrips = 4;
   options.waterlineRowDepth = 0.1;
   const LoadedHull both = loadHull(tankerFile("tanker.gdf").string(), options);
-  EXPECT_NEAR(topRow(both).second, 0.1, 1e-9);
+  EXPECT_NEAR(topRowOf(both, false).deepest, 0.1, 1e-9);
   options.waterlineRowDepth = -0.2;
   expectErrorMentioning<InputError>([&] { loadHull(tankerFile("tanker.gdf").string(), options); },
                                     {"--waterline-row-depth", "positive"});
