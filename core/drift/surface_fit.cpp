@@ -120,18 +120,20 @@ std::array<Eigen::MatrixXcd, 3> surfaceFitGradient(const mesh::PanelMesh& hull,
     };
     // Widen ring by ring: a strip in the middle of K strips reaches the panels beside its column only through
     // the strips between it and the column's top or bottom, which share the column's original corners.
-    std::vector<int> stencil = neighbours, ring = neighbours;
-    while (!ring.empty() && collinear()) {
-      std::vector<int> nextRing;
-      for (int q : ring)
-        for (int r : neighbourhood.smooth[static_cast<std::size_t>(q)])
-          if (r != p && std::find(stencil.begin(), stencil.end(), r) == stencil.end()) {
-            stencil.push_back(r);
-            nextRing.push_back(r);
-          }
-      for (int r : nextRing)
-        addPoint(points.row(r).transpose(), values.row(r));
-      ring = std::move(nextRing);
+    if (collinear()) {
+      std::vector<int> stencil = neighbours, ring = neighbours;
+      do {
+        std::vector<int> nextRing;
+        for (int q : ring)
+          for (int r : neighbourhood.smooth[static_cast<std::size_t>(q)])
+            if (r != p && std::find(stencil.begin(), stencil.end(), r) == stencil.end()) {
+              stencil.push_back(r);
+              nextRing.push_back(r);
+            }
+        for (int r : nextRing)
+          addPoint(points.row(r).transpose(), values.row(r));
+        ring = std::move(nextRing);
+      } while (!ring.empty() && collinear());
     }
     if (std::abs(normalMatrix.determinant()) < 1e-12 * normalMatrix.squaredNorm())
       continue;  // isolated panel: no tangential gradient
