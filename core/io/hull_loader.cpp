@@ -324,16 +324,19 @@ void loadFile(const std::string& spec, const HullLoadOptions& options, FileLoad&
       coarsen = true;  // once the waterline is closed (below)
     }
   }
+  // The row options cut the file's rows; a coarsened surface (triangles by edge collapse) has none.
+  const auto refuseRowsOnACoarsenedSurface = [&](const std::string& option) {
+    if (coarsen) {
+      throw InputError(option + " with --panels " + std::to_string(*options.targetPanels) +
+                       " below the file's count: a coarsened surface has no rows to split; give one of them");
+    }
+  };
   if (options.sideStrips < 1) {
     throw InputError("--side-strips must be a positive number of strips (got " +
                      std::to_string(options.sideStrips) + ")");
   }
   if (options.sideStrips > 1) {
-    if (coarsen) {
-      throw InputError("--side-strips " + std::to_string(options.sideStrips) + " with --panels " +
-                       std::to_string(*options.targetPanels) +
-                       " below the file's count: a coarsened surface has no rows to split; give one of them");
-    }
+    refuseRowsOnACoarsenedSurface("--side-strips " + std::to_string(options.sideStrips));
     const Eigen::Index before = wetted.panelCount();
     wetted = mesh::splitSidePanels(wetted, options.sideStrips);
     loaded.notes.push_back("--side-strips " + std::to_string(options.sideStrips) +
@@ -347,11 +350,7 @@ void loadFile(const std::string& spec, const HullLoadOptions& options, FileLoad&
       throw InputError("--waterline-row-depth must be a positive depth in m (got " + shortNumber(depth) +
                        ")");
     }
-    if (coarsen) {
-      throw InputError("--waterline-row-depth " + shortNumber(depth) + " with --panels " +
-                       std::to_string(*options.targetPanels) +
-                       " below the file's count: a coarsened surface has no rows to split; give one of them");
-    }
+    refuseRowsOnACoarsenedSurface("--waterline-row-depth " + shortNumber(depth));
     const Eigen::Index before = wetted.panelCount();
     wetted = mesh::splitWaterlineRow(wetted, depth);
     loaded.notes.push_back("--waterline-row-depth " + shortNumber(depth) + ": " +
