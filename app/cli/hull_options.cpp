@@ -1,5 +1,6 @@
 #include "app/cli/hull_options.hpp"
 
+#include <cmath>
 #include <iostream>
 #include <sstream>
 
@@ -40,10 +41,16 @@ void addHullOptions(CLI::App* command, HullOptions& hull, const HullOptionChoice
                    "strips in depth, surface and waterline kept; the sway and yaw damping converge with the "
                    "rows at the waterline (docs/mesh-import-wamit.md)")
       ->capture_default_str();
+  const auto percent = [](double fraction) { return std::to_string(std::lround(100.0 * fraction)) + " %"; };
   command->add_option("--waterline-row-depth", hull.waterlineRowDepth,
                       "mesh files: cut every panel on the waterline that reaches deeper than D [m] into a "
                       "top strip of depth D and the rest (after --side-strips), surface and waterline kept; "
-                      "the rows below stay as they are (docs/mesh-import-wamit.md)");
+                      "the rows below stay as they are; 0 keeps the file's rows. Default without --panels: "
+                      "a strip of " +
+                          percent(io::kAutomaticWaterlineStripFraction) +
+                          " of the draught on every waterline panel deeper than " +
+                          percent(2.0 * io::kAutomaticWaterlineStripFraction) +
+                          ", where the sway and yaw damping have converged (docs/mesh-import-wamit.md)");
   command->add_option("--draft", hull.draft,
                       "draught [m], keel to waterline (built-ins: default design draught; mesh files: lowest "
                       "point moved to -draft; without it the file's z = 0 is the waterline)");

@@ -22,7 +22,7 @@ struct HullOptions {
   double trimDegrees = 0.0;     ///< --trim [deg], positive bow down (0 where the command has no --trim)
   double scale = 1.0;           ///< --scale: factor on a mesh file's coordinates (1 where not offered)
   int sideStrips = 1;           ///< --side-strips: strips in depth per side panel of a mesh file
-  std::optional<double> waterlineRowDepth;  ///< --waterline-row-depth [m]: top strip of a mesh file's sides
+  std::optional<double> waterlineRowDepth;  ///< --waterline-row-depth [m]: top strip of a mesh file (0: none)
   std::optional<double> kg;                 ///< --kg [m]: centre of gravity above the keel (where offered)
 
   /// The loader's options: panels, draft, trim, scale, side strips and waterline row depth.

@@ -344,20 +344,46 @@ void loadFile(const std::string& spec, const HullLoadOptions& options, FileLoad&
                            std::to_string(wetted.panelCount()) +
                            " wetted panels (surface and waterline kept)");
   }
-  if (options.waterlineRowDepth) {
-    const double depth = *options.waterlineRowDepth;
-    if (!(depth > 0.0) || !std::isfinite(depth)) {
-      throw InputError("--waterline-row-depth must be a positive depth in m (got " + shortNumber(depth) +
-                       ")");
-    }
-    refuseRowsOnACoarsenedSurface("--waterline-row-depth " + shortNumber(depth));
-    const Eigen::Index before = wetted.panelCount();
-    wetted = mesh::splitWaterlineRow(wetted, depth);
-    loaded.notes.push_back("--waterline-row-depth " + shortNumber(depth) + ": " +
-                           std::to_string(wetted.panelCount() - before) +
-                           " panels on the waterline cut into a top strip of that depth and the rest, " +
+  const auto stripNote = [&](const std::string& what, Eigen::Index before) {
+    loaded.notes.push_back(what + ": " + std::to_string(wetted.panelCount() - before) +
+                           " panels on the waterline cut into a top strip and the rest, " +
                            std::to_string(before) + " -> " + std::to_string(wetted.panelCount()) +
                            " wetted panels (surface and waterline kept)");
+  };
+  if (options.waterlineRowDepth) {
+    const double depth = *options.waterlineRowDepth;
+    if (!(depth >= 0.0) || !std::isfinite(depth)) {
+      throw InputError("--waterline-row-depth must be a depth in m, or 0 to keep the file's rows (got " +
+                       shortNumber(depth) + ")");
+    }
+    if (depth > 0.0) {
+      refuseRowsOnACoarsenedSurface("--waterline-row-depth " + shortNumber(depth));
+      const Eigen::Index before = wetted.panelCount();
+      wetted = mesh::splitWaterlineRow(wetted, depth);
+      stripNote("--waterline-row-depth " + shortNumber(depth), before);
+    }
+  } else {
+    // The automatic strip: a top row deeper than twice kAutomaticWaterlineStripFraction of the draught is
+    // cut, unless the user chose the panel count.
+    const double draught = -wetted.bounds().first.z();
+    if (draught > 0.0) {
+      const double depth = kAutomaticWaterlineStripFraction * draught;
+      const std::string automaticShare = shortNumber(100.0 * kAutomaticWaterlineStripFraction) + " %";
+      const Eigen::Index before = wetted.panelCount();
+      mesh::PanelMesh cut = mesh::splitWaterlineRow(wetted, depth, 2.0 * depth);
+      if (cut.panelCount() > before) {
+        if (options.targetPanels) {
+          loaded.notes.push_back("no automatic waterline strip with --panels: --waterline-row-depth " +
+                                 shortNumber(depth) + " (" + automaticShare + " of the draught) adds one");
+        } else {
+          wetted = std::move(cut);
+          stripNote("waterline strip of " + shortNumber(depth) + " m (automatic: " + automaticShare +
+                        " of the draught, on panels reaching deeper than " + shortNumber(2.0 * depth) +
+                        " m; --waterline-row-depth 0 keeps the file's rows)",
+                    before);
+        }
+      }
+    }
   }
   mesh::WaterlineRepair waterline = mesh::closeWaterline(wetted, gapTolerance, tolerance);
   if (waterline.joinedGaps > 0) {

@@ -45,9 +45,20 @@ struct HullLoadOptions {
   int sideStrips = 1;
   /// Mesh files only: cut every panel on the waterline that reaches deeper than this [m] into a top
   /// strip of this depth and the rest (mesh::splitWaterlineRow), after sideStrips; a coarsening by
-  /// targetPanels is refused with it. Unset keeps the panels. Positive and finite (InputError otherwise).
+  /// targetPanels is refused with it. 0 keeps the file's rows. Unset: automatic, unless targetPanels is
+  /// given: a strip of kAutomaticWaterlineStripFraction of the wetted draught on every waterline panel that
+  /// reaches deeper than twice that (a file whose top row is already that thin is kept). Non-negative and
+  /// finite (InputError otherwise).
   std::optional<double> waterlineRowDepth;
 };
+
+/// Depth of the automatic waterline strip of a mesh file, as a fraction of its wetted draught [-]. The sway
+/// and yaw radiation damping of the time-domain Rankine method converge with the depth of the hull's top
+/// row (and of the zero-speed free surface's first ring, which follows it): on the MSS tanker (top row 7 %
+/// of the draught) B22 and B66 rise by 3-4 % with a strip of 1.8 % and do not move from 1.8 % to 0.9 %;
+/// with 2 % all six modes are within 5 % of WAMIT over T 7-20 s except A22 at 7.16 s (+6.1 %), at about
+/// twice the run time (docs/mesh-import-wamit.md, "The defaults today").
+inline constexpr double kAutomaticWaterlineStripFraction = 0.02;
 
 /// Defects and repairs of a mesh file, as segments [m] in the body frame (after scaling and floating), for
 /// messages and for drawing them (`render` marks them on a mesh it cannot accept).

@@ -177,9 +177,12 @@ PanelMesh splitSidePanels(const PanelMesh& mesh, int strips) {
   return meshFrom(points, std::move(panels));
 }
 
-PanelMesh splitWaterlineRow(const PanelMesh& mesh, double depth) {
+PanelMesh splitWaterlineRow(const PanelMesh& mesh, double depth, double cutDeeperThan) {
   if (!(depth > 0.0) || !std::isfinite(depth)) {
     throw InputError("the depth of the waterline strip must be a positive length in m");
+  }
+  if (!(cutDeeperThan == 0.0 || (cutDeeperThan >= depth && std::isfinite(cutDeeperThan)))) {
+    throw InputError("the depth below which a waterline panel is cut must be at least the strip's depth");
   }
   std::vector<Eigen::Vector3d> points = pointsOf(mesh);
   const double size =
@@ -203,7 +206,7 @@ PanelMesh splitWaterlineRow(const PanelMesh& mesh, double depth) {
   };
   std::vector<Panel> panels;
   panels.reserve(mesh.panels().size() + mesh.panels().size() / 4);
-  const double reaches = -(1.0 + 1e-9) * depth;
+  const double reaches = -(1.0 + 1e-9) * std::max(depth, cutDeeperThan);
   for (const Panel& panel : mesh.panels()) {
     const int corners = panel.cornerCount();
     const auto corner = [&](int c) { return panel.vertices[static_cast<std::size_t>(c % corners)]; };

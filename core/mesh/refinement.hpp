@@ -45,7 +45,8 @@ PanelMesh splitSidePanels(const PanelMesh& mesh, int strips);
 /// waterplane exactly; orientation is kept. Why: as splitSidePanels, with
 /// the rows below the top one left as they are (docs/mesh-import-wamit.md, "A thin strip at the
 /// waterline"). Vertices within 1e-9 of the mesh's size of z = 0 count as on the waterline. depth must be
-/// positive and finite (InputError otherwise).
-PanelMesh splitWaterlineRow(const PanelMesh& mesh, double depth);
+/// positive and finite (InputError otherwise). With `cutDeeperThan` [m] (>= depth; 0: depth), only the panels
+/// whose other corners lie deeper than it are cut, so that no panel is left with a sliver below its strip.
+PanelMesh splitWaterlineRow(const PanelMesh& mesh, double depth, double cutDeeperThan = 0.0);
 
 }  // namespace helmwave::mesh

@@ -131,7 +131,15 @@ TEST(CliMeshImport, SameBoxFromEveryFormatGivesIdenticalHydrostatics) {
 TEST(CliMeshImport, MeshCommandReportsAndExportsAnImportedFile) {
   const auto out = scratch() / "box_export.gdf";
   std::filesystem::remove(out);
-  const CliRun run = runCli("mesh --hull " + mesh("box.dat") + " --out '" + out.string() + "' --json");
+  // The defaults add the automatic waterline strip (2 % of the 0.5 m draught) on the 8 waterline panels.
+  const CliRun automatic = runCli("mesh --hull " + mesh("box.dat") + " --json");
+  ASSERT_EQ(automatic.exitCode, 0) << automatic.err;
+  const nlohmann::json withStrip = nlohmann::json::parse(automatic.out);
+  EXPECT_EQ(withStrip.at("panels").get<int>(), 12 + 8);
+  EXPECT_NE(withStrip.at("notes").dump().find("waterline strip of 0.01 m (automatic"), std::string::npos)
+      << withStrip.at("notes").dump();
+  const CliRun run = runCli("mesh --hull " + mesh("box.dat") + " --waterline-row-depth 0 --out '" +
+                            out.string() + "' --json");
   ASSERT_EQ(run.exitCode, 0) << run.err;
   const nlohmann::json result = nlohmann::json::parse(run.out);
   EXPECT_EQ(result.at("panels").get<int>(), 12);

@@ -11,12 +11,21 @@
 #include <functional>
 #include <string>
 
+#include "core/io/hull_loader.hpp"
 #include "core/mesh/panel_mesh.hpp"
 
 namespace helmwave::io::testing {
 
 inline std::filesystem::path meshData(const std::string& name) {
   return std::filesystem::path(HELMWAVE_SOURCE_DIR) / "tests" / "data" / "meshes" / name;
+}
+
+/// Load options that keep a mesh file's rows as the file has them (no automatic waterline strip), for tests
+/// of what a file holds.
+inline HullLoadOptions fileRowsKept() {
+  HullLoadOptions options;
+  options.waterlineRowDepth = 0.0;
+  return options;
 }
 
 /// A fresh scratch directory under the build tree, removed at the end of the test.

@@ -63,7 +63,7 @@ void expectOnlyAClosedWaterlineIsOpen(const mesh::PanelMesh& surface) {
 
 void expectTankerCoarsenedTo(int panels) {
   SCOPED_TRACE("--panels " + std::to_string(panels));
-  const LoadedHull file = loadHull(tankerFile(), {});
+  const LoadedHull file = loadHull(tankerFile(), testing::fileRowsKept());
   const LoadedHull coarse = loadWithPanels(tankerFile(), panels);
   ASSERT_EQ(file.wetted.mesh.panelCount(), 4750);
   EXPECT_NEAR(static_cast<double>(coarse.wetted.mesh.panelCount()) / panels, 1.0, 0.1);

@@ -170,7 +170,7 @@ TEST(MeshWriters, BuiltinHullExportedAndReimportedFloatsTheSame) {
     SCOPED_TRACE(format.extension);
     const auto path = scratch.file("wigley" + format.extension);
     writeMesh(path, builtin.closedHull);
-    const LoadedHull back = loadHull(path.string(), {});
+    const LoadedHull back = loadHull(path.string(), testing::fileRowsKept());
     EXPECT_NEAR(testing::volumeIntegrals(back.wetted.mesh).volume, reference,
                 format.volumeTolerance * reference);
     EXPECT_NEAR(back.wetted.mesh.totalArea(), referenceArea, format.areaTolerance * referenceArea);

@@ -192,9 +192,13 @@ WamitHydrostatics readWamitHydrostatics(double rhoG) {
 }
 
 TEST(PatchMeshes, WamitTankerLoadsUnmodifiedWithWamitsHydrostatics) {
+  EXPECT_EQ(loadHull(tankerFile("tanker.gdf").string(), testing::fileRowsKept()).wetted.mesh.panelCount(),
+            4750);
+  // The defaults add the automatic waterline strip (0.2 m, 2 % of the draught) on the 246 waterline panels.
   const LoadedHull hull = loadHull(tankerFile("tanker.gdf").string(), {});
-  EXPECT_EQ(hull.wetted.mesh.panelCount(), 4750);
+  EXPECT_EQ(hull.wetted.mesh.panelCount(), 4750 + 246);
   EXPECT_TRUE(hasNote(hull, "non-conforming seams"));
+  EXPECT_TRUE(hasNote(hull, "waterline strip of 0.2 m (automatic"));
   ASSERT_EQ(hull.wetted.waterlines.size(), 1u);
   // WAMIT's run: rho 1025 kg/m^3, g 9.80665 m/s^2, centre of gravity 2.5 m above the waterline (tanker.frc),
   // draught 10 m: KG = 12.5 m.
@@ -272,7 +276,8 @@ void expectTheSameFloatingSurface(const LoadedHull& file, const LoadedHull& cut)
 TEST(PatchMeshes, SideStripsCutTheTankersSidesAndKeepItsHydrostaticsExactly) {
   HullLoadOptions options;
   options.sideStrips = 4;
-  const LoadedHull file = loadHull(tankerFile("tanker.gdf").string(), {});
+  options.waterlineRowDepth = 0.0;
+  const LoadedHull file = loadHull(tankerFile("tanker.gdf").string(), testing::fileRowsKept());
   const LoadedHull cut = loadHull(tankerFile("tanker.gdf").string(), options);
   // 2096 of the 4750 wetted panels are side panels (|n_z| < 0.5): each becomes 4.
   EXPECT_EQ(cut.wetted.mesh.panelCount(), 4750 + 3 * 2096);
@@ -280,6 +285,11 @@ TEST(PatchMeshes, SideStripsCutTheTankersSidesAndKeepItsHydrostaticsExactly) {
   expectTheSameFloatingSurface(file, cut);
   // The top row is a quarter as deep: no waterline panel reaches below a quarter of the file's deepest one.
   EXPECT_NEAR(topRowOf(cut, true).deepest, 0.25 * topRowOf(file, true).deepest, 1e-9);
+  // The automatic strip (0.2 m on panels deeper than 0.4 m) then leaves the side strips (0.18 m) alone and
+  // cuts the 60 sloping waterline panels that they do not split.
+  options.waterlineRowDepth.reset();
+  EXPECT_EQ(loadHull(tankerFile("tanker.gdf").string(), options).wetted.mesh.panelCount(),
+            4750 + 3 * 2096 + 60);
   options.targetPanels = 1000;
   expectErrorMentioning<InputError>([&] { loadHull(tankerFile("tanker.gdf").string(), options); },
                                     {"--side-strips 4", "--panels 1000", "give one of them"});
@@ -288,7 +298,7 @@ TEST(PatchMeshes, SideStripsCutTheTankersSidesAndKeepItsHydrostaticsExactly) {
 TEST(PatchMeshes, AWaterlineStripCutsTheTankersTopRowAndKeepsItsHydrostaticsExactly) {
   HullLoadOptions options;
   options.waterlineRowDepth = 0.2;
-  const LoadedHull file = loadHull(tankerFile("tanker.gdf").string(), {});
+  const LoadedHull file = loadHull(tankerFile("tanker.gdf").string(), testing::fileRowsKept());
   const LoadedHull cut = loadHull(tankerFile("tanker.gdf").string(), options);
   const auto [fileTopRow, fileDeepest] = topRowOf(file, false);
   const auto [cutTopRow, cutDeepest] = topRowOf(cut, false);
@@ -308,12 +318,21 @@ TEST(PatchMeshes, AWaterlineStripCutsTheTankersTopRowAndKeepsItsHydrostaticsExac
   EXPECT_NEAR(topRowOf(both, false).deepest, 0.1, 1e-9);
   options.waterlineRowDepth = -0.2;
   expectErrorMentioning<InputError>([&] { loadHull(tankerFile("tanker.gdf").string(), options); },
-                                    {"--waterline-row-depth", "positive"});
+                                    {"--waterline-row-depth", "or 0 to keep the file's rows"});
   options.sideStrips = 1;
   options.waterlineRowDepth = 0.2;
   options.targetPanels = 1000;
   expectErrorMentioning<InputError>([&] { loadHull(tankerFile("tanker.gdf").string(), options); },
                                     {"--waterline-row-depth 0.2", "--panels 1000", "give one of them"});
+  // The automatic strip is 2 % of the draught (the same cut as 0.2 m here), and not with --panels.
+  const LoadedHull automatic = loadHull(tankerFile("tanker.gdf").string(), {});
+  EXPECT_EQ(automatic.wetted.mesh.panelCount(), cut.wetted.mesh.panelCount());
+  EXPECT_NEAR(topRowOf(automatic, false).deepest, 0.02 * 10.0, 1e-9);
+  HullLoadOptions refined;
+  refined.targetPanels = 8000;
+  const LoadedHull chosen = loadHull(tankerFile("tanker.gdf").string(), refined);
+  EXPECT_EQ(chosen.wetted.mesh.panelCount(), 8000);
+  EXPECT_TRUE(hasNote(chosen, "no automatic waterline strip with --panels"));
   HullLoadOptions builtin;
   builtin.waterlineRowDepth = 0.2;
   expectErrorMentioning<InputError>([&] { loadHull("s175", builtin); },

@@ -105,7 +105,7 @@ TEST(PublicMeshes, NemohVerificationCylinderIsItsTwentyFourGonPrism) {
   EXPECT_EQ(contents.format, "NEMOH");
   EXPECT_EQ(contents.mesh.panelCount(), 600) << "300 panels in the file and their mirror copies";
 
-  const LoadedHull hull = loadHull(file.string(), {});
+  const LoadedHull hull = loadHull(file.string(), testing::fileRowsKept());
   EXPECT_FALSE(hull.defects.refused());
   EXPECT_FALSE(hull.defects.seams.empty()) << "the bottom rim's hanging nodes are a seam";
   EXPECT_TRUE(hull.closedHull.empty()) << "the file is the wetted surface, open at z = 0";
@@ -139,7 +139,7 @@ TEST(PublicMeshes, WamitCylinderFromWecSimHasWamitsHydrostatics) {
   EXPECT_EQ(contents.format, "WAMIT GDF");
   EXPECT_EQ(contents.mesh.panelCount(), 1344);
 
-  const LoadedHull hull = loadHull(file.string(), {});
+  const LoadedHull hull = loadHull(file.string(), testing::fileRowsKept());
   EXPECT_FALSE(hull.defects.refused());
   EXPECT_EQ(hull.closedHull.panelCount(), 1344) << "body and lid together are the closed hull";
   EXPECT_EQ(hull.wetted.mesh.panelCount(), 1008) << "WAMIT's 'Total panels: 1008' (the lid is not wetted)";
@@ -186,7 +186,7 @@ TEST(PublicMeshes, WecSimRm3FloatStlIsItsPolyhedronAndNearWamitsFloat) {
 
   constexpr double kLowestVertex = -2.307979;  // file z [m]
   constexpr double kWaterline = 0.72;          // file z [m]
-  HullLoadOptions options;
+  HullLoadOptions options = testing::fileRowsKept();
   options.draft = kWaterline - kLowestVertex;
   const LoadedHull hull = loadHull(file.string(), options);
   EXPECT_FALSE(hull.defects.refused());

@@ -159,6 +159,10 @@ TEST(Refinement, TheWaterlineRowGetsATopStripOfTheRequestedDepth) {
   // A depth that the top row does not exceed cuts nothing; a depth that is not positive is refused.
   EXPECT_EQ(helmwave::mesh::splitWaterlineRow(box, 0.5).panelCount(), 9);
   EXPECT_EQ(helmwave::mesh::splitWaterlineRow(box, 0.7).panelCount(), 9);
+  // With a cut-below depth: the top row (0.5 deep) is cut only when it reaches below it.
+  EXPECT_EQ(helmwave::mesh::splitWaterlineRow(box, 0.1, 0.4).panelCount(), 9 + 4);
+  EXPECT_EQ(helmwave::mesh::splitWaterlineRow(box, 0.1, 0.6).panelCount(), 9);
+  EXPECT_THROW(helmwave::mesh::splitWaterlineRow(box, 0.1, 0.05), helmwave::InputError);
   EXPECT_THROW(helmwave::mesh::splitWaterlineRow(box, 0.0), helmwave::InputError);
   EXPECT_THROW(helmwave::mesh::splitWaterlineRow(box, std::nan("")), helmwave::InputError);
 }
