@@ -373,8 +373,10 @@ void loadFile(const std::string& spec, const HullLoadOptions& options, FileLoad&
       mesh::PanelMesh cut = mesh::splitWaterlineRow(wetted, depth, 2.0 * depth);
       if (cut.panelCount() > before) {
         if (options.targetPanels) {
-          loaded.notes.push_back("no automatic waterline strip with --panels: --waterline-row-depth " +
-                                 shortNumber(depth) + " (" + automaticShare + " of the draught) adds one");
+          if (!coarsen) {  // a coarsened surface takes no strip at all
+            loaded.notes.push_back("no automatic waterline strip with --panels: --waterline-row-depth " +
+                                   shortNumber(depth) + " (" + automaticShare + " of the draught) adds one");
+          }
         } else {
           wetted = std::move(cut);
           stripNote("waterline strip of " + shortNumber(depth) + " m (automatic: " + automaticShare +

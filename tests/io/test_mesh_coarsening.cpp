@@ -70,6 +70,7 @@ void expectTankerCoarsenedTo(int panels) {
   EXPECT_TRUE(hasNote(
       coarse, "coarsened from 4750 to " + std::to_string(coarse.wetted.mesh.panelCount()) + " panels"));
   EXPECT_TRUE(hasNote(coarse, "volume ")) << "the note gives the volume change";
+  EXPECT_FALSE(hasNote(coarse, "waterline strip")) << "no strip, and no offer of one, on a coarsened surface";
 
   const hydrostatics::Hydrostatics before = hydrostatics::computeHydrostatics(file.wetted);
   const hydrostatics::Hydrostatics after = hydrostatics::computeHydrostatics(coarse.wetted);
