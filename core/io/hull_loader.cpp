@@ -344,12 +344,11 @@ void loadFile(const std::string& spec, const HullLoadOptions& options, FileLoad&
                            std::to_string(wetted.panelCount()) +
                            " wetted panels (surface and waterline kept)");
   }
-  const auto stripNote = [&](const std::string& what, Eigen::Index before) {
-    loaded.notes.push_back(what + ": " + std::to_string(wetted.panelCount() - before) +
-                           " panels on the waterline cut into a top strip and the rest, " +
-                           std::to_string(before) + " -> " + std::to_string(wetted.panelCount()) +
-                           " wetted panels (surface and waterline kept)");
-  };
+  // The waterline strip: the depth given, none (0), or the automatic one unless the user chose the panel
+  // count; one cut below for all.
+  std::optional<double> stripDepth;
+  double cutDeeperThan = 0.0;
+  std::string stripOrigin;
   if (options.waterlineRowDepth) {
     const double depth = *options.waterlineRowDepth;
     if (!(depth >= 0.0) || !std::isfinite(depth)) {
@@ -358,33 +357,32 @@ void loadFile(const std::string& spec, const HullLoadOptions& options, FileLoad&
     }
     if (depth > 0.0) {
       refuseRowsOnACoarsenedSurface("--waterline-row-depth " + shortNumber(depth));
-      const Eigen::Index before = wetted.panelCount();
-      wetted = mesh::splitWaterlineRow(wetted, depth);
-      stripNote("--waterline-row-depth " + shortNumber(depth), before);
+      stripDepth = depth;
+      stripOrigin = "--waterline-row-depth " + shortNumber(depth);
     }
-  } else {
-    // The automatic strip: a top row deeper than twice kAutomaticWaterlineStripFraction of the draught is
-    // cut, unless the user chose the panel count.
-    const double draught = -wetted.bounds().first.z();
-    if (draught > 0.0) {
-      const double depth = kAutomaticWaterlineStripFraction * draught;
-      const std::string automaticShare = shortNumber(100.0 * kAutomaticWaterlineStripFraction) + " %";
-      const Eigen::Index before = wetted.panelCount();
-      mesh::PanelMesh cut = mesh::splitWaterlineRow(wetted, depth, 2.0 * depth);
-      if (cut.panelCount() > before) {
-        if (options.targetPanels) {
-          if (!coarsen) {  // a coarsened surface takes no strip at all
-            loaded.notes.push_back("no automatic waterline strip with --panels: --waterline-row-depth " +
-                                   shortNumber(depth) + " (" + automaticShare + " of the draught) adds one");
-          }
-        } else {
-          wetted = std::move(cut);
-          stripNote("waterline strip of " + shortNumber(depth) + " m (automatic: " + automaticShare +
-                        " of the draught, on panels reaching deeper than " + shortNumber(2.0 * depth) +
-                        " m; --waterline-row-depth 0 keeps the file's rows)",
-                    before);
-        }
-      }
+  } else if (const double draught = -wetted.bounds().first.z(); draught > 0.0) {
+    const double depth = kAutomaticWaterlineStripFraction * draught;
+    const std::string share = shortNumber(100.0 * kAutomaticWaterlineStripFraction) + " % of the draught";
+    if (!options.targetPanels) {
+      stripDepth = depth;
+      cutDeeperThan = 2.0 * depth;
+      stripOrigin = "waterline strip of " + shortNumber(depth) + " m (automatic: " + share +
+                    ", on panels reaching deeper than " + shortNumber(cutDeeperThan) +
+                    " m; --waterline-row-depth 0 keeps the file's rows)";
+    } else if (!coarsen && mesh::splitWaterlineRow(wetted, depth, 2.0 * depth).panelCount() >
+                               wetted.panelCount()) {  // a coarsened surface takes no strip at all
+      loaded.notes.push_back("no automatic waterline strip with --panels: --waterline-row-depth " +
+                             shortNumber(depth) + " (" + share + ") adds one");
+    }
+  }
+  if (stripDepth) {
+    const Eigen::Index before = wetted.panelCount();
+    wetted = mesh::splitWaterlineRow(wetted, *stripDepth, cutDeeperThan);
+    if (options.waterlineRowDepth || wetted.panelCount() > before) {
+      loaded.notes.push_back(stripOrigin + ": " + std::to_string(wetted.panelCount() - before) +
+                             " panels on the waterline cut into a top strip and the rest, " +
+                             std::to_string(before) + " -> " + std::to_string(wetted.panelCount()) +
+                             " wetted panels (surface and waterline kept)");
     }
   }
   mesh::WaterlineRepair waterline = mesh::closeWaterline(wetted, gapTolerance, tolerance);
