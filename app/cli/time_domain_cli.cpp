@@ -43,8 +43,9 @@ void addTimeDomainNumericsOptions(CLI::App* command, seakeeping::TimeDomainOptio
   command
       ->add_option(
           "--fs-beach", numerics.grid.beachWavelengths,
-          "damping-beach width [wave lengths] (0 = automatic: 1.5 at zero speed, 1 at forward speed and "
-          "with --omega-range)")
+          "damping-beach width [wave lengths] (0 = automatic: 1.5 at zero speed and at least 0.75 ship "
+          "lengths, the domain growing to keep it 1.5 wave lengths out; 1 at forward speed and with "
+          "--omega-range)")
       ->capture_default_str();
   command
       ->add_option(

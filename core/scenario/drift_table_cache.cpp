@@ -70,6 +70,7 @@ nlohmann::json numericsJson(const seakeeping::TimeDomainOptions& numerics) {
             {"domain_wavelengths", grid.domainWavelengths},
             {"minimum_domain_lengths", grid.minimumDomainLengths},
             {"beach_wavelengths", grid.beachWavelengths},
+            {"minimum_beach_lengths", grid.minimumBeachLengths},
             {"beach_strength", grid.beachStrength},
             {"growth_ratio", grid.growthRatio},
             {"panels_around", grid.panelsAround},

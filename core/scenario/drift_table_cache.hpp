@@ -17,7 +17,7 @@ namespace helmwave::scenario {
 
 /// Changed when a change of the solver or of the table format makes older cached tables wrong; part of
 /// every cache key (with the program version), so that such tables are recomputed, not reused.
-inline constexpr int kDriftTableCacheRevision = 13;  // 4: rings by arc length; 5: trapezoidal damping;
+inline constexpr int kDriftTableCacheRevision = 14;  // 4: rings by arc length; 5: trapezoidal damping;
                                                      // 6: mirror-symmetric S-175 bow face;
                                                      // 7: panel quadrature along the shorter diagonal;
                                                      // 8: ring vertices drift to even spacing gradually;
@@ -25,7 +25,8 @@ inline constexpr int kDriftTableCacheRevision = 13;  // 4: rings by arc length; 
                                                      // 10: body velocity at the step's instant;
                                                      // 11: zero-speed grid from the hull's top row;
                                                      // 12: zero-speed beach strength 0.2;
-                                                     // 13: a short zero-speed beach is stronger
+                                                     // 13: a short zero-speed beach is stronger;
+                                                     // 14: zero-speed beach at least 0.75 ship lengths
 
 /// The cache key of a table: one line of canonical JSON with the cache revision, the program version, the
 /// hull spec, a digest of the floating body (wetted panels, waterlines, mass, restoring, centre of gravity,

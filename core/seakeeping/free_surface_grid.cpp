@@ -226,8 +226,11 @@ FreeSurfaceGridOptions withAutomaticGridValues(FreeSurfaceGridOptions options, G
     options.panelsPerWavelength = moving ? kMovingPanelsPerWavelength : kRestPanelsPerWavelength;
   if (options.domainWavelengths == 0.0)
     options.domainWavelengths = moving ? kMovingDomainWavelengths : kRestDomainWavelengths;
-  if (options.beachWavelengths == 0.0)
+  if (options.beachWavelengths == 0.0) {
     options.beachWavelengths = moving ? kMovingBeachWavelengths : kRestBeachWavelengths;
+    if (kind == GridDefaults::Rest)
+      options.minimumBeachLengths = std::max(options.minimumBeachLengths, kRestMinimumBeachLengths);
+  }
   if (options.beachStrength == 0.0)
     options.beachStrength = automaticBeachStrength(kind, options.beachWavelengths);
   return options;
@@ -241,6 +244,8 @@ FreeSurfaceGrid::FreeSurfaceGrid(const mesh::VertexMatrix& waterline, double rad
   requirePositive(options.panelsPerWavelength, "panels per wave length");
   requirePositive(options.domainWavelengths, "domain size [wave lengths]");
   requirePositive(options.beachWavelengths, "beach width [wave lengths]");
+  if (!(options.minimumBeachLengths >= 0.0 && std::isfinite(options.minimumBeachLengths)))
+    throw InputError("free-surface grid: the minimum beach width [ship lengths] must be >= 0");
   if (!(options.fineZoneDistance >= 0.0 && std::isfinite(options.fineZoneDistance)))
     throw InputError("free-surface grid: the fine-zone distance must be >= 0");
   if (!(options.growthRatio >= 1.0 && options.growthRatio < 2.0)) {
@@ -319,7 +324,13 @@ FreeSurfaceGrid::FreeSurfaceGrid(const mesh::VertexMatrix& waterline, double rad
   maximumRadialSpacing_ = resolvedWaveLength / options.panelsPerWavelength;
   domainSize_ =
       std::max(options.domainWavelengths * radiatedWaveLength, options.minimumDomainLengths * extent);
-  beachStart_ = std::max(0.0, domainSize_ - options.beachWavelengths * radiatedWaveLength);
+  const double nominalBeachWidth = options.beachWavelengths * radiatedWaveLength;
+  const double beachWidth = std::max(nominalBeachWidth, options.minimumBeachLengths * extent);
+  if (beachWidth > nominalBeachWidth) {
+    const double innerWavelengths = std::max(0.0, options.domainWavelengths - options.beachWavelengths);
+    domainSize_ = std::max(domainSize_, innerWavelengths * radiatedWaveLength + beachWidth);
+  }
+  beachStart_ = std::max(0.0, domainSize_ - beachWidth);
   std::vector<double> stations{0.0};
   double spacing = std::min(firstSpacing, maximumRadialSpacing_);
   const double estimatedRings =

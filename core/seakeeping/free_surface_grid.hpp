@@ -25,7 +25,8 @@ namespace helmwave::seakeeping {
 
 /// Resolution, extent and beach of the free-surface grid. Defaults are documented in docs/seakeeping.md.
 /// panelsPerWavelength, domainWavelengths and beachWavelengths are 0 by default: automatic, the values of
-/// withAutomaticGridValues (a body at rest: 12, 3, 1.5; a moving body frame: 8, 2, 1).
+/// withAutomaticGridValues (a body at rest: 12, 3, 1.5 and a beach at least kRestMinimumBeachLengths ship
+/// lengths wide; a moving body frame: 8, 2, 1).
 struct FreeSurfaceGridOptions {
   /// Largest radial panel size as a fraction of the resolved wave length: size <= lambda_res / this [-]
   /// (0: automatic).
@@ -36,6 +37,11 @@ struct FreeSurfaceGridOptions {
   double minimumDomainLengths = 1.0;
   /// Width of the damping beach at the outer edge, in wave lengths [-] (0: automatic).
   double beachWavelengths = 0.0;
+  /// Lower bound of the beach width, in ship lengths (waterline extent) [-] (0: none). When it widens the
+  /// beach, the domain grows with it, so that the beach still starts (domainWavelengths - beachWavelengths)
+  /// wave lengths from the waterline. withAutomaticGridValues sets kRestMinimumBeachLengths for a run at
+  /// rest whose beach width is automatic.
+  double minimumBeachLengths = 0.0;
   /// Beach strength alpha in nu = alpha omega ((s - s0)/lambda)^2 [-] (0: automatic, automaticBeachStrength:
   /// kRestBeachStrength at rest, raised on a beach shorter than kRestBeachWavelengths; kMovingBeachStrength
   /// in a moving frame and for broadband runs).
@@ -90,6 +96,14 @@ inline constexpr double kRestBeachWavelengths = 1.5;
 /// amplitude; at 0.1 the edge reflects and the spread is 10-18 %). docs/radiation-curves.md, "The beach
 /// strength at rest".
 inline constexpr double kRestBeachStrength = 0.2;
+/// Lower bound of the automatic beach width at rest, in ship lengths (waterline extent) [-]: it acts on
+/// waves shorter than half the ship (1.5 wave lengths < 0.75 ship lengths). Along a ship several wave lengths
+/// long the radiated waves leave the side as nearly plane waves, and what the beach's rise reflects comes
+/// back onto the hull without spreading. The MSS tanker's sway added mass at T 7.16 s (a wave a third of the
+/// ship) rippled from +4.8 to +6.2 % against WAMIT with the position of a 1.5-wave-length beach and was +4.7
+/// % on beaches of 2.5 and 4 wave lengths; this bound gives it a 2.3-wave-length beach
+/// (docs/mesh-import-wamit.md, "A22 at 7.16 s").
+inline constexpr double kRestMinimumBeachLengths = 0.75;
 /// Below this beach width [radiated wave lengths] a beach at rest ripples with its position at any strength:
 /// the sway damping B22 moves by +-4 % (Wigley III) and +-7 % (MSS tanker) with the beach's position on 0.75
 /// wave lengths at automaticBeachStrength, by +-1.2 % and +-0.6 % on 1 wave length, by +-0.25 % on 1.5; a
@@ -133,7 +147,8 @@ double automaticBeachStrength(GridDefaults kind, double beachWavelengths);
 
 /// options with each automatic (zero) value of panelsPerWavelength, domainWavelengths, beachWavelengths and
 /// beachStrength replaced by the value for the kind of run (the strength after the width:
-/// automaticBeachStrength); given values are kept.
+/// automaticBeachStrength); given values are kept. An automatic beach at rest also gets
+/// minimumBeachLengths = kRestMinimumBeachLengths (unless a larger one is given).
 FreeSurfaceGridOptions withAutomaticGridValues(FreeSurfaceGridOptions options, GridDefaults kind);
 
 /// The waterline of a wetted mesh as its own boundary: the closed loop of mesh edges on z = 0 used by exactly
@@ -176,6 +191,8 @@ class FreeSurfaceGrid {
   double domainSize() const { return domainSize_; }
   /// Distance from the waterline at which the beach starts [m].
   double beachStart() const { return beachStart_; }
+  /// Width of the damping beach [m] (domainSize() - beachStart()).
+  double beachWidth() const { return domainSize_ - beachStart_; }
   /// Smallest panel side length [m] (for the stability limit).
   double minimumSpacing() const { return minimumSpacing_; }
   /// Largest radial spacing [m].

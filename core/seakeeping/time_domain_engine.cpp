@@ -183,8 +183,9 @@ TimeDomainEngine::TimeDomainEngine(const SeakeepingBody& body, double omegaE, do
     std::ostringstream message;
     message << "seakeeping: the damping beach is too strong for the time step: nu_max dt = "
             << beachRate * dt_ << " > " << kBeachLimit << " (beach strength " << gridOptions_.beachStrength
-            << ", width " << gridOptions_.beachWavelengths << " wave lengths, nu_max = " << beachRate
-            << " 1/s, dt = " << dt_ << " s); use a shorter or weaker beach (--fs-beach) or at least "
+            << ", width " << grid_->beachWidth() / radiatedWaveLength
+            << " wave lengths, nu_max = " << beachRate << " 1/s, dt = " << dt_
+            << " s); use a shorter or weaker beach (--fs-beach) or at least "
             << static_cast<int>(std::ceil(period * beachRate / kBeachLimit)) << " steps per period";
     throw InputError(message.str());
   }
@@ -195,7 +196,7 @@ TimeDomainEngine::TimeDomainEngine(const SeakeepingBody& body, double omegaE, do
   report_.stableTimeStep = stableDt_;
   report_.panelsPerWavelength = gridOptions_.panelsPerWavelength;
   report_.domainWavelengths = gridOptions_.domainWavelengths;
-  report_.beachWavelengths = gridOptions_.beachWavelengths;
+  report_.beachWavelengths = grid_->beachWidth() / radiatedWaveLength;  // with minimumBeachLengths applied
   report_.beachStrength = gridOptions_.beachStrength;
   report_.domainSize = grid_->domainSize();
   report_.beachStart = grid_->beachStart();

@@ -234,6 +234,8 @@ struct DiscretisationReport {
   /// The free-surface resolution, extent and beach used (automatic values resolved) [-].
   double panelsPerWavelength = 0.0;
   double domainWavelengths = 0.0;
+  /// The beach's width as used, in radiated wave lengths (wider than the option when
+  /// FreeSurfaceGridOptions::minimumBeachLengths widened it) [-].
   double beachWavelengths = 0.0;
   /// The beach strength alpha used (automaticBeachStrength when none was given) [-].
   double beachStrength = 0.0;

@@ -66,6 +66,44 @@ TEST(FreeSurfaceGrid, CircleStructureAreaAndBeach) {
   }
 }
 
+// At rest the automatic beach is at least kRestMinimumBeachLengths ship lengths wide: in waves shorter than
+// half the ship it widens, and the domain grows so that the beach still starts 1.5 wave lengths out. A given
+// beach width, and the moving frame's automatic one, get no such minimum.
+TEST(FreeSurfaceGrid, AutomaticBeachAtRestIsAtLeastThreeQuartersOfTheShip) {
+  const mesh::VertexMatrix waterline = slenderWaterline(30, 3.0, 0.3);  // extent 3 m
+  const double lambda = 0.6;                                            // the ship is 5 wave lengths long
+  FreeSurfaceGridOptions options;
+  options.panelsAround = 60;
+  const FreeSurfaceGrid automatic(waterline, lambda, lambda, options);
+  EXPECT_NEAR(automatic.beachWidth(), kRestMinimumBeachLengths * 3.0, 1e-9);
+  EXPECT_NEAR(automatic.beachStart(), (kRestDomainWavelengths - kRestBeachWavelengths) * lambda, 1e-9);
+  EXPECT_NEAR(automatic.domainSize(), 0.9 + 2.25, 1e-9);
+  const double outermost = automatic.beachProfile().maxCoeff();
+  EXPECT_GT(outermost, kRestBeachStrength * std::pow(2.0, 2));  // deeper than a 1.5-wave-length beach reaches
+  EXPECT_LE(outermost, kRestBeachStrength * std::pow(2.25 / lambda, 2) + 1e-12);
+
+  FreeSurfaceGridOptions given = options;
+  given.beachWavelengths = kRestBeachWavelengths;
+  const FreeSurfaceGrid asGiven(waterline, lambda, lambda, given);
+  EXPECT_NEAR(asGiven.beachWidth(), kRestBeachWavelengths * lambda, 1e-9);
+  EXPECT_NEAR(asGiven.domainSize(), 3.0, 1e-9);  // one ship length
+
+  const FreeSurfaceGridOptions moving = withAutomaticGridValues(options, GridDefaults::MovingFrame);
+  EXPECT_EQ(moving.minimumBeachLengths, 0.0);
+  EXPECT_EQ(withAutomaticGridValues(options, GridDefaults::Rest).minimumBeachLengths,
+            kRestMinimumBeachLengths);
+  EXPECT_EQ(withAutomaticGridValues(given, GridDefaults::Rest).minimumBeachLengths, 0.0);
+
+  // In waves longer than twice the beach's bound (1.5 wave lengths >= 0.75 ship lengths) nothing changes.
+  const FreeSurfaceGrid longWave(waterline, 2.0, 2.0, options);
+  EXPECT_NEAR(longWave.beachWidth(), kRestBeachWavelengths * 2.0, 1e-9);
+  EXPECT_NEAR(longWave.domainSize(), kRestDomainWavelengths * 2.0, 1e-9);
+
+  FreeSurfaceGridOptions negative = given;
+  negative.minimumBeachLengths = -1.0;
+  EXPECT_THROW(FreeSurfaceGrid(waterline, lambda, lambda, negative), InputError);
+}
+
 // A slender (ship-like) waterline is fitted too: ring 0 reproduces the waterline points, rays do not cross.
 TEST(FreeSurfaceGrid, SlenderWaterlineIsFitted) {
   const mesh::VertexMatrix waterline = slenderWaterline(30, 3.0, 0.3);
