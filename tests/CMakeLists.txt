@@ -40,7 +40,7 @@ helmwave_test_folder(coupling LABEL core LIBRARIES helmwave_coupling helmwave_me
 helmwave_test_folder(scenario LABEL core LIBRARIES helmwave_scenario helmwave_mesh)
 helmwave_test_folder(io LABEL io LIBRARIES helmwave_io helmwave_mesh helmwave_hydrostatics)
 # Command-line tests run the real helmwave-cli binary (HELMWAVE_CLI) and check output, messages, exit codes.
-helmwave_test_folder(cli LABEL cli LIBRARIES helmwave_common)
+helmwave_test_folder(cli LABEL cli LIBRARIES helmwave_common helmwave_io)  # io: WAMIT's reference tables
 if(TARGET test_cli)
   add_dependencies(test_cli helmwave-cli)
 endif()

@@ -6,11 +6,12 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
+#include "core/common/conventions.hpp"
+#include "core/io/wamit_numeric.hpp"
 #include "tests/cli/cli_runner.hpp"
 
 namespace {
@@ -19,24 +20,18 @@ using helmwave::testing::CliRun;
 using helmwave::testing::runCli;
 
 constexpr double kRho = 1025.0;  // WAMIT's run (tanker.out)
-constexpr double kPi = 3.141592653589793;
+using helmwave::kPi;
 
 std::filesystem::path tankerFile(const std::string& name) {
   return std::filesystem::path(HELMWAVE_RESOURCE_DIR) / "reference" / "tanker-wamit" / name;
 }
 
-/// WAMIT's heave added mass [kg] and damping [kg/s] at period [s] from tanker.1 (ULEN 1: A = Abar rho,
-/// B = Bbar rho omega); NaN when the period is not tabulated.
+/// WAMIT's heave added mass [kg] and damping [kg/s] at period [s] from tanker.1 (read by io's WAMIT reader,
+/// ULEN 1); NaN when the period is not tabulated.
 std::pair<double, double> wamitHeave(double period) {
-  std::ifstream file(tankerFile("tanker.1"));
-  std::string line;
-  while (std::getline(file, line)) {
-    std::istringstream fields(line);
-    double tabulatedPeriod = 0.0, addedMass = 0.0, damping = 0.0;
-    int row = 0, column = 0;
-    if (fields >> tabulatedPeriod >> row >> column >> addedMass >> damping && row == 3 && column == 3 &&
-        std::abs(tabulatedPeriod - period) < 1e-6)
-      return {addedMass * kRho, damping * kRho * 2.0 * kPi / period};
+  for (const auto& entry : helmwave::io::readWamitRadiation(tankerFile("tanker.1"), kRho)) {
+    if (std::abs(entry.period - period) < 1e-6 && entry.present(2, 2))
+      return {entry.addedMass(2, 2), entry.damping(2, 2)};
   }
   return {std::nan(""), std::nan("")};
 }
